@@ -1,0 +1,13 @@
+# residuals: one Ceres cost function per objective term (depends on core only).
+file(GLOB DEFORMPLAN_RESIDUALS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+if(DEFORMPLAN_RESIDUALS_SOURCES)
+  add_library(deformplan_residuals ${DEFORMPLAN_RESIDUALS_SOURCES})
+else()
+  add_library(deformplan_residuals INTERFACE)
+endif()
+get_target_property(_type deformplan_residuals TYPE)
+if(_type STREQUAL "INTERFACE_LIBRARY")
+  target_link_libraries(deformplan_residuals INTERFACE deformplan_core Ceres::ceres)
+else()
+  target_link_libraries(deformplan_residuals PUBLIC deformplan_core Ceres::ceres PRIVATE deformplan_warnings)
+endif()
