@@ -32,6 +32,10 @@ struct Material {
 // F = [x1-x0, x2-x0, x3-x0] · Dm⁻¹ with Dm the same matrix at rest.
 using ElementGradientOperator = Eigen::Matrix<double, 9, 12>;
 
+// The 9 × 9 linear-elastic material matrix C acting on vec(H), H = F − I (column-major):
+// ½ vec(H)ᵀ C vec(H) = μ |sym H|² + λ/2 tr(H)², the small-strain energy density.
+Eigen::Matrix<double, 9, 9> LinearElasticityMatrix(const Material& material);
+
 // The FEM discretization of one body. Immutable after BuildFemModel.
 struct FemModel {
   TetMesh mesh;
