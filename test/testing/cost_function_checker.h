@@ -3,6 +3,7 @@
 #ifndef DEFORMPLAN_TEST_TESTING_COST_FUNCTION_CHECKER_H_
 #define DEFORMPLAN_TEST_TESTING_COST_FUNCTION_CHECKER_H_
 
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -14,8 +15,8 @@
 namespace deformplan {
 namespace testing_util {
 
-// Checks `cost`'s Jacobians at `parameters` (one vector per block). Reports the worst
-// relative error through gtest; `relative_precision` is GradientChecker's tolerance.
+// Checks `cost`'s Jacobians at `parameters` (one vector per block) against GradientChecker's
+// central differences: every entry within `relative_precision` × the block's largest entry.
 inline void ExpectJacobiansMatchFiniteDifferences(const ceres::CostFunction& cost,
                                                   const std::vector<Eigen::VectorXd>& parameters,
                                                   double relative_precision = 1e-6) {
@@ -31,16 +32,25 @@ inline void ExpectJacobiansMatchFiniteDifferences(const ceres::CostFunction& cos
   const std::vector<const ceres::Manifold*> manifolds(parameters.size(), nullptr);
   ceres::GradientChecker checker(&cost, &manifolds, options);
   ceres::GradientChecker::ProbeResults results;
-  const bool ok = checker.Probe(blocks.data(), relative_precision, &results);
-  EXPECT_TRUE(ok) << "max relative error " << results.maximum_relative_error << "\n"
-                  << results.error_log;
-  // Guard against a vacuous pass: the Jacobian must not be identically zero unless the
-  // numeric one is too.
+  checker.Probe(blocks.data(), relative_precision, &results);
+  // GradientChecker's own verdict divides by each entry's magnitude, which flags round-off on
+  // entries that are exactly zero; compare each block relative to its largest entry instead.
   double analytic = 0, numeric = 0;
   for (size_t b = 0; b < parameters.size(); ++b) {
-    analytic += results.jacobians[b].norm();
-    numeric += results.numeric_jacobians[b].norm();
+    const ceres::Matrix& a = results.jacobians[b];
+    const ceres::Matrix& n = results.numeric_jacobians[b];
+    const double scale = std::max({a.cwiseAbs().maxCoeff(), n.cwiseAbs().maxCoeff(), 1e-12});
+    Eigen::Index row = 0, col = 0;
+    const double error = (a - n).cwiseAbs().maxCoeff(&row, &col);
+    EXPECT_LE(error, relative_precision * scale)
+        << "block " << b << " entry (" << row << ", " << col << "): analytic " << a(row, col)
+        << ", numeric " << n(row, col) << "; relative error " << error / scale
+        << " against the block's largest entry " << scale;
+    analytic += a.norm();
+    numeric += n.norm();
   }
+  // Guard against a vacuous pass: the Jacobian must not be identically zero unless the
+  // numeric one is too.
   if (numeric > 0) {
     EXPECT_GT(analytic, 0.0) << "analytic Jacobians are all zero";
   }

@@ -1,0 +1,101 @@
+#include "residuals/eom_residual.h"
+
+#include <cmath>
+
+#include <glog/logging.h>
+
+namespace deformplan {
+
+EomResidual::EomResidual(const ReducedModel& model, const EomWeights& weights,
+                         EomFrameData frame, bool first_frame)
+    : coefficients_(first_frame ? std::vector<double>{1.0, -1.0}
+                                : std::vector<double>{1.0, -2.0, 1.0}),
+      model_(model),
+      weights_(weights),
+      frame_(std::move(frame)) {
+  const int n = model.dof(), r = model.num_modes();
+  CHECK_GT(frame_.time_step, 0.0);
+  CHECK_EQ(frame_.dmp_target.size(), r);
+  CHECK_EQ(frame_.contact_forces.cols(), static_cast<int>(frame_.contact_vertices.size()));
+  CHECK_EQ(weights.kinetic_weights.size(), static_cast<int>(weights.kinetic_vertices.size()));
+  CHECK(weights.eom > 0 && weights.dmp > 0);
+  set_num_residuals(n);
+  for (size_t b = 0; b < coefficients_.size(); ++b) mutable_parameter_block_sizes()->push_back(n);
+  scale_.resize(n);
+  scale_.head(r).setConstant(std::sqrt(weights.eom * weights.dmp / (weights.eom + weights.dmp)));
+  scale_.tail(6).setConstant(std::sqrt(weights.eom));
+  vertices_ = weights.kinetic_vertices;
+  vertices_.insert(vertices_.end(), frame_.contact_vertices.begin(),
+                   frame_.contact_vertices.end());
+}
+
+Eigen::VectorXd EomResidual::Force(double const* const* parameters) const {
+  Eigen::VectorXd g(model_.dof());
+  CHECK(Evaluate(parameters, g.data(), nullptr));
+  g = g.cwiseQuotient(scale_);
+  g.head(model_.num_modes()) += frame_.dmp_target;
+  return g;
+}
+
+bool EomResidual::Evaluate(double const* const* parameters, double* residuals,
+                           double** jacobians) const {
+  const int n = model_.dof();
+  const int num_kinetic = static_cast<int>(weights_.kinetic_vertices.size());
+  const int num_blocks = static_cast<int>(coefficients_.size());
+  const bool want_jacobians = jacobians != nullptr;
+  const double inv_h2 = 1.0 / (frame_.time_step * frame_.time_step);
+
+  // Frame i+1: kinetic and contact vertices, with second derivatives if Jacobians are wanted.
+  std::vector<VertexEvaluation> eval(num_blocks);
+  model_.EvaluateVertices(Eigen::Map<const Eigen::VectorXd>(parameters[0], n), vertices_,
+                          want_jacobians ? Derivatives::kFirstAndSecond : Derivatives::kFirst,
+                          &eval[0]);
+  for (int b = 1; b < num_blocks; ++b)
+    model_.EvaluateVertices(Eigen::Map<const Eigen::VectorXd>(parameters[b], n),
+                            weights_.kinetic_vertices,
+                            want_jacobians ? Derivatives::kFirst : Derivatives::kNone, &eval[b]);
+
+  Eigen::VectorXd potential_gradient;
+  Eigen::MatrixXd potential_hessian;
+  model_.Potential(Eigen::Map<const Eigen::VectorXd>(parameters[0], n), &potential_gradient,
+                   want_jacobians ? &potential_hessian : nullptr);
+
+  Eigen::VectorXd g = potential_gradient;
+  g.head(model_.num_modes()) -= frame_.dmp_target;
+  std::vector<Eigen::MatrixXd> d(num_blocks, Eigen::MatrixXd::Zero(n, n));  // ∂g/∂block.
+  if (want_jacobians) d[0] = potential_hessian;
+
+  const Eigen::VectorXd& masses = model_.vertex_masses();
+  for (int k = 0; k < num_kinetic; ++k) {
+    const double wm = weights_.kinetic_weights[k] * masses[weights_.kinetic_vertices[k]] * inv_h2;
+    Eigen::Vector3d a = Eigen::Vector3d::Zero();
+    for (int b = 0; b < num_blocks; ++b) a += coefficients_[b] * eval[b].positions.col(k);
+    const Eigen::Matrix3Xd& j_next = eval[0].jacobians[k];
+    g.noalias() += wm * j_next.transpose() * a;
+    if (!want_jacobians) continue;
+    // ∂/∂p_{i+1} of J_kᵀ A_k: the Gauss–Newton part J_kᵀ J_k (coefficient 1) plus the
+    // curvature Σ_a A_ka ∂²v_ka/∂p².
+    const Eigen::MatrixXd& hessian = eval[0].hessians[k];
+    for (int axis = 0; axis < 3; ++axis) d[0] += wm * a[axis] * hessian.middleRows(axis * n, n);
+    for (int b = 0; b < num_blocks; ++b)
+      d[b].noalias() += wm * coefficients_[b] * j_next.transpose() * eval[b].jacobians[k];
+  }
+  for (int c = 0; c < static_cast<int>(frame_.contact_vertices.size()); ++c) {
+    const int e = num_kinetic + c;
+    const Eigen::Vector3d f = frame_.contact_forces.col(c);
+    g.noalias() -= eval[0].jacobians[e].transpose() * f;
+    if (!want_jacobians) continue;
+    for (int axis = 0; axis < 3; ++axis)
+      d[0] -= f[axis] * eval[0].hessians[e].middleRows(axis * n, n);
+  }
+
+  Eigen::Map<Eigen::VectorXd>(residuals, n) = scale_.cwiseProduct(g);
+  if (want_jacobians)
+    for (int b = 0; b < num_blocks; ++b)
+      if (jacobians[b] != nullptr)  // Ceres Jacobians are row-major residuals × block size.
+        Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+            jacobians[b], n, n) = scale_.asDiagonal() * d[b];
+  return true;
+}
+
+}  // namespace deformplan
