@@ -31,7 +31,8 @@ struct SurfacePoint {
   Eigen::Vector3d point;        // Position, m.
   double distance = 0;          // Distance from the query point, m.
   // Distance signed by the triangle's outward face normal: negative when the query point lies
-  // behind the triangle (e.g. a vertex pushed into another part of the body).
+  // behind the triangle (e.g. a vertex pushed into another part of the body). Only meaningful
+  // for parts that face each other: on a convex patch every point is behind its neighbours.
   double signed_distance = 0;
 };
 

@@ -100,6 +100,8 @@ struct Environment::EmbreeState {
   std::vector<Eigen::AlignedBox3d> bounds;  // World bounding box per mesh.
 };
 
+Environment::Environment(Environment&&) = default;
+Environment& Environment::operator=(Environment&&) = default;
 Environment::~Environment() = default;
 
 StatusOr<Environment> Environment::Create(std::optional<GroundPlane> ground,

@@ -60,8 +60,8 @@ class Environment {
   static StatusOr<Environment> Create(std::optional<GroundPlane> ground,
                                       std::vector<StaticMesh> meshes);
 
-  Environment(Environment&&) = default;
-  Environment& operator=(Environment&&) = default;
+  Environment(Environment&&);
+  Environment& operator=(Environment&&);
   ~Environment();
 
   // The environment feature closest to x, or nullopt when the environment is empty or x's
