@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "core/embree_closest_point.h"
+#include "core/embree_device.h"
 
 namespace deformplan {
 namespace {

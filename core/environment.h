@@ -10,7 +10,6 @@
 
 #include <Eigen/Core>
 
-#include "core/embree_device.h"
 #include "core/status.h"
 #include "core/surface_mesh.h"
 
