@@ -204,10 +204,11 @@ std::string Constraint(const SchemaEntry& e) {
   return e.range.ToString();
 }
 
+// The default column of the markdown reference.
 std::string Default(const SchemaEntry& e) {
-  if (e.default_value) return e.default_value;
+  if (e.default_value) return std::string("`") + e.default_value + "`";
   if (e.type == T::kObject) return "";
-  if (e.type == T::kOptionalObject) return "absent";
+  if (e.type == T::kOptionalObject) return "optional";
   return "required";
 }
 
@@ -368,8 +369,12 @@ std::string SceneSchemaHelp() {
     out << e.path << "  (" << TypeName(e.type);
     if (*e.unit) out << ", " << e.unit;
     out << ")";
-    const std::string fallback = Default(e), constraint = Constraint(e);
-    if (!fallback.empty()) out << "  default: " << fallback;
+    if (e.default_value) {
+      out << "  default: " << e.default_value;
+    } else if (e.type != T::kObject) {
+      out << "  " << (e.type == T::kOptionalObject ? "optional" : "required");
+    }
+    const std::string constraint = Constraint(e);
     if (!constraint.empty()) out << "  " << constraint;
     out << "\n    " << e.doc << "\n";
   }
@@ -387,7 +392,7 @@ std::string SceneSchemaMarkdown() {
       constraint.replace(at, 1, "\\|");
     }
     out << "| `" << e.path << "` | " << TypeName(e.type) << " | " << e.unit << " | "
-        << (e.default_value ? "`" + Default(e) + "`" : Default(e)) << " | " << constraint << " | "
+        << Default(e) << " | " << constraint << " | "
         << e.doc << " |\n";
   }
   return out.str();
