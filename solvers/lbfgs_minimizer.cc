@@ -1,0 +1,88 @@
+#include "solvers/lbfgs_minimizer.h"
+
+#include <cmath>
+#include <sstream>
+
+#include <ceres/gradient_problem.h>
+#include <ceres/gradient_problem_solver.h>
+#include <glog/logging.h>
+
+namespace deformplan {
+namespace {
+
+// GradientProblem takes ownership of its function; this forwards to one the caller keeps.
+class BorrowedFunction final : public ceres::FirstOrderFunction {
+ public:
+  explicit BorrowedFunction(const ceres::FirstOrderFunction& function) : function_(function) {}
+  bool Evaluate(const double* parameters, double* cost, double* gradient) const override {
+    return function_.Evaluate(parameters, cost, gradient);
+  }
+  int NumParameters() const override { return function_.NumParameters(); }
+
+ private:
+  const ceres::FirstOrderFunction& function_;
+};
+
+bool IsNonNegative(double value) { return value >= 0.0 && std::isfinite(value); }
+
+}  // namespace
+
+bool LbfgsOptions::IsValid(std::string* why) const {
+  std::ostringstream s;
+  if (max_iterations < 1) {
+    s << "LbfgsOptions.max_iterations = " << max_iterations << " must be >= 1";
+  } else if (!IsNonNegative(function_tolerance)) {
+    s << "LbfgsOptions.function_tolerance = " << function_tolerance << " must be finite, >= 0";
+  } else if (!IsNonNegative(gradient_tolerance)) {
+    s << "LbfgsOptions.gradient_tolerance = " << gradient_tolerance << " must be finite, >= 0";
+  } else if (!IsNonNegative(parameter_tolerance)) {
+    s << "LbfgsOptions.parameter_tolerance = " << parameter_tolerance << " must be finite, >= 0";
+  } else if (lbfgs_rank < 1) {
+    s << "LbfgsOptions.lbfgs_rank = " << lbfgs_rank << " must be >= 1";
+  } else {
+    return true;
+  }
+  if (why != nullptr) *why = s.str();
+  return false;
+}
+
+StatusOr<MinimizerSummary> MinimizeLbfgs(const ceres::FirstOrderFunction& function,
+                                         const LbfgsOptions& options, Eigen::VectorXd* x) {
+  std::string why;
+  if (!options.IsValid(&why)) return Status::Error("MinimizeLbfgs: " + why);
+  if (x->size() != function.NumParameters()) {
+    std::ostringstream s;
+    s << "MinimizeLbfgs: x has " << x->size() << " entries, the function takes "
+      << function.NumParameters();
+    return Status::Error(s.str());
+  }
+
+  ceres::GradientProblemSolver::Options ceres_options;
+  ceres_options.line_search_direction_type = ceres::LBFGS;
+  ceres_options.line_search_type = ceres::WOLFE;  // Wolfe keeps the L-BFGS update positive definite.
+  ceres_options.max_num_iterations = options.max_iterations;
+  ceres_options.function_tolerance = options.function_tolerance;
+  ceres_options.gradient_tolerance = options.gradient_tolerance;
+  ceres_options.parameter_tolerance = options.parameter_tolerance;
+  ceres_options.max_lbfgs_rank = options.lbfgs_rank;
+  ceres_options.minimizer_progress_to_stdout = options.log_progress;
+  ceres_options.logging_type = options.log_progress ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
+  CHECK(ceres_options.IsValid(&why)) << "LbfgsOptions translate to invalid Ceres options: " << why;
+
+  ceres::GradientProblem problem(new BorrowedFunction(function));
+  ceres::GradientProblemSolver::Summary ceres_summary;
+  ceres::Solve(ceres_options, problem, x->data(), &ceres_summary);
+
+  MinimizerSummary summary = SummaryFromCeres(ceres_summary);
+  // When the line search finds no acceptable step, Ceres 2.1 truncates the step to zero and
+  // then reports "Parameter tolerance reached" although the gradient is not small: a stall.
+  if (summary.status == MinimizerStatus::kParameterTolerance && !ceres_summary.iterations.empty()) {
+    const ceres::IterationSummary& last = ceres_summary.iterations.back();
+    if (last.step_size == 0.0 && last.gradient_max_norm > options.gradient_tolerance) {
+      summary.status = MinimizerStatus::kLineSearchFailure;
+    }
+  }
+  return summary;
+}
+
+}  // namespace deformplan

@@ -1,0 +1,36 @@
+// L-BFGS on a smooth unconstrained function: a thin wrapper over Ceres'
+// GradientProblemSolver (line_search_direction_type = LBFGS, Wolfe line search).
+#ifndef DEFORMPLAN_SOLVERS_LBFGS_MINIMIZER_H_
+#define DEFORMPLAN_SOLVERS_LBFGS_MINIMIZER_H_
+
+#include <string>
+
+#include <Eigen/Core>
+#include <ceres/first_order_function.h>
+
+#include "core/status.h"
+#include "solvers/minimizer_summary.h"
+
+namespace deformplan {
+
+struct LbfgsOptions {
+  int max_iterations = 100;           // ≥ 1; stop with kMaxIterations after this many.
+  double function_tolerance = 1e-12;  // ≥ 0; kFunctionTolerance when |Δf|/f ≤ this.
+  double gradient_tolerance = 1e-10;  // ≥ 0; kGradientTolerance when max |∂f/∂x_i| ≤ this.
+  double parameter_tolerance = 1e-12; // ≥ 0; kParameterTolerance when |Δx| ≤ this (|x| + this).
+  int lbfgs_rank = 20;                // ≥ 1; number of (s, y) pairs in the inverse-Hessian model.
+  bool log_progress = false;          // Print one line per iteration to stdout (Ceres' table).
+
+  // False, with the offending field and value in *why, if a field is out of range.
+  bool IsValid(std::string* why) const;
+};
+
+// Minimizes `function` from *x (updated in place to the best point found). Fails, without
+// touching *x, on invalid options or when x has the wrong size; every numerical outcome,
+// including a failed line search, is a status in the summary.
+StatusOr<MinimizerSummary> MinimizeLbfgs(const ceres::FirstOrderFunction& function,
+                                         const LbfgsOptions& options, Eigen::VectorXd* x);
+
+}  // namespace deformplan
+
+#endif  // DEFORMPLAN_SOLVERS_LBFGS_MINIMIZER_H_
