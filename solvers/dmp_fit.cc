@@ -1,0 +1,70 @@
+#include "solvers/dmp_fit.h"
+
+#include <sstream>
+
+#include <ceres/first_order_function.h>
+#include <glog/logging.h>
+
+namespace deformplan {
+namespace {
+
+class DmpFitFunction final : public ceres::FirstOrderFunction {
+ public:
+  DmpFitFunction(const Dmp& dmp, const Eigen::MatrixXd& targets, const Eigen::VectorXd& times)
+      : dmp_(dmp), targets_(targets), times_(times) {}
+
+  bool Evaluate(const double* parameters, double* cost, double* gradient) const override {
+    const Eigen::Map<const Eigen::VectorXd> w(parameters, dmp_.num_parameters());
+    if (gradient == nullptr) {
+      *cost = DmpFitCost(dmp_, targets_, times_, w, nullptr);
+      return true;
+    }
+    Eigen::VectorXd g;
+    *cost = DmpFitCost(dmp_, targets_, times_, w, &g);
+    Eigen::Map<Eigen::VectorXd>(gradient, dmp_.num_parameters()) = g;
+    return true;
+  }
+  int NumParameters() const override { return dmp_.num_parameters(); }
+
+ private:
+  const Dmp& dmp_;
+  const Eigen::MatrixXd& targets_;
+  const Eigen::VectorXd& times_;
+};
+
+}  // namespace
+
+double DmpFitCost(const Dmp& dmp, const Eigen::MatrixXd& targets, const Eigen::VectorXd& times,
+                  const Eigen::Ref<const Eigen::VectorXd>& w, Eigen::VectorXd* gradient) {
+  CHECK_EQ(targets.rows(), times.size());
+  CHECK_EQ(targets.cols(), dmp.num_outputs());
+  if (gradient != nullptr) gradient->setZero(dmp.num_parameters());
+  double cost = 0.0;
+  for (int i = 0; i < times.size(); ++i) {
+    const Eigen::VectorXd residual = targets.row(i).transpose() - dmp.Value(w, times[i]);
+    cost += residual.squaredNorm();
+    // ∂|q_i − D_i|²/∂W = −2 (∂D_i/∂W)ᵀ (q_i − D_i).
+    if (gradient != nullptr) dmp.AddJacobianTransposeProduct(w, times[i], -2.0 * residual, *gradient);
+  }
+  return cost;
+}
+
+StatusOr<MinimizerSummary> FitDmp(const Dmp& dmp, const Eigen::MatrixXd& targets,
+                                  const Eigen::VectorXd& times, const LbfgsOptions& options,
+                                  Eigen::VectorXd* w) {
+  std::ostringstream s;
+  if (times.size() == 0) {
+    s << "FitDmp: times is empty (need at least one target)";
+  } else if (targets.rows() != times.size() || targets.cols() != dmp.num_outputs()) {
+    s << "FitDmp: targets is " << targets.rows() << " x " << targets.cols() << ", expected "
+      << times.size() << " x " << dmp.num_outputs() << " (times x DMP outputs)";
+  } else if (w->size() != dmp.num_parameters()) {
+    s << "FitDmp: w has " << w->size() << " entries, the DMP has " << dmp.num_parameters()
+      << " parameters";
+  } else {
+    return MinimizeLbfgs(DmpFitFunction(dmp, targets, times), options, w);
+  }
+  return Status::Error(s.str());
+}
+
+}  // namespace deformplan

@@ -1,0 +1,90 @@
+// The multi-start on the DMP period τ (seed §4.3.3, method.md §5.2): C_DMP has bad local minima
+// in τ near any single initial guess, so the W-step keeps several candidate controllers that
+// start from the periods 2π/τ = 0.2, 0.4, …, 5 rad/s, and uses the one with the smallest C_DMP.
+#ifndef DEFORMPLAN_SOLVERS_PERIOD_MULTISTART_H_
+#define DEFORMPLAN_SOLVERS_PERIOD_MULTISTART_H_
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/dmp.h"
+#include "core/status.h"
+#include "solvers/lbfgs_minimizer.h"
+
+namespace deformplan {
+
+struct PeriodMultiStartOptions {
+  double min_frequency = 0.2;   // 2π/τ of the first candidate, rad/s; > 0.
+  double frequency_step = 0.2;  // Grid spacing of 2π/τ, rad/s; > 0.
+  int num_candidates = 25;      // ≥ 1; with the defaults the grid is 0.2, 0.4, …, 5.0.
+  int restart_interval = 10;    // ≥ 1; every candidate runs at outer iterations k ≡ 0 (mod this).
+  int prune_window = 100;       // ≥ 1; drop a candidate not chosen best for this many iterations.
+  double merge_tolerance = 1e-3;  // ≥ 0; merge candidates whose τ differ by ≤ this, relatively.
+  // L-BFGS per candidate per run: a few iterations, since the targets change every iteration.
+  LbfgsOptions lbfgs = [] {
+    LbfgsOptions few;
+    few.max_iterations = 5;
+    return few;
+  }();
+
+  // False, with the offending field and value in *why, if a field is out of range.
+  bool IsValid(std::string* why) const;
+};
+
+// One candidate controller.
+struct PeriodCandidate {
+  Eigen::VectorXd w;  // Its DMP parameters (Dmp layout).
+  double cost = std::numeric_limits<double>::infinity();  // C_DMP after its last run.
+  // The last outer iteration at which it was chosen best. The first Step counts as a choice
+  // of every candidate, so each gets a full prune window to prove itself.
+  int last_chosen = 0;
+};
+
+// Candidates whose periods agree within relative_tolerance have converged to the same local
+// minimum: |τ_a − τ_b| ≤ relative_tolerance · max(τ_a, τ_b).
+bool ShouldMerge(double tau_a, double tau_b, double relative_tolerance);
+
+// A candidate not chosen best during the last prune_window outer iterations is dropped:
+// outer_iteration − last_chosen ≥ prune_window.
+bool ShouldPrune(const PeriodCandidate& candidate, int outer_iteration, int prune_window);
+
+// The W-step with the period multi-start, driven by the caller's outer iteration counter.
+class PeriodMultiStart {
+ public:
+  // One candidate per grid frequency, each a copy of initial_w (α, μ, β) with its own τ.
+  // CHECKs that the DMP is periodic, the options are valid and initial_w has the DMP's size.
+  PeriodMultiStart(const Dmp& dmp, const PeriodMultiStartOptions& options,
+                   const Eigen::VectorXd& initial_w);
+
+  // The W-step at outer iteration `outer_iteration` (strictly increasing across calls) for the
+  // targets q_i (T × r) at `times` (T). At a restart iteration (a multiple of restart_interval)
+  // every candidate runs, then the best is chosen, merged duplicates removed and stale
+  // candidates pruned; at other iterations only the best runs. Fails on malformed targets.
+  Status Step(int outer_iteration, const Eigen::MatrixXd& targets, const Eigen::VectorXd& times);
+
+  const Eigen::VectorXd& best() const { return candidates_.front().w; }
+  double best_cost() const { return candidates_.front().cost; }
+  int num_candidates() const { return static_cast<int>(candidates_.size()); }
+  // Best first; the others in the cost order of the last restart.
+  const std::vector<PeriodCandidate>& candidates() const { return candidates_; }
+
+ private:
+  Status Run(const Eigen::MatrixXd& targets, const Eigen::VectorXd& times,
+             PeriodCandidate* candidate) const;
+  // Sorts by cost, marks the front as chosen at outer_iteration.
+  void ChooseBest(int outer_iteration);
+  void MergeDuplicates();
+  void PruneStale(int outer_iteration);
+
+  Dmp dmp_;
+  PeriodMultiStartOptions options_;
+  std::vector<PeriodCandidate> candidates_;
+  int last_iteration_ = std::numeric_limits<int>::min();
+};
+
+}  // namespace deformplan
+
+#endif  // DEFORMPLAN_SOLVERS_PERIOD_MULTISTART_H_
