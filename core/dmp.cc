@@ -130,6 +130,13 @@ void Dmp::EvaluateBasis(const Eigen::Ref<const Eigen::VectorXd>& w, double t,
 Eigen::VectorXd Dmp::Value(const Eigen::Ref<const Eigen::VectorXd>& w, double t) const {
   DmpBasis basis;
   EvaluateBasis(w, t, &basis);
+  return ValueFromBasis(w, basis);
+}
+
+Eigen::VectorXd Dmp::ValueFromBasis(const Eigen::Ref<const Eigen::VectorXd>& w,
+                                    const DmpBasis& basis) const {
+  CheckSize(w);
+  CHECK_EQ(basis.phi.size(), num_neurons());
   return Beta(w) * basis.phi;
 }
 
@@ -157,10 +164,19 @@ Eigen::VectorXd Dmp::TimeDerivative(const Eigen::Ref<const Eigen::VectorXd>& w, 
 void Dmp::AddJacobianTransposeProduct(const Eigen::Ref<const Eigen::VectorXd>& w, double t,
                                       const Eigen::Ref<const Eigen::VectorXd>& v,
                                       Eigen::Ref<Eigen::VectorXd> gradient) const {
-  CHECK_EQ(v.size(), num_outputs());
-  CHECK_EQ(gradient.size(), num_parameters());
   DmpBasis basis;
   EvaluateBasis(w, t, &basis);
+  AddJacobianTransposeProduct(w, basis, v, gradient);
+}
+
+void Dmp::AddJacobianTransposeProduct(const Eigen::Ref<const Eigen::VectorXd>& w,
+                                      const DmpBasis& basis,
+                                      const Eigen::Ref<const Eigen::VectorXd>& v,
+                                      Eigen::Ref<Eigen::VectorXd> gradient) const {
+  CheckSize(w);
+  CHECK_EQ(basis.phi.size(), num_neurons());
+  CHECK_EQ(v.size(), num_outputs());
+  CHECK_EQ(gradient.size(), num_parameters());
   const int n_count = num_neurons();
   // vᵀ ∂D/∂(neuron-n scalar) = (β_nᵀ v) ∂φ_n/∂(scalar), so one projection serves α, μ and τ.
   const Eigen::VectorXd projected = Beta(w).transpose() * v;  // N

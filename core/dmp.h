@@ -98,6 +98,15 @@ class Dmp {
                                    const Eigen::Ref<const Eigen::VectorXd>& v,
                                    Eigen::Ref<Eigen::VectorXd> gradient) const;
 
+  // The same two from a basis EvaluateBasis(w, t) already computed, for loops over frames that
+  // need both (one basis evaluation per frame, and the basis buffers reused across frames).
+  Eigen::VectorXd ValueFromBasis(const Eigen::Ref<const Eigen::VectorXd>& w,
+                                 const DmpBasis& basis) const;
+  void AddJacobianTransposeProduct(const Eigen::Ref<const Eigen::VectorXd>& w,
+                                   const DmpBasis& basis,
+                                   const Eigen::Ref<const Eigen::VectorXd>& v,
+                                   Eigen::Ref<Eigen::VectorXd> gradient) const;
+
  private:
   // β as the r × N matrix [β_0 … β_{N−1}] viewed in place inside W.
   Eigen::Map<const Eigen::MatrixXd> Beta(const Eigen::Ref<const Eigen::VectorXd>& w) const;

@@ -40,11 +40,14 @@ double DmpFitCost(const Dmp& dmp, const Eigen::MatrixXd& targets, const Eigen::V
   CHECK_EQ(targets.cols(), dmp.num_outputs());
   if (gradient != nullptr) gradient->setZero(dmp.num_parameters());
   double cost = 0.0;
+  DmpBasis basis;  // Reused across frames.
+  Eigen::VectorXd residual(dmp.num_outputs());
   for (int i = 0; i < times.size(); ++i) {
-    const Eigen::VectorXd residual = targets.row(i).transpose() - dmp.Value(w, times[i]);
+    dmp.EvaluateBasis(w, times[i], &basis);
+    residual = targets.row(i).transpose() - dmp.ValueFromBasis(w, basis);
     cost += residual.squaredNorm();
     // ∂|q_i − D_i|²/∂W = −2 (∂D_i/∂W)ᵀ (q_i − D_i).
-    if (gradient != nullptr) dmp.AddJacobianTransposeProduct(w, times[i], -2.0 * residual, *gradient);
+    if (gradient != nullptr) dmp.AddJacobianTransposeProduct(w, basis, -2.0 * residual, *gradient);
   }
   return cost;
 }
