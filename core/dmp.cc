@@ -188,8 +188,7 @@ void Dmp::AddJacobianTransposeProduct(const Eigen::Ref<const Eigen::VectorXd>& w
 }
 
 Eigen::Map<const Eigen::MatrixXd> Dmp::Beta(const Eigen::Ref<const Eigen::VectorXd>& w) const {
-  return Eigen::Map<const Eigen::MatrixXd>(w.data() + beta_index(0), num_outputs(),
-                                           num_neurons());
+  return Eigen::Map<const Eigen::MatrixXd>(w.data() + beta_index(0), num_outputs(), num_neurons());
 }
 
 void Dmp::CheckSize(const Eigen::Ref<const Eigen::VectorXd>& w) const {

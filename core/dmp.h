@@ -1,5 +1,6 @@
 // The DMP controller D(t; W) (method.md §4): a small network of N neurons whose output is the
-// control force q(t) ∈ R^r. After the spacetime optimization it drives forward simulation open-loop.
+// control force q(t) ∈ R^r. After the spacetime optimization it drives forward simulation
+// open-loop.
 #ifndef DEFORMPLAN_CORE_DMP_H_
 #define DEFORMPLAN_CORE_DMP_H_
 
@@ -20,9 +21,9 @@ enum class DmpKind {
 // The size and kind of a DMP; what is optimized lives in the flat parameter vector W.
 struct DmpShape {
   DmpKind kind = DmpKind::kPeriodic;
-  int num_neurons = 8;   // N ≥ 1.
-  int num_outputs = 1;   // r ≥ 1, the number of deformation coordinates u driven by q.
-  double t_end = 1.0;    // Non-periodic only: the time (s) that maps to the unit interval; > 0.
+  int num_neurons = 8;  // N ≥ 1.
+  int num_outputs = 1;  // r ≥ 1, the number of deformation coordinates u driven by q.
+  double t_end = 1.0;   // Non-periodic only: the time (s) that maps to the unit interval; > 0.
 
   // False, with the offending field and value in *why, if a field is out of range.
   bool IsValid(std::string* why) const;
@@ -30,11 +31,11 @@ struct DmpShape {
 
 // How Dmp::InitialParameters draws W (seed §4.3.3: uniform phases, small random α and β).
 struct DmpInitOptions {
-  double tau = 1.0;          // Periodic only: the initial period τ (s); > 0.
-  double alpha = 1.0;        // Centre of the α_n draw; > 0. α ≈ 1 makes each neuron a broad bump.
-  double alpha_spread = 0.1; // α_n = alpha · exp(U(−spread, spread)); ≥ 0.
-  double beta_scale = 1e-2;  // β_n entries ~ U(−scale, scale); ≥ 0.
-  std::uint32_t seed = 0;    // Seed of the std::mt19937 that draws α and β.
+  double tau = 1.0;    // Periodic only: the initial period τ (s); > 0.
+  double alpha = 1.0;  // Centre of the α_n draw; > 0. α ≈ 1 makes each neuron a broad bump.
+  double alpha_spread = 0.1;  // α_n = alpha · exp(U(−spread, spread)); ≥ 0.
+  double beta_scale = 1e-2;   // β_n entries ~ U(−scale, scale); ≥ 0.
+  std::uint32_t seed = 0;     // Seed of the std::mt19937 that draws α and β.
 
   bool IsValid(std::string* why) const;
 };
@@ -52,11 +53,11 @@ struct DmpBasis {
 // Evaluates D(t; W) and its derivatives. Immutable, cheap to copy.
 //
 // Layout of W (num_parameters() = N (r + 2) + [1 if periodic]):
-//   W[0, N)                  a_n = log α_n      (α_n = exp(a_n) > 0 whatever L-BFGS does),
-//   W[N, 2N)                 μ_n                (phase in radians; non-periodic: centre in t/t_end),
-//   W[2N, 2N + N r)          β, neuron-major:   β_n = W[2N + n r, 2N + (n + 1) r) ∈ R^r,
-//                                               i.e. the r × N column-major matrix [β_0 … β_{N−1}],
-//   W[2N + N r]              s = log τ          (periodic only; τ = exp(s) > 0).
+//   W[0, N)          a_n = log α_n   (α_n = exp(a_n) > 0 whatever L-BFGS does);
+//   W[N, 2N)         μ_n             (periodic: phase, rad; non-periodic: centre in t/t_end);
+//   W[2N, 2N + N r)  β, neuron-major: β_n = W[2N + n r, 2N + (n + 1) r) ∈ R^r, i.e. the
+//                    r × N column-major matrix [β_0 … β_{N−1}];
+//   W[2N + N r]      s = log τ       (periodic only; τ = exp(s) > 0).
 // Derivatives are taken with respect to these packed entries; the chain rule to the natural
 // parameters is ∂/∂α_n = (1/α_n) ∂/∂a_n and ∂/∂τ = (1/τ) ∂/∂s.
 class Dmp {

@@ -55,6 +55,7 @@ double DmpFitCost(const Dmp& dmp, const Eigen::MatrixXd& targets, const Eigen::V
 StatusOr<MinimizerSummary> FitDmp(const Dmp& dmp, const Eigen::MatrixXd& targets,
                                   const Eigen::VectorXd& times, const LbfgsOptions& options,
                                   Eigen::VectorXd* w) {
+  CHECK(w != nullptr);
   std::ostringstream s;
   if (times.size() == 0) {
     s << "FitDmp: times is empty (need at least one target)";

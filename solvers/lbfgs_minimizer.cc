@@ -48,6 +48,7 @@ bool LbfgsOptions::IsValid(std::string* why) const {
 
 StatusOr<MinimizerSummary> MinimizeLbfgs(const ceres::FirstOrderFunction& function,
                                          const LbfgsOptions& options, Eigen::VectorXd* x) {
+  CHECK(x != nullptr);
   std::string why;
   if (!options.IsValid(&why)) return Status::Error("MinimizeLbfgs: " + why);
   if (x->size() != function.NumParameters()) {
@@ -59,14 +60,16 @@ StatusOr<MinimizerSummary> MinimizeLbfgs(const ceres::FirstOrderFunction& functi
 
   ceres::GradientProblemSolver::Options ceres_options;
   ceres_options.line_search_direction_type = ceres::LBFGS;
-  ceres_options.line_search_type = ceres::WOLFE;  // Wolfe keeps the L-BFGS update positive definite.
+  // Wolfe (curvature) steps keep the L-BFGS inverse-Hessian model positive definite.
+  ceres_options.line_search_type = ceres::WOLFE;
   ceres_options.max_num_iterations = options.max_iterations;
   ceres_options.function_tolerance = options.function_tolerance;
   ceres_options.gradient_tolerance = options.gradient_tolerance;
   ceres_options.parameter_tolerance = options.parameter_tolerance;
   ceres_options.max_lbfgs_rank = options.lbfgs_rank;
   ceres_options.minimizer_progress_to_stdout = options.log_progress;
-  ceres_options.logging_type = options.log_progress ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
+  ceres_options.logging_type =
+      options.log_progress ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
   CHECK(ceres_options.IsValid(&why)) << "LbfgsOptions translate to invalid Ceres options: " << why;
 
   ceres::GradientProblem problem(new BorrowedFunction(function));

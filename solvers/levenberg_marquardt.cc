@@ -24,7 +24,8 @@ ceres::Solver::Options ToCeres(const LevenbergMarquardtOptions& options) {
   ceres_options.initial_trust_region_radius = options.initial_trust_region_radius;
   ceres_options.num_threads = options.num_threads;
   ceres_options.minimizer_progress_to_stdout = options.log_progress;
-  ceres_options.logging_type = options.log_progress ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
+  ceres_options.logging_type =
+      options.log_progress ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
   return ceres_options;
 }
 
@@ -51,8 +52,8 @@ bool LevenbergMarquardtOptions::IsValid(std::string* why) const {
     s << "LevenbergMarquardtOptions.parameter_tolerance = " << parameter_tolerance
       << " must be finite, >= 0";
   } else if (!(initial_trust_region_radius > 0.0) || !std::isfinite(initial_trust_region_radius)) {
-    s << "LevenbergMarquardtOptions.initial_trust_region_radius = "
-      << initial_trust_region_radius << " must be finite, > 0";
+    s << "LevenbergMarquardtOptions.initial_trust_region_radius = " << initial_trust_region_radius
+      << " must be finite, > 0";
   } else if (num_threads < 1) {
     s << "LevenbergMarquardtOptions.num_threads = " << num_threads << " must be >= 1";
   } else if (!IsSupported(linear_solver_type)) {
@@ -68,10 +69,12 @@ bool LevenbergMarquardtOptions::IsValid(std::string* why) const {
 
 StatusOr<MinimizerSummary> SolveLevenbergMarquardt(const LevenbergMarquardtOptions& options,
                                                    ceres::Problem* problem) {
+  CHECK(problem != nullptr);
   std::string why;
   if (!options.IsValid(&why)) return Status::Error("SolveLevenbergMarquardt: " + why);
   const ceres::Solver::Options ceres_options = ToCeres(options);
-  CHECK(ceres_options.IsValid(&why)) << "LevenbergMarquardtOptions translate to invalid Ceres options: " << why;
+  CHECK(ceres_options.IsValid(&why))
+      << "LevenbergMarquardtOptions translate to invalid Ceres options: " << why;
   ceres::Solver::Summary ceres_summary;
   ceres::Solve(ceres_options, problem, &ceres_summary);
 

@@ -41,11 +41,11 @@ MinimizerStatus StatusFromCeres(ceres::TerminationType type, const std::string& 
 
 struct MinimizerSummary {
   MinimizerStatus status = MinimizerStatus::kFailure;
-  int iterations = 0;          // Minimizer iterations after the initial evaluation.
-  double initial_cost = 0.0;   // f(x_0) (LM: ½|r(x_0)|², Ceres' convention).
-  double final_cost = 0.0;     // f at the returned x.
-  double time_seconds = 0.0;   // Wall time inside the solver.
-  std::string message;         // The solver's own explanation of the stop.
+  int iterations = 0;         // Minimizer iterations after the initial evaluation.
+  double initial_cost = 0.0;  // f(x_0) (LM: ½|r(x_0)|², Ceres' convention).
+  double final_cost = 0.0;    // f at the returned x.
+  double time_seconds = 0.0;  // Wall time inside the solver.
+  std::string message;        // The solver's own explanation of the stop.
 
   // One line: status, iterations, costs and time.
   std::string BriefReport() const;

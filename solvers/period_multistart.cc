@@ -60,11 +60,12 @@ PeriodMultiStart::PeriodMultiStart(const Dmp& dmp, const PeriodMultiStartOptions
 Status PeriodMultiStart::Step(int outer_iteration, const Eigen::MatrixXd& targets,
                               const Eigen::VectorXd& times) {
   CHECK_GT(outer_iteration, last_iteration_) << "outer iterations must increase";
-  if (last_iteration_ == std::numeric_limits<int>::min()) {
+  const bool first_step = last_iteration_ == std::numeric_limits<int>::min();
+  if (first_step) {
     for (PeriodCandidate& candidate : candidates_) candidate.last_chosen = outer_iteration;
   }
   last_iteration_ = outer_iteration;
-  if (outer_iteration % options_.restart_interval != 0) {
+  if (!first_step && outer_iteration % options_.restart_interval != 0) {
     return Run(targets, times, &candidates_.front());
   }
   for (PeriodCandidate& candidate : candidates_) {
@@ -74,8 +75,8 @@ Status PeriodMultiStart::Step(int outer_iteration, const Eigen::MatrixXd& target
   ChooseBest(outer_iteration);
   MergeDuplicates();
   PruneStale(outer_iteration);
-  LOG(INFO) << "period multi-start, outer iteration " << outer_iteration << ": "
-            << num_candidates() << " candidates remain; best tau = " << dmp_.Tau(best())
+  LOG(INFO) << "period multi-start, outer iteration " << outer_iteration << ": " << num_candidates()
+            << " candidates remain; best tau = " << dmp_.Tau(best())
             << " s, C_DMP = " << best_cost();
   return Status::Ok();
 }
@@ -90,10 +91,9 @@ Status PeriodMultiStart::Run(const Eigen::MatrixXd& targets, const Eigen::Vector
 }
 
 void PeriodMultiStart::ChooseBest(int outer_iteration) {
-  std::stable_sort(candidates_.begin(), candidates_.end(),
-                   [](const PeriodCandidate& a, const PeriodCandidate& b) {
-                     return a.cost < b.cost;
-                   });
+  std::stable_sort(
+      candidates_.begin(), candidates_.end(),
+      [](const PeriodCandidate& a, const PeriodCandidate& b) { return a.cost < b.cost; });
   candidates_.front().last_chosen = outer_iteration;
 }
 

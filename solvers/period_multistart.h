@@ -20,8 +20,8 @@ struct PeriodMultiStartOptions {
   double min_frequency = 0.2;   // 2π/τ of the first candidate, rad/s; > 0.
   double frequency_step = 0.2;  // Grid spacing of 2π/τ, rad/s; > 0.
   int num_candidates = 25;      // ≥ 1; with the defaults the grid is 0.2, 0.4, …, 5.0.
-  int restart_interval = 10;    // ≥ 1; every candidate runs at outer iterations k ≡ 0 (mod this).
-  int prune_window = 100;       // ≥ 1; drop a candidate not chosen best for this many iterations.
+  int restart_interval = 10;  // ≥ 1; every candidate runs at outer iterations k ≡ 0 (mod this).
+  int prune_window = 100;     // ≥ 1; drop a candidate not chosen best for this many iterations.
   double merge_tolerance = 1e-3;  // ≥ 0; merge candidates whose τ differ by ≤ this, relatively.
   // L-BFGS per candidate per run: a few iterations, since the targets change every iteration.
   LbfgsOptions lbfgs = [] {
@@ -36,7 +36,7 @@ struct PeriodMultiStartOptions {
 
 // One candidate controller.
 struct PeriodCandidate {
-  Eigen::VectorXd w;  // Its DMP parameters (Dmp layout).
+  Eigen::VectorXd w;                                      // Its DMP parameters (Dmp layout).
   double cost = std::numeric_limits<double>::infinity();  // C_DMP after its last run.
   // The last outer iteration at which it was chosen best. The first Step counts as a choice
   // of every candidate, so each gets a full prune window to prove itself.
@@ -60,9 +60,10 @@ class PeriodMultiStart {
                    const Eigen::VectorXd& initial_w);
 
   // The W-step at outer iteration `outer_iteration` (strictly increasing across calls) for the
-  // targets q_i (T × r) at `times` (T). At a restart iteration (a multiple of restart_interval)
-  // every candidate runs, then the best is chosen, merged duplicates removed and stale
-  // candidates pruned; at other iterations only the best runs. Fails on malformed targets.
+  // targets q_i (T × r) at `times` (T). At a restart (the first Step, and every multiple of
+  // restart_interval) every candidate runs, then the best is chosen, merged duplicates removed
+  // and stale candidates pruned; at other iterations only the best runs. Fails on malformed
+  // targets.
   Status Step(int outer_iteration, const Eigen::MatrixXd& targets, const Eigen::VectorXd& times);
 
   const Eigen::VectorXd& best() const { return candidates_.front().w; }

@@ -1,9 +1,9 @@
 // Cost of the W-step: one C_DMP evaluation with its gradient, and one multi-start restart
 // (every candidate runs 5 L-BFGS iterations), over T frames, N neurons and r outputs.
-#include <benchmark/benchmark.h>
-
 #include <cmath>
 #include <string>
+
+#include <benchmark/benchmark.h>
 
 #include "solvers/dmp_fit.h"
 #include "solvers/period_multistart.h"

@@ -15,7 +15,9 @@ constexpr int kOutputs = 2;
 constexpr int kFrames = 200;
 constexpr double kStep = 0.05;  // h, s: the targets span 10 s.
 
-Eigen::VectorXd FrameTimes() { return Eigen::VectorXd::LinSpaced(kFrames, 0.0, (kFrames - 1) * kStep); }
+Eigen::VectorXd FrameTimes() {
+  return Eigen::VectorXd::LinSpaced(kFrames, 0.0, (kFrames - 1) * kStep);
+}
 
 // Targets q_i = D_true(t_i) (T × r) of a random periodic DMP with three neurons and period tau.
 Eigen::MatrixXd KnownDmpTargets(double tau, std::uint32_t seed) {
@@ -67,7 +69,8 @@ TEST_P(DmpFitCostTest, GradientMatchesCentralDifferences) {
     plus[j] += kH;
     minus[j] -= kH;
     const double numeric = (DmpFitCost(dmp, targets, times, plus, nullptr) -
-                            DmpFitCost(dmp, targets, times, minus, nullptr)) / (2 * kH);
+                            DmpFitCost(dmp, targets, times, minus, nullptr)) /
+                           (2 * kH);
     EXPECT_NEAR(gradient[j], numeric, 1e-6 * (1.0 + std::abs(numeric))) << "parameter " << j;
   }
 }

@@ -92,10 +92,10 @@ class UndefinedAwayFromStart final : public ceres::FirstOrderFunction {
 TEST(LbfgsMinimizer, ReportsALineSearchFailureWhenNoTrialStepIsValid) {
   Eigen::VectorXd x(2);
   x << 1.0, -2.0;
-  const StatusOr<MinimizerSummary> summary = MinimizeLbfgs(UndefinedAwayFromStart(), LbfgsOptions(), &x);
+  const StatusOr<MinimizerSummary> summary =
+      MinimizeLbfgs(UndefinedAwayFromStart(), LbfgsOptions(), &x);
   ASSERT_TRUE(summary.ok());
-  EXPECT_EQ(summary.value().status, MinimizerStatus::kLineSearchFailure)
-      << summary.value().message;
+  EXPECT_EQ(summary.value().status, MinimizerStatus::kLineSearchFailure) << summary.value().message;
   EXPECT_FALSE(IsConverged(summary.value().status));
 }
 

@@ -94,11 +94,22 @@ TEST(PeriodMultiStart, MergesDuplicatesAndPrunesStaleCandidates) {
   EXPECT_NEAR(dmp.Tau(multistart.best()), 2 * M_PI / 1.1, 1e-2);
 }
 
+TEST(PeriodMultiStart, FirstStepRunsEveryCandidateWhateverTheIteration) {
+  const Dmp dmp = SmallDmp();
+  const Targets targets(2 * M_PI / 1.1);
+  PeriodMultiStart multistart(dmp, PeriodMultiStartOptions(), dmp.InitialParameters({}));
+  ASSERT_TRUE(multistart.Step(7, targets.values, targets.times).ok());
+  for (const PeriodCandidate& candidate : multistart.candidates()) {
+    EXPECT_TRUE(std::isfinite(candidate.cost));
+    EXPECT_GE(candidate.cost, multistart.best_cost());
+  }
+  EXPECT_EQ(multistart.candidates().front().last_chosen, 7);
+}
+
 TEST(PeriodMultiStart, RejectsMalformedTargets) {
   const Dmp dmp = SmallDmp();
   PeriodMultiStart multistart(dmp, PeriodMultiStartOptions(), dmp.InitialParameters({}));
-  const Status status =
-      multistart.Step(0, Eigen::MatrixXd::Zero(10, 2), Eigen::VectorXd::Zero(10));
+  const Status status = multistart.Step(0, Eigen::MatrixXd::Zero(10, 2), Eigen::VectorXd::Zero(10));
   ASSERT_FALSE(status.ok());
   EXPECT_NE(status.message().find("targets is 10 x 2"), std::string::npos) << status.message();
 }
