@@ -1,0 +1,50 @@
+// The Newton system of the interior-point method, reduced to the force variables.
+#ifndef DEFORMPLAN_SOLVERS_QCQP_KKT_H_
+#define DEFORMPLAN_SOLVERS_QCQP_KKT_H_
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include "solvers/qcqp_cone_program.h"
+#include "solvers/qcqp_cones.h"
+
+namespace deformplan {
+
+// Solves the scaled KKT system
+//   [ P   Gᵀ  ] [dx]   [r_x]
+//   [ G  −W²  ] [dz] = [r_z]
+// by eliminating dz = W⁻² (G dx − r_z), which leaves the 3k × 3k system
+//   (P + δ I + Gᵀ W⁻² G) dx = r_x + Gᵀ W⁻² r_z.
+// Gᵀ W⁻² G is block diagonal over contacts (plus AᵀDA for the linear rows), so the matrix is H
+// plus 3 × 3 blocks: it is positive definite once δ > 0 even when H is only semidefinite.
+// δ = static_regularization × max(1, max diag H); the residuals the solver iterates on are
+// exact, so δ only perturbs the step, not the solution.
+class KktSystem {
+ public:
+  // Allocates the reduced matrix once; `program` must outlive this object.
+  KktSystem(const ConeProgram& program, double static_regularization);
+
+  // Assembles the matrix for the scaling's current W, in place, and factors it. False when the
+  // Cholesky factorization fails (numerically indefinite matrix).
+  bool Factor(const NesterovToddScaling& scaling);
+  // Solves for the last factored matrix; r_x has n entries, r_z the cone's dimension.
+  void Solve(const NesterovToddScaling& scaling, const Eigen::VectorXd& r_x,
+             const Eigen::VectorXd& r_z, Eigen::VectorXd* dx, Eigen::VectorXd* dz) const;
+
+ private:
+  // Refinement steps per solve; two recover full accuracy in the tests' worst cases.
+  static constexpr int kRefinementSteps = 2;
+
+  // One solve with the regularized reduced factorization.
+  void ReducedSolve(const NesterovToddScaling& scaling, const Eigen::VectorXd& r_x,
+                    const Eigen::VectorXd& r_z, Eigen::VectorXd* dx, Eigen::VectorXd* dz) const;
+
+  const ConeProgram& program_;
+  double regularization_;
+  Eigen::MatrixXd matrix_;  // n × n reduced matrix
+  Eigen::LLT<Eigen::MatrixXd> cholesky_;
+};
+
+}  // namespace deformplan
+
+#endif  // DEFORMPLAN_SOLVERS_QCQP_KKT_H_

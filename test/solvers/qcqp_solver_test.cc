@@ -1,0 +1,294 @@
+#include "solvers/qcqp_solver.h"
+
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include "solvers/qcqp_problem.h"
+#include "solvers/qcqp_settings.h"
+
+namespace deformplan {
+namespace {
+
+constexpr double kGravity = 9.81;
+
+// Closed-form Euclidean projection onto {f : |f − (nᵀf) n| ≤ μ nᵀf}: keep f inside the cone,
+// send f in the polar cone to 0, otherwise move it to the nearest generator in its
+// (n, tangent) half-plane.
+Eigen::Vector3d ProjectOntoFrictionCone(const Eigen::Vector3d& f, const Eigen::Vector3d& n,
+                                        double mu) {
+  const double normal = n.dot(f);
+  const Eigen::Vector3d tangent = f - normal * n;
+  const double slip = tangent.norm();
+  if (slip <= mu * normal) return f;
+  if (mu * slip <= -normal) return Eigen::Vector3d::Zero();
+  const double projected_normal = (normal + mu * slip) / (1 + mu * mu);
+  return projected_normal * n + mu * projected_normal * tangent / slip;
+}
+
+// One contact, objective |f − f_desired|² / (2 m²): the EOM residual of a point mass m whose
+// desired contact force is f_desired. Isotropic H, so the optimum is the projection.
+QcqpProblem OneContact(const Eigen::Vector3d& f_desired, const Eigen::Vector3d& normal,
+                       double mu, double mass) {
+  const double weight = 1 / (mass * mass);
+  return QcqpProblem::Create(weight * Eigen::Matrix3d::Identity(), -weight * f_desired, normal,
+                             Eigen::VectorXd::Constant(1, mu))
+      .value();
+}
+
+QcqpResult SolveOrDie(const QcqpProblem& problem, const QcqpSettings& settings = {},
+                      const QcqpWarmStart* warm = nullptr) {
+  StatusOr<QcqpResult> result = SolveQcqp(problem, settings, warm);
+  CHECK(result.ok()) << result.status().message();
+  return result.value();
+}
+
+void ExpectSolvedNear(const QcqpProblem& problem, const Eigen::Vector3d& expected,
+                      double tolerance) {
+  const QcqpResult result = SolveOrDie(problem);
+  ASSERT_EQ(result.status, QcqpStatus::kSolved) << result.BriefReport();
+  EXPECT_LE((result.forces - expected).norm(), tolerance)
+      << "got " << result.forces.transpose() << ", expected " << expected.transpose();
+}
+
+TEST(QcqpSolver, ContactAtRestCarriesTheWeight) {
+  const double mass = 2.0;
+  // At rest: m a = 0 = m g_vec + f, so f = m g upwards (inside the cone: no tangential part).
+  const Eigen::Vector3d desired(0, 0, mass * kGravity);
+  ExpectSolvedNear(OneContact(desired, Eigen::Vector3d::UnitZ(), 0.5, mass), desired,
+                   1e-7 * desired.norm());
+}
+
+TEST(QcqpSolver, ContactPulledAwayClampsToZero) {
+  const double mass = 2.0;
+  // The body must accelerate down at 2 g: the ground would have to pull, so f = clamp = 0.
+  const Eigen::Vector3d desired(0.3, 0, -mass * kGravity);
+  ExpectSolvedNear(OneContact(desired, Eigen::Vector3d::UnitZ(), 0.5, mass),
+                   Eigen::Vector3d::Zero(), 1e-7 * desired.norm());
+}
+
+TEST(QcqpSolver, StickingForceInsideATiltedConeIsKept) {
+  const Eigen::Vector3d normal = Eigen::Vector3d(0.2, -0.3, 1.0).normalized();
+  const double mu = 0.6;
+  const Eigen::Vector3d tangent = normal.cross(Eigen::Vector3d::UnitX()).normalized();
+  const Eigen::Vector3d desired = 10 * normal + 0.9 * mu * 10 * tangent;  // 90% of the limit
+  ASSERT_EQ(ProjectOntoFrictionCone(desired, normal, mu), desired);
+  ExpectSolvedNear(OneContact(desired, normal, mu, 1.5), desired, 1e-7 * desired.norm());
+}
+
+TEST(QcqpSolver, SlidingForceIsProjectedOntoTheConeBoundary) {
+  const Eigen::Vector3d normal = Eigen::Vector3d(-0.1, 0.4, 1.0).normalized();
+  const double mu = 0.4;
+  const Eigen::Vector3d desired(30, -12, 20);
+  const Eigen::Vector3d expected = ProjectOntoFrictionCone(desired, normal, mu);
+  // Guard that the case is really sliding: the closed form moved the force onto the boundary.
+  ASSERT_GT((expected - desired).norm(), 1.0);
+  ASSERT_NEAR((expected - normal.dot(expected) * normal).norm(), mu * normal.dot(expected), 1e-9);
+  ExpectSolvedNear(OneContact(desired, normal, mu, 0.8), expected, 1e-7 * desired.norm());
+}
+
+TEST(QcqpSolver, ForceExactlyOnTheConeBoundaryStaysThere) {
+  // The optimum lies on the boundary with a zero multiplier: strict complementarity fails, the
+  // hardest case for an interior-point method, whose error in f is then O(√gap), not O(gap).
+  // So check the objective to the gap tolerance and f by strong convexity (H = I):
+  // ½ |f − f*|² ≤ F(f) − F(f*).
+  const Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  const double mu = 0.5;
+  const Eigen::Vector3d desired(3, 4, 10);  // |f_t| = 5 = μ f_n
+  const QcqpProblem problem = OneContact(desired, normal, mu, 1.0);
+  const QcqpSettings settings;
+  const QcqpResult result = SolveOrDie(problem, settings);
+  ASSERT_EQ(result.status, QcqpStatus::kSolved) << result.BriefReport();
+  const double optimum = problem.Objective(desired);
+  const double suboptimality = 2 * settings.gap_tolerance * std::abs(optimum);
+  EXPECT_NEAR(result.objective, optimum, suboptimality);
+  EXPECT_LE((result.forces - desired).norm(), std::sqrt(2 * suboptimality));
+}
+
+TEST(QcqpSolver, ForcePushedFarBeyondTheBoundaryLandsOnIt) {
+  const Eigen::Vector3d normal = Eigen::Vector3d(0, 1, 1).normalized();
+  const double mu = 0.3;
+  const Eigen::Vector3d desired(1e3, 0, 1);  // almost purely tangential push
+  const Eigen::Vector3d expected = ProjectOntoFrictionCone(desired, normal, mu);
+  ExpectSolvedNear(OneContact(desired, normal, mu, 1.0), expected, 1e-7 * desired.norm());
+}
+
+// A random frame: k contacts with tilted normals, H = BᵀB (B random), g from a target force.
+QcqpProblem RandomProblem(int k, std::mt19937* rng, Eigen::MatrixXd linear_rows = {},
+                          Eigen::VectorXd linear_bounds = {}) {
+  std::uniform_real_distribution<double> uniform(-1, 1);
+  const auto random_matrix = [&](int rows, int cols) {
+    return Eigen::MatrixXd::NullaryExpr(rows, cols, [&]() { return uniform(*rng); }).eval();
+  };
+  Eigen::Matrix3Xd normals = random_matrix(3, k);
+  normals.row(2).array() += 2.5;  // mostly upward, like ground contacts
+  normals.colwise().normalize();
+  Eigen::VectorXd mu = (random_matrix(k, 1).array() * 0.3 + 0.6).matrix();
+  const Eigen::MatrixXd b = random_matrix(3 * k, 3 * k);
+  const Eigen::MatrixXd hessian = b.transpose() * b;
+  const Eigen::VectorXd gradient = -hessian * random_matrix(3 * k, 1) * 5;
+  return QcqpProblem::Create(hessian, gradient, normals, mu, linear_rows, linear_bounds).value();
+}
+
+// Checks the KKT conditions from the returned f, w, y with only the problem's own data:
+// stationarity H f + g − w + Aᵀy = 0, f_j in the cone, w_j in the dual cone
+// {|w_t| ≤ w_n / μ}, complementarity w_jᵀ f_j = 0, y ≥ 0 and y_i (b − A f)_i = 0.
+void ExpectKktConditions(const QcqpProblem& problem, const QcqpResult& result, double tolerance) {
+  const Eigen::VectorXd& f = result.forces;
+  Eigen::VectorXd stationarity = problem.hessian() * f + problem.gradient();
+  for (int j = 0; j < problem.num_contacts(); ++j) {
+    const Eigen::Vector3d n = problem.normals().col(j), fj = f.segment<3>(3 * j);
+    const Eigen::Vector3d wj = result.contact_duals.col(j);
+    const double mu = problem.friction()[j];
+    stationarity.segment<3>(3 * j) -= wj;
+    EXPECT_LE((fj - n.dot(fj) * n).norm(), mu * n.dot(fj) + tolerance) << "contact " << j;
+    EXPECT_LE((wj - n.dot(wj) * n).norm(), n.dot(wj) / mu + tolerance) << "contact " << j;
+    EXPECT_NEAR(wj.dot(fj), 0, tolerance) << "contact " << j;
+  }
+  if (problem.num_linear_constraints() > 0) {
+    stationarity += problem.linear_rows().transpose() * result.linear_duals;
+    const Eigen::VectorXd slack = problem.linear_bounds() - problem.linear_rows() * f;
+    EXPECT_GE(slack.minCoeff(), -tolerance);
+    EXPECT_GE(result.linear_duals.minCoeff(), -tolerance);
+    EXPECT_LE(slack.cwiseProduct(result.linear_duals).cwiseAbs().maxCoeff(), tolerance);
+  }
+  EXPECT_LE(stationarity.cwiseAbs().maxCoeff(), tolerance);
+}
+
+TEST(QcqpSolver, KktResidualsAreBelowTolerance) {
+  std::mt19937 rng(7);
+  const QcqpSettings settings;
+  for (int trial = 0; trial < 5; ++trial) {
+    const QcqpProblem problem = RandomProblem(2 + 3 * trial, &rng);
+    const QcqpResult result = SolveOrDie(problem, settings);
+    ASSERT_EQ(result.status, QcqpStatus::kSolved) << result.BriefReport();
+    const double scale = std::max(1.0, problem.gradient().cwiseAbs().maxCoeff());
+    EXPECT_LE(result.dual_residual, 10 * settings.feasibility_tolerance * scale);
+    EXPECT_LE(result.primal_residual, 10 * settings.feasibility_tolerance * scale);
+    EXPECT_LE(result.duality_gap, 10 * settings.gap_tolerance * std::abs(result.objective));
+    ExpectKktConditions(problem, result, 1e-6 * scale);
+  }
+}
+
+// One contact, μ = 0.5, n = z, with n·f ≤ f_max and x-component ≥ 3: feasible iff μ f_max ≥ 3.
+QcqpProblem BoundedContact(double f_max) {
+  Eigen::MatrixXd rows(2, 3);
+  rows << 0, 0, 1,   // n·f ≤ f_max
+      -1, 0, 0;      // −f_x ≤ −3
+  const Eigen::Vector2d bounds(f_max, -3);
+  return QcqpProblem::Create(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, -20),
+                             Eigen::Vector3d::UnitZ(), Eigen::VectorXd::Constant(1, 0.5), rows,
+                             bounds)
+      .value();
+}
+
+TEST(QcqpSolver, FeasibleBoundedContactSatisfiesItsConstraints) {
+  const QcqpProblem problem = BoundedContact(10);
+  const QcqpResult result = SolveOrDie(problem);
+  ASSERT_EQ(result.status, QcqpStatus::kSolved) << result.BriefReport();
+  // The objective pulls f toward (0, 0, 20): the normal bound binds at 10, f_x binds at 3.
+  EXPECT_NEAR(result.forces[2], 10, 1e-7);
+  EXPECT_NEAR(result.forces[0], 3, 1e-7);
+  ExpectKktConditions(problem, result, 1e-7);
+}
+
+TEST(QcqpSolver, InfeasibleTwinIsReportedPrimalInfeasible) {
+  // Only f_max changed (10 → 5): now μ f_n ≤ 2.5 < 3 ≤ |f_t|.
+  const QcqpResult result = SolveOrDie(BoundedContact(5));
+  EXPECT_EQ(result.status, QcqpStatus::kPrimalInfeasible) << result.BriefReport();
+  EXPECT_LT(result.iterations, QcqpSettings().max_iterations);
+}
+
+TEST(QcqpSolver, SemidefiniteHessianWithADescentRayIsDualInfeasible) {
+  // H acts on the tangential x-component only; g pushes into the cone along n: unbounded.
+  Eigen::Matrix3d hessian = Eigen::Matrix3d::Zero();
+  hessian(0, 0) = 1;
+  const QcqpProblem problem = QcqpProblem::Create(hessian, Eigen::Vector3d(0.1, 0, -1),
+                                                  Eigen::Vector3d::UnitZ(),
+                                                  Eigen::VectorXd::Constant(1, 0.5))
+                                  .value();
+  EXPECT_EQ(SolveOrDie(problem).status, QcqpStatus::kDualInfeasible);
+}
+
+TEST(QcqpSolver, SemidefiniteHessianWithABoundedOptimumIsSolved) {
+  // Same H, but g resists pushing: the regularized KKT still factors and f = 0.
+  Eigen::Matrix3d hessian = Eigen::Matrix3d::Zero();
+  hessian(0, 0) = 1;
+  const QcqpProblem problem = QcqpProblem::Create(hessian, Eigen::Vector3d(0.1, 0, 1),
+                                                  Eigen::Vector3d::UnitZ(),
+                                                  Eigen::VectorXd::Constant(1, 0.5))
+                                  .value();
+  const QcqpResult result = SolveOrDie(problem);
+  ASSERT_EQ(result.status, QcqpStatus::kSolved) << result.BriefReport();
+  EXPECT_LE(result.forces.norm(), 1e-7);
+}
+
+// Tolerances for comparing two solutions of a random problem to 1e-6: its H has a condition
+// number up to ~1e6, so the default tolerances give f only to ~1e-5.
+QcqpSettings ReferenceSettings() {
+  QcqpSettings settings;
+  settings.feasibility_tolerance = 1e-11;
+  settings.gap_tolerance = 1e-11;
+  return settings;
+}
+
+TEST(QcqpSolver, WarmStartFromThePreviousOuterIterationSavesIterations) {
+  std::mt19937 rng(11);
+  const QcqpSettings settings = ReferenceSettings();
+  int cold_total = 0, warm_total = 0;
+  for (int trial = 0; trial < 8; ++trial) {
+    QcqpProblem problem = RandomProblem(12, &rng);
+    const QcqpResult previous = SolveOrDie(problem, settings);
+    ASSERT_EQ(previous.status, QcqpStatus::kSolved);
+    // The next outer iteration changes the objective a little (1% perturbation).
+    const Eigen::VectorXd g = problem.gradient() * 1.01 +
+                              0.01 * problem.gradient().norm() /
+                                  std::sqrt(problem.num_variables()) *
+                                  Eigen::VectorXd::Ones(problem.num_variables());
+    ASSERT_TRUE(problem.UpdateObjective(problem.hessian(), g).ok());
+    const QcqpResult cold = SolveOrDie(problem, settings);
+    const QcqpWarmStart warm_start = QcqpWarmStart::FromResult(previous);
+    const QcqpResult warm = SolveOrDie(problem, settings, &warm_start);
+    ASSERT_EQ(cold.status, QcqpStatus::kSolved);
+    ASSERT_EQ(warm.status, QcqpStatus::kSolved);
+    EXPECT_LE((warm.forces - cold.forces).norm(), 1e-6 * cold.forces.norm());
+    cold_total += cold.iterations;
+    warm_total += warm.iterations;
+  }
+  LOG(INFO) << "iterations over 8 frames: cold " << cold_total << ", warm " << warm_total;
+  EXPECT_LE(warm_total, 0.7 * cold_total);
+}
+
+TEST(QcqpSolver, RejectsAWarmStartOfTheWrongSize) {
+  std::mt19937 rng(3);
+  const QcqpProblem problem = RandomProblem(2, &rng);
+  const QcqpWarmStart warm{Eigen::VectorXd::Zero(5), Eigen::VectorXd::Zero(6)};
+  const StatusOr<QcqpResult> result = SolveQcqp(problem, QcqpSettings(), &warm);
+  ASSERT_FALSE(result.ok());
+  EXPECT_NE(result.status().message().find("QcqpWarmStart"), std::string::npos);
+}
+
+TEST(QcqpSolver, RejectsInvalidSettings) {
+  std::mt19937 rng(3);
+  const QcqpProblem problem = RandomProblem(2, &rng);
+  QcqpSettings settings;
+  settings.max_iterations = 0;
+  const StatusOr<QcqpResult> result = SolveQcqp(problem, settings);
+  ASSERT_FALSE(result.ok());
+  EXPECT_NE(result.status().message().find("max_iterations"), std::string::npos);
+}
+
+TEST(QcqpSolver, StopsAtMaxIterations) {
+  std::mt19937 rng(5);
+  QcqpSettings settings;
+  settings.max_iterations = 2;
+  const QcqpResult result = SolveOrDie(RandomProblem(6, &rng), settings);
+  EXPECT_EQ(result.status, QcqpStatus::kMaxIterations);
+  EXPECT_EQ(result.iterations, 2);
+}
+
+}  // namespace
+}  // namespace deformplan
