@@ -220,21 +220,24 @@ class InteriorPointMethod {
     return step;
   }
 
-  // Fraction-to-the-boundary step along the direction.
+  // Fraction-to-the-boundary step along the direction, kept strictly interior.
   std::optional<QcqpStatus> LineSearch(const Direction& d) {
-    const double step = std::min(1.0, settings_.step_fraction * MaxStep(d));
-    if (!(step >= settings_.min_step_length)) return QcqpStatus::kNumericalError;
-    Iterate next = it_;
-    next.x += step * d.dx;
-    next.s += step * d.ds;
-    next.z += step * d.dz;
-    next.tau += step * d.dtau;
-    next.kappa += step * d.dkappa;
-    // Rounding can put a slack on (or past) the boundary when the precision is exhausted; then
-    // keep the last strictly interior iterate and stop.
-    if (!IsStrictlyInterior(next)) return QcqpStatus::kNumericalError;
-    it_ = std::move(next);
-    return std::nullopt;
+    // Rounding can put a slack on (or past) the boundary once the precision is nearly
+    // exhausted: then halve the step until the iterate is strictly interior again.
+    for (double step = std::min(1.0, settings_.step_fraction * MaxStep(d));
+         step >= settings_.min_step_length; step /= 2) {
+      Iterate next = it_;
+      next.x += step * d.dx;
+      next.s += step * d.ds;
+      next.z += step * d.dz;
+      next.tau += step * d.dtau;
+      next.kappa += step * d.dkappa;
+      if (IsStrictlyInterior(next)) {
+        it_ = std::move(next);
+        return std::nullopt;
+      }
+    }
+    return QcqpStatus::kNumericalError;
   }
 
   bool IsStrictlyInterior(const Iterate& it) const {

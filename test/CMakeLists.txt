@@ -25,6 +25,22 @@ file(GLOB DEFORMPLAN_TEST_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/residuals/*_test.cc
      ${CMAKE_CURRENT_SOURCE_DIR}/solvers/*_test.cc
      ${CMAKE_CURRENT_SOURCE_DIR}/tools/*_test.cc)
+# Tests named *_ipopt_test.cc compare against Ipopt (test-only dependency, pkg-config `ipopt`);
+# they are skipped when Ipopt is not installed.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(IPOPT QUIET IMPORTED_TARGET ipopt)
+endif()
+if(NOT TARGET PkgConfig::IPOPT)
+  message(STATUS "deformplan: Ipopt not found; skipping the *_ipopt_test.cc reference tests")
+  list(FILTER DEFORMPLAN_TEST_SOURCES EXCLUDE REGEX "_ipopt_test\\.cc$")
+endif()
 foreach(source ${DEFORMPLAN_TEST_SOURCES})
   add_project_test(${source})
+  if(source MATCHES "_ipopt_test\\.cc$")
+    get_filename_component(name ${source} NAME_WE)
+    get_filename_component(dir ${source} DIRECTORY)
+    get_filename_component(folder ${dir} NAME)
+    target_link_libraries(${folder}_${name} PRIVATE PkgConfig::IPOPT)
+  endif()
 endforeach()
