@@ -20,7 +20,7 @@ struct QcqpSettings {
   double static_regularization = 1e-11;     // >= 0 and < 1e-3 (larger would bias the steps).
   // A warm start moves the previous primal and dual slacks this far (relative to their size)
   // into the cones' interior: the interior-point method cannot start on the boundary.
-  double warm_start_shift = 1e-3;           // (0, 1].
+  double warm_start_shift = 1e-2;           // (0, 1].
 
   // True when every field is in range; otherwise false with `why` naming the field and value.
   bool IsValid(std::string* why) const;

@@ -10,6 +10,7 @@
 
 #include "solvers/qcqp_problem.h"
 #include "solvers/qcqp_solver.h"
+#include "test/solvers/contact_test_problems.h"
 
 namespace deformplan {
 namespace {
@@ -175,36 +176,6 @@ Eigen::VectorXd SolveWithIpopt(const QcqpProblem& problem) {
   return nlp->solution();
 }
 
-// k contacts with tilted normals and μ ∈ [0.3, 0.9], H = BᵀB with B random (3k × 3k), g = −H f°
-// with f° a target that loads every contact and lies outside some cones; with `bounded`, an
-// upper bound on each normal force below its target, so those rows bind.
-QcqpProblem RandomFrame(int k, bool bounded, std::mt19937* rng) {
-  std::uniform_real_distribution<double> uniform(-1, 1);
-  const auto random_matrix = [&](int rows, int cols) {
-    return Eigen::MatrixXd::NullaryExpr(rows, cols, [&]() { return uniform(*rng); }).eval();
-  };
-  Eigen::Matrix3Xd normals = random_matrix(3, k);
-  normals.row(2).array() += 2.5;
-  normals.colwise().normalize();
-  const Eigen::VectorXd mu = (random_matrix(k, 1).array() * 0.3 + 0.6).matrix();
-  Eigen::VectorXd target(3 * k);
-  Eigen::MatrixXd rows = Eigen::MatrixXd::Zero(bounded ? k : 0, 3 * k);
-  Eigen::VectorXd bounds(bounded ? k : 0);
-  for (int j = 0; j < k; ++j) {
-    const Eigen::Vector3d n = normals.col(j);
-    const Eigen::Vector3d tangent = n.cross(Eigen::Vector3d(random_matrix(3, 1))).normalized();
-    const double normal_force = 5 + 2 * uniform(*rng);
-    target.segment<3>(3 * j) = normal_force * n + (1 + uniform(*rng)) * mu[j] * normal_force * tangent;
-    if (bounded) {
-      rows.block<1, 3>(j, 3 * j) = n.transpose();
-      bounds[j] = 0.8 * normal_force;
-    }
-  }
-  const Eigen::MatrixXd b = random_matrix(3 * k, 3 * k);
-  const Eigen::MatrixXd hessian = b.transpose() * b;
-  return QcqpProblem::Create(hessian, -hessian * target, normals, mu, rows, bounds).value();
-}
-
 void ExpectAgreementWithIpopt(bool bounded) {
   std::mt19937 rng(bounded ? 23 : 17);
   QcqpSettings settings;
@@ -212,7 +183,7 @@ void ExpectAgreementWithIpopt(bool bounded) {
   settings.feasibility_tolerance = 1e-12;
   settings.gap_tolerance = 1e-12;
   for (int trial = 0; trial < 6; ++trial) {
-    const QcqpProblem problem = RandomFrame(2 + trial, bounded, &rng);
+    const QcqpProblem problem = RandomContactFrame(2 + trial, bounded, &rng);
     const StatusOr<QcqpResult> ours = SolveQcqp(problem, settings);
     ASSERT_TRUE(ours.ok()) << ours.status().message();
     ASSERT_EQ(ours.value().status, QcqpStatus::kSolved) << ours.value().BriefReport();

@@ -9,35 +9,12 @@
 
 #include "solvers/qcqp_problem.h"
 #include "solvers/qcqp_settings.h"
+#include "test/solvers/contact_test_problems.h"
 
 namespace deformplan {
 namespace {
 
 constexpr double kGravity = 9.81;
-
-// Closed-form Euclidean projection onto {f : |f − (nᵀf) n| ≤ μ nᵀf}: keep f inside the cone,
-// send f in the polar cone to 0, otherwise move it to the nearest generator in its
-// (n, tangent) half-plane.
-Eigen::Vector3d ProjectOntoFrictionCone(const Eigen::Vector3d& f, const Eigen::Vector3d& n,
-                                        double mu) {
-  const double normal = n.dot(f);
-  const Eigen::Vector3d tangent = f - normal * n;
-  const double slip = tangent.norm();
-  if (slip <= mu * normal) return f;
-  if (mu * slip <= -normal) return Eigen::Vector3d::Zero();
-  const double projected_normal = (normal + mu * slip) / (1 + mu * mu);
-  return projected_normal * n + mu * projected_normal * tangent / slip;
-}
-
-// One contact, objective |f − f_desired|² / (2 m²): the EOM residual of a point mass m whose
-// desired contact force is f_desired. Isotropic H, so the optimum is the projection.
-QcqpProblem OneContact(const Eigen::Vector3d& f_desired, const Eigen::Vector3d& normal,
-                       double mu, double mass) {
-  const double weight = 1 / (mass * mass);
-  return QcqpProblem::Create(weight * Eigen::Matrix3d::Identity(), -weight * f_desired, normal,
-                             Eigen::VectorXd::Constant(1, mu))
-      .value();
-}
 
 QcqpResult SolveOrDie(const QcqpProblem& problem, const QcqpSettings& settings = {},
                       const QcqpWarmStart* warm = nullptr) {
@@ -58,7 +35,7 @@ TEST(QcqpSolver, ContactAtRestCarriesTheWeight) {
   const double mass = 2.0;
   // At rest: m a = 0 = m g_vec + f, so f = m g upwards (inside the cone: no tangential part).
   const Eigen::Vector3d desired(0, 0, mass * kGravity);
-  ExpectSolvedNear(OneContact(desired, Eigen::Vector3d::UnitZ(), 0.5, mass), desired,
+  ExpectSolvedNear(OneContactProblem(desired, Eigen::Vector3d::UnitZ(), 0.5, mass), desired,
                    1e-7 * desired.norm());
 }
 
@@ -66,7 +43,7 @@ TEST(QcqpSolver, ContactPulledAwayClampsToZero) {
   const double mass = 2.0;
   // The body must accelerate down at 2 g: the ground would have to pull, so f = clamp = 0.
   const Eigen::Vector3d desired(0.3, 0, -mass * kGravity);
-  ExpectSolvedNear(OneContact(desired, Eigen::Vector3d::UnitZ(), 0.5, mass),
+  ExpectSolvedNear(OneContactProblem(desired, Eigen::Vector3d::UnitZ(), 0.5, mass),
                    Eigen::Vector3d::Zero(), 1e-7 * desired.norm());
 }
 
@@ -76,7 +53,7 @@ TEST(QcqpSolver, StickingForceInsideATiltedConeIsKept) {
   const Eigen::Vector3d tangent = normal.cross(Eigen::Vector3d::UnitX()).normalized();
   const Eigen::Vector3d desired = 10 * normal + 0.9 * mu * 10 * tangent;  // 90% of the limit
   ASSERT_EQ(ProjectOntoFrictionCone(desired, normal, mu), desired);
-  ExpectSolvedNear(OneContact(desired, normal, mu, 1.5), desired, 1e-7 * desired.norm());
+  ExpectSolvedNear(OneContactProblem(desired, normal, mu, 1.5), desired, 1e-7 * desired.norm());
 }
 
 TEST(QcqpSolver, SlidingForceIsProjectedOntoTheConeBoundary) {
@@ -87,7 +64,7 @@ TEST(QcqpSolver, SlidingForceIsProjectedOntoTheConeBoundary) {
   // Guard that the case is really sliding: the closed form moved the force onto the boundary.
   ASSERT_GT((expected - desired).norm(), 1.0);
   ASSERT_NEAR((expected - normal.dot(expected) * normal).norm(), mu * normal.dot(expected), 1e-9);
-  ExpectSolvedNear(OneContact(desired, normal, mu, 0.8), expected, 1e-7 * desired.norm());
+  ExpectSolvedNear(OneContactProblem(desired, normal, mu, 0.8), expected, 1e-7 * desired.norm());
 }
 
 TEST(QcqpSolver, ForceExactlyOnTheConeBoundaryStaysThere) {
@@ -98,7 +75,7 @@ TEST(QcqpSolver, ForceExactlyOnTheConeBoundaryStaysThere) {
   const Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
   const double mu = 0.5;
   const Eigen::Vector3d desired(3, 4, 10);  // |f_t| = 5 = μ f_n
-  const QcqpProblem problem = OneContact(desired, normal, mu, 1.0);
+  const QcqpProblem problem = OneContactProblem(desired, normal, mu, 1.0);
   const QcqpSettings settings;
   const QcqpResult result = SolveOrDie(problem, settings);
   ASSERT_EQ(result.status, QcqpStatus::kSolved) << result.BriefReport();
@@ -113,24 +90,7 @@ TEST(QcqpSolver, ForcePushedFarBeyondTheBoundaryLandsOnIt) {
   const double mu = 0.3;
   const Eigen::Vector3d desired(1e3, 0, 1);  // almost purely tangential push
   const Eigen::Vector3d expected = ProjectOntoFrictionCone(desired, normal, mu);
-  ExpectSolvedNear(OneContact(desired, normal, mu, 1.0), expected, 1e-7 * desired.norm());
-}
-
-// A random frame: k contacts with tilted normals, H = BᵀB (B random), g from a target force.
-QcqpProblem RandomProblem(int k, std::mt19937* rng, Eigen::MatrixXd linear_rows = {},
-                          Eigen::VectorXd linear_bounds = {}) {
-  std::uniform_real_distribution<double> uniform(-1, 1);
-  const auto random_matrix = [&](int rows, int cols) {
-    return Eigen::MatrixXd::NullaryExpr(rows, cols, [&]() { return uniform(*rng); }).eval();
-  };
-  Eigen::Matrix3Xd normals = random_matrix(3, k);
-  normals.row(2).array() += 2.5;  // mostly upward, like ground contacts
-  normals.colwise().normalize();
-  Eigen::VectorXd mu = (random_matrix(k, 1).array() * 0.3 + 0.6).matrix();
-  const Eigen::MatrixXd b = random_matrix(3 * k, 3 * k);
-  const Eigen::MatrixXd hessian = b.transpose() * b;
-  const Eigen::VectorXd gradient = -hessian * random_matrix(3 * k, 1) * 5;
-  return QcqpProblem::Create(hessian, gradient, normals, mu, linear_rows, linear_bounds).value();
+  ExpectSolvedNear(OneContactProblem(desired, normal, mu, 1.0), expected, 1e-7 * desired.norm());
 }
 
 // Checks the KKT conditions from the returned f, w, y with only the problem's own data:
@@ -162,7 +122,7 @@ TEST(QcqpSolver, KktResidualsAreBelowTolerance) {
   std::mt19937 rng(7);
   const QcqpSettings settings;
   for (int trial = 0; trial < 5; ++trial) {
-    const QcqpProblem problem = RandomProblem(2 + 3 * trial, &rng);
+    const QcqpProblem problem = RandomContactFrame(2 + 3 * trial, trial % 2 == 1, &rng);
     const QcqpResult result = SolveOrDie(problem, settings);
     ASSERT_EQ(result.status, QcqpStatus::kSolved) << result.BriefReport();
     const double scale = std::max(1.0, problem.gradient().cwiseAbs().maxCoeff());
@@ -226,28 +186,24 @@ TEST(QcqpSolver, SemidefiniteHessianWithABoundedOptimumIsSolved) {
   EXPECT_LE(result.forces.norm(), 1e-7);
 }
 
-// Tolerances for comparing two solutions of a random problem to 1e-6: its H has a condition
-// number up to ~1e6, so the default tolerances give f only to ~1e-5.
-QcqpSettings ReferenceSettings() {
-  QcqpSettings settings;
-  settings.feasibility_tolerance = 1e-11;
-  settings.gap_tolerance = 1e-11;
-  return settings;
-}
-
 TEST(QcqpSolver, WarmStartFromThePreviousOuterIterationSavesIterations) {
   std::mt19937 rng(11);
-  const QcqpSettings settings = ReferenceSettings();
+  std::normal_distribution<double> normal;
+  // Tight tolerances, so that the cold and warm solutions can be compared to 1e-6: weakly
+  // active cones make f converge like gap / (smallest multiplier).
+  QcqpSettings settings;
+  settings.feasibility_tolerance = 1e-12;
+  settings.gap_tolerance = 1e-12;
   int cold_total = 0, warm_total = 0;
   for (int trial = 0; trial < 8; ++trial) {
-    QcqpProblem problem = RandomProblem(12, &rng);
+    QcqpProblem problem = RandomContactFrame(12, false, &rng);
     const QcqpResult previous = SolveOrDie(problem, settings);
     ASSERT_EQ(previous.status, QcqpStatus::kSolved);
-    // The next outer iteration changes the objective a little (1% perturbation).
-    const Eigen::VectorXd g = problem.gradient() * 1.01 +
-                              0.01 * problem.gradient().norm() /
-                                  std::sqrt(problem.num_variables()) *
-                                  Eigen::VectorXd::Ones(problem.num_variables());
+    // A late outer iteration changes the objective a little: g by 0.1% of its RMS entry.
+    const double step = 1e-3 * problem.gradient().norm() / std::sqrt(problem.num_variables());
+    const Eigen::VectorXd g = problem.gradient() + step * Eigen::VectorXd::NullaryExpr(
+                                                             problem.num_variables(),
+                                                             [&]() { return normal(rng); });
     ASSERT_TRUE(problem.UpdateObjective(problem.hessian(), g).ok());
     const QcqpResult cold = SolveOrDie(problem, settings);
     const QcqpWarmStart warm_start = QcqpWarmStart::FromResult(previous);
@@ -264,7 +220,7 @@ TEST(QcqpSolver, WarmStartFromThePreviousOuterIterationSavesIterations) {
 
 TEST(QcqpSolver, RejectsAWarmStartOfTheWrongSize) {
   std::mt19937 rng(3);
-  const QcqpProblem problem = RandomProblem(2, &rng);
+  const QcqpProblem problem = RandomContactFrame(2, false, &rng);
   const QcqpWarmStart warm{Eigen::VectorXd::Zero(5), Eigen::VectorXd::Zero(6)};
   const StatusOr<QcqpResult> result = SolveQcqp(problem, QcqpSettings(), &warm);
   ASSERT_FALSE(result.ok());
@@ -273,7 +229,7 @@ TEST(QcqpSolver, RejectsAWarmStartOfTheWrongSize) {
 
 TEST(QcqpSolver, RejectsInvalidSettings) {
   std::mt19937 rng(3);
-  const QcqpProblem problem = RandomProblem(2, &rng);
+  const QcqpProblem problem = RandomContactFrame(2, false, &rng);
   QcqpSettings settings;
   settings.max_iterations = 0;
   const StatusOr<QcqpResult> result = SolveQcqp(problem, settings);
@@ -285,7 +241,7 @@ TEST(QcqpSolver, StopsAtMaxIterations) {
   std::mt19937 rng(5);
   QcqpSettings settings;
   settings.max_iterations = 2;
-  const QcqpResult result = SolveOrDie(RandomProblem(6, &rng), settings);
+  const QcqpResult result = SolveOrDie(RandomContactFrame(6, false, &rng), settings);
   EXPECT_EQ(result.status, QcqpStatus::kMaxIterations);
   EXPECT_EQ(result.iterations, 2);
 }
