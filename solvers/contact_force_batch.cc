@@ -1,8 +1,8 @@
 #include "solvers/contact_force_batch.h"
 
-#include <atomic>
-
 #include <tbb/parallel_for.h>
+
+#include <atomic>
 
 namespace deformplan {
 namespace {

@@ -13,10 +13,10 @@ std::vector<ContactRows> PyramidRows(const QcqpProblem& problem, int num_sides) 
   std::vector<ContactRows> rows(problem.num_contacts());
   for (int j = 0; j < problem.num_contacts(); ++j) {
     const Eigen::Matrix3d frame = problem.ContactFrame(j);
-    const double inscribed = problem.friction()[j] * std::cos(M_PI / num_sides);
+    const double inscribed = problem.friction()[j] * std::cos(EIGEN_PI / num_sides);
     rows[j].resize(num_sides, 3);
     for (int i = 0; i < num_sides; ++i) {
-      const double angle = (2 * i + 1) * M_PI / num_sides;
+      const double angle = (2 * i + 1) * EIGEN_PI / num_sides;
       rows[j].row(i) = inscribed * frame.row(0) - std::cos(angle) * frame.row(1) -
                        std::sin(angle) * frame.row(2);
     }

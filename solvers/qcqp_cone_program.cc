@@ -1,8 +1,8 @@
 #include "solvers/qcqp_cone_program.h"
 
-#include <utility>
-
 #include <glog/logging.h>
+
+#include <utility>
 
 namespace deformplan {
 namespace {
@@ -43,8 +43,7 @@ Eigen::VectorXd ConeProgram::ApplyGTranspose(const Eigen::VectorXd& z) const {
   const int r = rows_per_contact_;
   for (int j = 0; j < num_contacts(); ++j)
     out.segment<3>(3 * j).noalias() = -contact_rows_[j].transpose() * z.segment(r * j, r);
-  out.noalias() +=
-      problem_.linear_rows().transpose() * z.tail(problem_.num_linear_constraints());
+  out.noalias() += problem_.linear_rows().transpose() * z.tail(problem_.num_linear_constraints());
   return out;
 }
 

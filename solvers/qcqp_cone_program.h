@@ -2,9 +2,8 @@
 #ifndef DEFORMPLAN_SOLVERS_QCQP_CONE_PROGRAM_H_
 #define DEFORMPLAN_SOLVERS_QCQP_CONE_PROGRAM_H_
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "solvers/qcqp_cones.h"
 #include "solvers/qcqp_problem.h"
@@ -23,8 +22,7 @@ class ConeProgram {
  public:
   // contact_rows: one C_j per contact of `problem`, each 3 × 3 if `second_order`, else r × 3
   // with r the same for all contacts. `problem` must outlive this object.
-  ConeProgram(const QcqpProblem& problem, std::vector<ContactRows> contact_rows,
-              bool second_order);
+  ConeProgram(const QcqpProblem& problem, std::vector<ContactRows> contact_rows, bool second_order);
 
   const QcqpProblem& problem() const { return problem_; }
   const ProductCone& cone() const { return cone_; }

@@ -1,10 +1,10 @@
 #include "solvers/qcqp_cones.h"
 
+#include <glog/logging.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
-#include <glog/logging.h>
 
 namespace deformplan {
 namespace {

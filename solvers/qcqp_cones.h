@@ -4,9 +4,8 @@
 #ifndef DEFORMPLAN_SOLVERS_QCQP_CONES_H_
 #define DEFORMPLAN_SOLVERS_QCQP_CONES_H_
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 namespace deformplan {
 
@@ -60,7 +59,7 @@ class NesterovToddScaling {
   std::vector<Eigen::Matrix3d> soc_w_;
   std::vector<Eigen::Matrix3d> soc_w_inverse_;
   std::vector<Eigen::Matrix3d> soc_w_inverse_squared_;
-  Eigen::VectorXd nonnegative_w_;        // sqrt(s_i / z_i)
+  Eigen::VectorXd nonnegative_w_;         // sqrt(s_i / z_i)
   Eigen::VectorXd nonnegative_w_inv_sq_;  // z_i / s_i
   Eigen::VectorXd lambda_;
 };

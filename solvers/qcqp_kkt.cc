@@ -1,8 +1,8 @@
 #include "solvers/qcqp_kkt.h"
 
-#include <algorithm>
-
 #include <glog/logging.h>
+
+#include <algorithm>
 
 namespace deformplan {
 
@@ -40,8 +40,7 @@ bool KktSystem::Factor(const NesterovToddScaling& scaling) {
 }
 
 void KktSystem::Solve(const NesterovToddScaling& scaling, const Eigen::VectorXd& r_x,
-                      const Eigen::VectorXd& r_z, Eigen::VectorXd* dx,
-                      Eigen::VectorXd* dz) const {
+                      const Eigen::VectorXd& r_z, Eigen::VectorXd* dx, Eigen::VectorXd* dz) const {
   CHECK(dx != nullptr && dz != nullptr);
   ReducedSolve(scaling, r_x, r_z, dx, dz);
   // Iterative refinement against the unregularized, unreduced system: near the solution W is

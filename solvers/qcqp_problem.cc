@@ -1,11 +1,10 @@
 #include "solvers/qcqp_problem.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <utility>
-
-#include <Eigen/Geometry>
 
 namespace deformplan {
 namespace {
@@ -28,12 +27,12 @@ std::string Shape(const Eigen::MatrixXd& m) {
 Status ValidateObjective(const Eigen::MatrixXd& hessian, const Eigen::VectorXd& gradient,
                          int num_variables) {
   if (hessian.rows() != num_variables || hessian.cols() != num_variables)
-    return Error("hessian", "is " + Shape(hessian) + ", expected 3k x 3k = " +
-                                std::to_string(num_variables) + " x " +
+    return Error("hessian", "is " + Shape(hessian) +
+                                ", expected 3k x 3k = " + std::to_string(num_variables) + " x " +
                                 std::to_string(num_variables));
   if (gradient.size() != num_variables)
-    return Error("gradient", "has " + std::to_string(gradient.size()) + " entries, expected 3k = " +
-                                 std::to_string(num_variables));
+    return Error("gradient", "has " + std::to_string(gradient.size()) +
+                                 " entries, expected 3k = " + std::to_string(num_variables));
   if (!hessian.allFinite()) return Error("hessian", "has a non-finite entry");
   if (!gradient.allFinite()) return Error("gradient", "has a non-finite entry");
   if (num_variables == 0) return Status::Ok();
@@ -65,8 +64,8 @@ StatusOr<QcqpProblem> QcqpProblem::Create(Eigen::MatrixXd hessian, Eigen::Vector
   if (Status s = ValidateObjective(hessian, gradient, 3 * k); !s.ok()) return s;
   if (linear_rows.rows() == 0 && linear_bounds.size() == 0) linear_rows.resize(0, 3 * k);
   if (linear_rows.cols() != 3 * k)
-    return Error("linear_rows", "is " + Shape(linear_rows) + ", expected m x 3k with 3k = " +
-                                    std::to_string(3 * k));
+    return Error("linear_rows", "is " + Shape(linear_rows) +
+                                    ", expected m x 3k with 3k = " + std::to_string(3 * k));
   if (linear_bounds.size() != linear_rows.rows())
     return Error("linear_bounds", "has " + std::to_string(linear_bounds.size()) +
                                       " entries, expected one per row of linear_rows (" +

@@ -57,9 +57,9 @@ class InteriorPointMethod {
     while (!status) {
       const Residuals r = ComputeResiduals();
       const double mu = BarrierParameter();
-      VLOG(1) << "iteration " << iterations << ": |r_x| " << InfNorm(r.r_x) / it_.tau
-              << ", |r_z| " << InfNorm(r.r_z) / it_.tau << ", mu " << mu << ", tau " << it_.tau
-              << ", kappa " << it_.kappa << ", r_tau " << r.r_tau;
+      VLOG(1) << "iteration " << iterations << ": |r_x| " << InfNorm(r.r_x) / it_.tau << ", |r_z| "
+              << InfNorm(r.r_z) / it_.tau << ", mu " << mu << ", tau " << it_.tau << ", kappa "
+              << it_.kappa << ", r_tau " << r.r_tau;
       status = CheckTermination(r);
       if (status) break;
       if (iterations == settings_.max_iterations) {
@@ -103,8 +103,7 @@ class InteriorPointMethod {
   // u + t e with t the least shift that puts u on the cone, plus margin × max(1, |u|∞).
   Eigen::VectorXd MoveInside(const Eigen::VectorXd& u, double margin) const {
     if (cone_.dimension() == 0) return u;
-    const double shift =
-        std::max(0.0, cone_.BoundaryShift(u)) + margin * std::max(1.0, InfNorm(u));
+    const double shift = std::max(0.0, cone_.BoundaryShift(u)) + margin * std::max(1.0, InfNorm(u));
     return u + shift * cone_.Identity();
   }
 
@@ -116,8 +115,8 @@ class InteriorPointMethod {
     r.xpx = it_.x.dot(r.px);
     r.r_x = r.px + r.gtz + it_.tau * problem_.gradient();
     r.r_z = r.gx + it_.s - it_.tau * program_.h();
-    r.r_tau = r.xpx / it_.tau + problem_.gradient().dot(it_.x) + program_.h().dot(it_.z) +
-              it_.kappa;
+    r.r_tau =
+        r.xpx / it_.tau + problem_.gradient().dot(it_.x) + program_.h().dot(it_.z) + it_.kappa;
     return r;
   }
 
@@ -136,10 +135,10 @@ class InteriorPointMethod {
   // Relative KKT residuals of (x, s, z) / τ.
   bool IsSolved(const Residuals& r) const {
     const double t = it_.tau;
-    const double primal_scale = std::max(
-        {1.0, InfNorm(program_.h()), InfNorm(r.gx) / t, InfNorm(it_.s) / t});
-    const double dual_scale = std::max(
-        {1.0, InfNorm(problem_.gradient()), InfNorm(r.px) / t, InfNorm(r.gtz) / t});
+    const double primal_scale =
+        std::max({1.0, InfNorm(program_.h()), InfNorm(r.gx) / t, InfNorm(it_.s) / t});
+    const double dual_scale =
+        std::max({1.0, InfNorm(problem_.gradient()), InfNorm(r.px) / t, InfNorm(r.gtz) / t});
     const double primal_objective = 0.5 * r.xpx / (t * t) + problem_.gradient().dot(it_.x) / t;
     const double dual_objective = -0.5 * r.xpx / (t * t) - program_.h().dot(it_.z) / t;
     const double gap = std::abs(primal_objective - dual_objective);
@@ -200,8 +199,8 @@ class InteriorPointMethod {
     const Eigen::VectorXd tau_row = 2 * r.px / it_.tau + problem_.gradient();
     const Eigen::VectorXd& h = program_.h();
     // The τ-equation's coefficient is −|dx_τ − x/τ|²_P − |W dz_τ|² − κ/τ < 0: never singular.
-    const double coefficient = tau_row.dot(dx_tau_) + h.dot(dz_tau_) -
-                               r.xpx / (it_.tau * it_.tau) - it_.kappa / it_.tau;
+    const double coefficient =
+        tau_row.dot(dx_tau_) + h.dot(dz_tau_) - r.xpx / (it_.tau * it_.tau) - it_.kappa / it_.tau;
     d.dtau = (-keep * r.r_tau + xi_tau / it_.tau - tau_row.dot(dx1) - h.dot(dz1)) / coefficient;
     d.dx = dx1 + d.dtau * dx_tau_;
     d.dz = dz1 + d.dtau * dz_tau_;
@@ -265,9 +264,8 @@ class InteriorPointMethod {
     result.objective = problem_.Objective(result.forces);
     const Eigen::VectorXd slack = it_.s / t;
     result.primal_residual = InfNorm(program_.ApplyG(result.forces) + slack - program_.h());
-    result.dual_residual =
-        InfNorm(problem_.hessian() * result.forces + problem_.gradient() +
-                program_.ApplyGTranspose(result.conic_duals));
+    result.dual_residual = InfNorm(problem_.hessian() * result.forces + problem_.gradient() +
+                                   program_.ApplyGTranspose(result.conic_duals));
     const double dual_objective = -0.5 * result.forces.dot(problem_.hessian() * result.forces) -
                                   program_.h().dot(result.conic_duals);
     result.duality_gap = std::abs(result.objective - dual_objective);
@@ -297,11 +295,16 @@ std::vector<ContactRows> SecondOrderConeRows(const QcqpProblem& problem) {
 
 const char* ToString(QcqpStatus status) {
   switch (status) {
-    case QcqpStatus::kSolved: return "solved";
-    case QcqpStatus::kMaxIterations: return "max iterations";
-    case QcqpStatus::kPrimalInfeasible: return "primal infeasible";
-    case QcqpStatus::kDualInfeasible: return "dual infeasible (unbounded)";
-    case QcqpStatus::kNumericalError: return "numerical error";
+    case QcqpStatus::kSolved:
+      return "solved";
+    case QcqpStatus::kMaxIterations:
+      return "max iterations";
+    case QcqpStatus::kPrimalInfeasible:
+      return "primal infeasible";
+    case QcqpStatus::kDualInfeasible:
+      return "dual infeasible (unbounded)";
+    case QcqpStatus::kNumericalError:
+      return "numerical error";
   }
   LOG(FATAL) << "unknown QcqpStatus " << static_cast<int>(status);
   return "";
@@ -310,8 +313,8 @@ const char* ToString(QcqpStatus status) {
 std::string QcqpResult::BriefReport() const {
   std::ostringstream s;
   s << "QCQP: " << ToString(status) << " after " << iterations << " iterations, objective "
-    << objective << ", primal residual " << primal_residual << ", dual residual "
-    << dual_residual << ", gap " << duality_gap;
+    << objective << ", primal residual " << primal_residual << ", dual residual " << dual_residual
+    << ", gap " << duality_gap;
   return s.str();
 }
 

@@ -8,13 +8,12 @@
 // wrench that yields a random acceleration) plus a contact-integrity weight 1e-4 |f_j|² per
 // contact (the C_ENV term), so H = JᵀJ + 1e-4 I and g = −Jᵀw. A warm solve starts from the
 // solution of the same frame before its target wrench moved by 0.1% (a late outer iteration).
-#include <cmath>
-#include <random>
-#include <vector>
-
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Dense>
+#include <cmath>
+#include <random>
+#include <vector>
 
 #include "solvers/pyramid_qp_solver.h"
 #include "solvers/qcqp_problem.h"
@@ -70,8 +69,7 @@ const std::vector<Frame>& Frames(int k) {
 }
 
 // sides == 0: the QCQP; otherwise the pyramid QP with that many sides.
-StatusOr<QcqpResult> SolveFrame(const QcqpProblem& problem, int sides,
-                                const QcqpWarmStart* warm) {
+StatusOr<QcqpResult> SolveFrame(const QcqpProblem& problem, int sides, const QcqpWarmStart* warm) {
   if (sides == 0) return SolveQcqp(problem, QcqpSettings(), warm);
   PyramidQpSettings settings;
   settings.num_sides = sides;
@@ -116,10 +114,11 @@ BENCHMARK(BM_ContactForces)->Apply(Arguments);
 
 int main(int argc, char** argv) {
   benchmark::AddCustomContext(
-      "setup", "rigid body 10 kg on k contacts (1 m patch, normals tilted <= 14 deg, mu 0.4-0.8), "
-               "H = J^T J + 1e-4 I, 32 frames per k; warm = from the solution before a 0.1% "
-               "change of the target wrench; default QcqpSettings (tolerances 1e-9); "
-               "sides = 0 is the QCQP, otherwise the inscribed pyramid QP");
+      "setup",
+      "rigid body 10 kg on k contacts (1 m patch, normals tilted <= 14 deg, mu 0.4-0.8), "
+      "H = J^T J + 1e-4 I, 32 frames per k; warm = from the solution before a 0.1% "
+      "change of the target wrench; default QcqpSettings (tolerances 1e-9); "
+      "sides = 0 is the QCQP, otherwise the inscribed pyramid QP");
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

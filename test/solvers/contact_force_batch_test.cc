@@ -1,11 +1,10 @@
 #include "solvers/contact_force_batch.h"
 
-#include <random>
-#include <vector>
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <random>
+#include <vector>
 
 #include "solvers/qcqp_solver.h"
 #include "test/solvers/contact_test_problems.h"
@@ -25,9 +24,9 @@ void PerturbObjectives(std::vector<QcqpProblem>* frames, std::mt19937* rng) {
   std::normal_distribution<double> normal;
   for (QcqpProblem& frame : *frames) {
     const double step = 1e-3 * frame.gradient().norm() / std::sqrt(frame.num_variables());
-    const Eigen::VectorXd g = frame.gradient() + step * Eigen::VectorXd::NullaryExpr(
-                                                            frame.num_variables(),
-                                                            [&]() { return normal(*rng); });
+    const Eigen::VectorXd g =
+        frame.gradient() +
+        step * Eigen::VectorXd::NullaryExpr(frame.num_variables(), [&]() { return normal(*rng); });
     ASSERT_TRUE(frame.UpdateObjective(frame.hessian(), g).ok());
   }
 }

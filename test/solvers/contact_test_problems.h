@@ -2,9 +2,8 @@
 #ifndef DEFORMPLAN_TEST_SOLVERS_CONTACT_TEST_PROBLEMS_H_
 #define DEFORMPLAN_TEST_SOLVERS_CONTACT_TEST_PROBLEMS_H_
 
-#include <random>
-
 #include <Eigen/Dense>
+#include <random>
 
 #include "solvers/qcqp_problem.h"
 

@@ -1,11 +1,10 @@
 #include "solvers/pyramid_qp_solver.h"
 
-#include <cmath>
-#include <random>
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <cmath>
+#include <random>
 
 #include "solvers/qcqp_solver.h"
 #include "test/solvers/contact_test_problems.h"
@@ -39,11 +38,11 @@ TEST(PyramidQpSolver, SlidingTowardAFacetIsTheConeProjectionWithInscribedFrictio
   for (const int m : {4, 8, 16}) {
     const QcqpProblem problem = OneContactProblem(Eigen::Vector3d::Zero(), normal, mu, 1.0);
     const Eigen::Matrix3d frame = problem.ContactFrame(0);
-    const Eigen::Vector3d facet_direction =
-        std::cos(M_PI / m) * frame.row(1).transpose() + std::sin(M_PI / m) * frame.row(2).transpose();
+    const Eigen::Vector3d facet_direction = std::cos(EIGEN_PI / m) * frame.row(1).transpose() +
+                                            std::sin(EIGEN_PI / m) * frame.row(2).transpose();
     const Eigen::Vector3d desired = 10 * normal + 20 * facet_direction;
     const Eigen::Vector3d expected =
-        ProjectOntoFrictionCone(desired, normal, mu * std::cos(M_PI / m));
+        ProjectOntoFrictionCone(desired, normal, mu * std::cos(EIGEN_PI / m));
     const QcqpResult result = SolvePyramidOrDie(OneContactProblem(desired, normal, mu, 1.0), m);
     ASSERT_EQ(result.status, QcqpStatus::kSolved) << result.BriefReport();
     EXPECT_LE((result.forces - expected).norm(), 1e-7 * desired.norm()) << "m = " << m;
@@ -69,17 +68,17 @@ TEST(PyramidQpSolver, ConvergesToTheQcqpAsTheSidesIncrease) {
 }
 
 TEST(PyramidQpSolver, InfeasibleTwinIsReportedPrimalInfeasible) {
-  // μ = 0.5, n = z, n·f ≤ f_max, f_x ≥ 1: the square pyramid allows f_x ≤ μ cos45° f_n... and
-  // f_x ≤ μ f_n at its vertex direction, so f_max = 10 is feasible, f_max = 1.5 is not.
+  // μ = 0.5, n = z, n·f ≤ f_max, f_x ≥ 1. Whatever the pyramid's orientation, its friction
+  // limit along x lies between μ cos 45° f_n and μ f_n: at f_max = 10 that is ≥ 3.5 > 1
+  // (feasible), at f_max = 1.5 it is ≤ 0.75 < 1 (infeasible). Only f_max changes.
   Eigen::MatrixXd rows(2, 3);
   rows << 0, 0, 1, -1, 0, 0;
   for (const double f_max : {10.0, 1.5}) {
-    const QcqpProblem problem = OneContactProblem(Eigen::Vector3d(0, 0, 20),
-                                                  Eigen::Vector3d::UnitZ(), 0.5, 1.0, rows,
-                                                  Eigen::Vector2d(f_max, -1));
+    const QcqpProblem problem =
+        OneContactProblem(Eigen::Vector3d(0, 0, 20), Eigen::Vector3d::UnitZ(), 0.5, 1.0, rows,
+                          Eigen::Vector2d(f_max, -1));
     const QcqpResult result = SolvePyramidOrDie(problem, 4);
-    EXPECT_EQ(result.status,
-              f_max == 10.0 ? QcqpStatus::kSolved : QcqpStatus::kPrimalInfeasible)
+    EXPECT_EQ(result.status, f_max == 10.0 ? QcqpStatus::kSolved : QcqpStatus::kPrimalInfeasible)
         << "f_max = " << f_max << ": " << result.BriefReport();
   }
 }

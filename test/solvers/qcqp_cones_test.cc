@@ -1,10 +1,9 @@
 #include "solvers/qcqp_cones.h"
 
-#include <random>
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <random>
 
 namespace deformplan {
 namespace {

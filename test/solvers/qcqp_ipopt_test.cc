@@ -1,12 +1,11 @@
 // Compares the interior-point QCQP solver with Ipopt, an independent solver, on random frames.
-#include <cmath>
-#include <random>
-
-#include <IpIpoptApplication.hpp>
-#include <IpTNLP.hpp>
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <IpIpoptApplication.hpp>
+#include <IpTNLP.hpp>
+#include <cmath>
+#include <random>
 
 #include "solvers/qcqp_problem.h"
 #include "solvers/qcqp_solver.h"
@@ -96,7 +95,8 @@ class FrictionConeNlp : public Ipopt::TNLP {
     for (int j = 0; j < k; ++j) {
       Eigen::Vector3d normal_row = problem_.normals().col(j), quadric_row;
       if (values != nullptr)
-        quadric_row = 2 * ConeQuadric(j) * Eigen::Map<const Eigen::VectorXd>(x, n).segment<3>(3 * j);
+        quadric_row =
+            2 * ConeQuadric(j) * Eigen::Map<const Eigen::VectorXd>(x, n).segment<3>(3 * j);
       for (int row = 0; row < 2; ++row)
         for (int c = 0; c < 3; ++c, ++entry) {
           if (values == nullptr) {

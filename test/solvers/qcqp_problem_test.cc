@@ -1,11 +1,10 @@
 #include "solvers/qcqp_problem.h"
 
-#include <limits>
-#include <string>
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <limits>
+#include <string>
 
 namespace deformplan {
 namespace {
@@ -116,8 +115,8 @@ TEST(QcqpProblem, RejectsLinearBoundsOfTheWrongSize) {
 TEST(QcqpProblem, UpdateObjectiveChecksSizesAndKeepsTheOldDataOnError) {
   StatusOr<QcqpProblem> problem = Inputs().Create();
   ASSERT_TRUE(problem.ok());
-  const Status bad = problem.value().UpdateObjective(Eigen::MatrixXd::Identity(3, 3),
-                                                     Eigen::VectorXd::Zero(3));
+  const Status bad =
+      problem.value().UpdateObjective(Eigen::MatrixXd::Identity(3, 3), Eigen::VectorXd::Zero(3));
   EXPECT_FALSE(bad.ok());
   EXPECT_EQ(problem.value().hessian().rows(), 6);
   ASSERT_TRUE(problem.value()

@@ -1,10 +1,10 @@
 #include "solvers/qcqp_settings.h"
 
+#include <gtest/gtest.h>
+
 #include <functional>
 #include <limits>
 #include <string>
-
-#include <gtest/gtest.h>
 
 namespace deformplan {
 namespace {
@@ -15,7 +15,7 @@ TEST(QcqpSettings, DefaultsAreValid) {
 }
 
 struct RejectedSetting {
-  std::string field;                            // must appear in the message
+  std::string field;                           // must appear in the message
   std::function<void(QcqpSettings*)> corrupt;  // one out-of-range value
 };
 

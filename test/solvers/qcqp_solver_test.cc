@@ -1,11 +1,10 @@
 #include "solvers/qcqp_solver.h"
 
-#include <cmath>
-#include <random>
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <cmath>
+#include <random>
 
 #include "solvers/qcqp_problem.h"
 #include "solvers/qcqp_settings.h"
@@ -136,8 +135,8 @@ TEST(QcqpSolver, KktResidualsAreBelowTolerance) {
 // One contact, μ = 0.5, n = z, with n·f ≤ f_max and x-component ≥ 3: feasible iff μ f_max ≥ 3.
 QcqpProblem BoundedContact(double f_max) {
   Eigen::MatrixXd rows(2, 3);
-  rows << 0, 0, 1,   // n·f ≤ f_max
-      -1, 0, 0;      // −f_x ≤ −3
+  rows << 0, 0, 1,  // n·f ≤ f_max
+      -1, 0, 0;     // −f_x ≤ −3
   const Eigen::Vector2d bounds(f_max, -3);
   return QcqpProblem::Create(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, -20),
                              Eigen::Vector3d::UnitZ(), Eigen::VectorXd::Constant(1, 0.5), rows,
@@ -166,10 +165,10 @@ TEST(QcqpSolver, SemidefiniteHessianWithADescentRayIsDualInfeasible) {
   // H acts on the tangential x-component only; g pushes into the cone along n: unbounded.
   Eigen::Matrix3d hessian = Eigen::Matrix3d::Zero();
   hessian(0, 0) = 1;
-  const QcqpProblem problem = QcqpProblem::Create(hessian, Eigen::Vector3d(0.1, 0, -1),
-                                                  Eigen::Vector3d::UnitZ(),
-                                                  Eigen::VectorXd::Constant(1, 0.5))
-                                  .value();
+  const QcqpProblem problem =
+      QcqpProblem::Create(hessian, Eigen::Vector3d(0.1, 0, -1), Eigen::Vector3d::UnitZ(),
+                          Eigen::VectorXd::Constant(1, 0.5))
+          .value();
   EXPECT_EQ(SolveOrDie(problem).status, QcqpStatus::kDualInfeasible);
 }
 
@@ -177,10 +176,10 @@ TEST(QcqpSolver, SemidefiniteHessianWithABoundedOptimumIsSolved) {
   // Same H, but g resists pushing: the regularized KKT still factors and f = 0.
   Eigen::Matrix3d hessian = Eigen::Matrix3d::Zero();
   hessian(0, 0) = 1;
-  const QcqpProblem problem = QcqpProblem::Create(hessian, Eigen::Vector3d(0.1, 0, 1),
-                                                  Eigen::Vector3d::UnitZ(),
-                                                  Eigen::VectorXd::Constant(1, 0.5))
-                                  .value();
+  const QcqpProblem problem =
+      QcqpProblem::Create(hessian, Eigen::Vector3d(0.1, 0, 1), Eigen::Vector3d::UnitZ(),
+                          Eigen::VectorXd::Constant(1, 0.5))
+          .value();
   const QcqpResult result = SolveOrDie(problem);
   ASSERT_EQ(result.status, QcqpStatus::kSolved) << result.BriefReport();
   EXPECT_LE(result.forces.norm(), 1e-7);
@@ -201,9 +200,9 @@ TEST(QcqpSolver, WarmStartFromThePreviousOuterIterationSavesIterations) {
     ASSERT_EQ(previous.status, QcqpStatus::kSolved);
     // A late outer iteration changes the objective a little: g by 0.1% of its RMS entry.
     const double step = 1e-3 * problem.gradient().norm() / std::sqrt(problem.num_variables());
-    const Eigen::VectorXd g = problem.gradient() + step * Eigen::VectorXd::NullaryExpr(
-                                                             problem.num_variables(),
-                                                             [&]() { return normal(rng); });
+    const Eigen::VectorXd g =
+        problem.gradient() +
+        step * Eigen::VectorXd::NullaryExpr(problem.num_variables(), [&]() { return normal(rng); });
     ASSERT_TRUE(problem.UpdateObjective(problem.hessian(), g).ok());
     const QcqpResult cold = SolveOrDie(problem, settings);
     const QcqpWarmStart warm_start = QcqpWarmStart::FromResult(previous);
