@@ -23,8 +23,9 @@ bool KktSystem::Factor(const NesterovToddScaling& scaling) {
   for (int j = 0; j < program_.num_contacts(); ++j) {
     const ContactRows& c = program_.contact_rows(j);
     if (program_.second_order()) {
+      const Eigen::Matrix3d c3 = c;  // fixed size: Eigen unrolls the 3 × 3 products
       matrix_.block<3, 3>(3 * j, 3 * j).noalias() +=
-          c.transpose() * scaling.SocWInverseSquared(j) * c;
+          c3.transpose() * scaling.SocWInverseSquared(j) * c3;
     } else {
       matrix_.block<3, 3>(3 * j, 3 * j).noalias() +=
           c.transpose() * diagonal.segment(r * j, r).asDiagonal() * c;
