@@ -13,8 +13,6 @@ namespace {
 // regular tetrahedron has V ≈ 0.118 L³, so this only rejects numerically flat elements.
 constexpr double kDegenerateRelativeVolume = 1e-10;
 
-using Matrix12d = Eigen::Matrix<double, 12, 12>;
-
 // G_e from Dm⁻¹: F_ij = Σ_k (x_{k+1} − x_0)_i Dm⁻¹_kj, with vec(F) index i + 3j and x_e index
 // 3a + i for coordinate i of corner a.
 ElementGradientOperator GradientOperator(const Eigen::Matrix3d& dm_inverse) {
@@ -83,6 +81,30 @@ Eigen::Matrix<double, 9, 9> LinearElasticityMatrix(const Material& material) {
   return c;
 }
 
+Eigen::Matrix<double, 12, 1> GatherElement(const TetMesh& mesh, int tet, const Eigen::VectorXd& field) {
+  DCHECK_EQ(field.size(), 3 * mesh.num_vertices());
+  Eigen::Matrix<double, 12, 1> element;
+  for (int c = 0; c < 4; ++c) element.segment<3>(3 * c) = field.segment<3>(3 * mesh.tets(c, tet));
+  return element;
+}
+
+Eigen::SparseMatrix<double> AssembleElementMatrices(const TetMesh& mesh,
+                                                    const std::vector<ElementMatrix>& element_matrices) {
+  CHECK_EQ(static_cast<int>(element_matrices.size()), mesh.num_tets());
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(element_matrices.size() * 144);
+  for (int t = 0; t < mesh.num_tets(); ++t)
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 4; ++b)
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j)
+            triplets.emplace_back(3 * mesh.tets(a, t) + i, 3 * mesh.tets(b, t) + j,
+                                  element_matrices[t](3 * a + i, 3 * b + j));
+  Eigen::SparseMatrix<double> assembled(3 * mesh.num_vertices(), 3 * mesh.num_vertices());
+  assembled.setFromTriplets(triplets.begin(), triplets.end());
+  return assembled;
+}
+
 StatusOr<FemModel> BuildFemModel(const TetMesh& mesh, const Material& material) {
   std::string why;
   if (!material.IsValid(&why)) return Status::Error("fem: " + why);
@@ -130,22 +152,12 @@ StatusOr<FemModel> BuildFemModel(const TetMesh& mesh, const Material& material) 
       model.vertex_masses(mesh.tets(c, t)) += material.density * model.element_volumes(t) / 4.0;
 
   const Eigen::Matrix<double, 9, 9> elasticity = LinearElasticityMatrix(material);
-  std::vector<Matrix12d> element_stiffness(num_tets);
+  std::vector<ElementMatrix> element_stiffness(num_tets);
   tbb::parallel_for(0, num_tets, [&](int t) {
     const ElementGradientOperator& g = model.gradient_operators[t];
     element_stiffness[t] = model.element_volumes(t) * g.transpose() * elasticity * g;
   });
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(static_cast<size_t>(num_tets) * 144);
-  for (int t = 0; t < num_tets; ++t)
-    for (int a = 0; a < 4; ++a)
-      for (int b = 0; b < 4; ++b)
-        for (int i = 0; i < 3; ++i)
-          for (int j = 0; j < 3; ++j)
-            triplets.emplace_back(3 * mesh.tets(a, t) + i, 3 * mesh.tets(b, t) + j,
-                                  element_stiffness[t](3 * a + i, 3 * b + j));
-  model.stiffness.resize(3 * num_vertices, 3 * num_vertices);
-  model.stiffness.setFromTriplets(triplets.begin(), triplets.end());
+  model.stiffness = AssembleElementMatrices(mesh, element_stiffness);
 
   model.mass.resize(3 * num_vertices, 3 * num_vertices);
   model.mass.reserve(Eigen::VectorXi::Constant(3 * num_vertices, 1));

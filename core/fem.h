@@ -36,6 +36,16 @@ using ElementGradientOperator = Eigen::Matrix<double, 9, 12>;
 // ½ vec(H)ᵀ C vec(H) = μ |sym H|² + λ/2 tr(H)², the small-strain energy density.
 Eigen::Matrix<double, 9, 9> LinearElasticityMatrix(const Material& material);
 
+// 12 × 12 element matrix acting on the element's stacked corner vectors (see G_e).
+using ElementMatrix = Eigen::Matrix<double, 12, 12>;
+
+// The 12-vector of element `tet`'s four corner entries of a 3V field (xyz interleaved).
+Eigen::Matrix<double, 12, 1> GatherElement(const TetMesh& mesh, int tet, const Eigen::VectorXd& field);
+
+// Sums E element matrices into a 3V × 3V sparse matrix (xyz interleaved per vertex).
+Eigen::SparseMatrix<double> AssembleElementMatrices(const TetMesh& mesh,
+                                                    const std::vector<ElementMatrix>& element_matrices);
+
 // The FEM discretization of one body. Immutable after BuildFemModel.
 struct FemModel {
   TetMesh mesh;

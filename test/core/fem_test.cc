@@ -69,9 +69,7 @@ TEST(BuildFemModel, GradientOperatorReproducesAffineDeformationGradient) {
   const Eigen::Vector3d b(0.3, -0.2, 0.5);
   const Eigen::VectorXd x = AffineField(mesh, a, b);
   for (int t = 0; t < model.num_tets(); ++t) {
-    Eigen::Matrix<double, 12, 1> x_e;
-    for (int c = 0; c < 4; ++c) x_e.segment<3>(3 * c) = x.segment<3>(3 * mesh.tets(c, t));
-    const Eigen::Matrix<double, 9, 1> vec_f = model.gradient_operators[t] * x_e;
+    const Eigen::Matrix<double, 9, 1> vec_f = model.gradient_operators[t] * GatherElement(mesh, t, x);
     EXPECT_TRUE(Eigen::Map<const Eigen::Matrix3d>(vec_f.data()).isApprox(a, 1e-12)) << "tet " << t;
   }
 }
