@@ -41,8 +41,10 @@ Eigen::MatrixXd MassGramSchmidt(const Eigen::SparseMatrix<double>& mass, const E
     Eigen::VectorXd v = vectors.col(c);
     const double initial_norm = std::sqrt(v.dot(mass * v));
     if (!(initial_norm > 0)) continue;
+    // Classical Gram–Schmidt applied twice ("twice is enough"): as stable as the modified
+    // variant, but as matrix–vector products.
     for (int pass = 0; pass < 2; ++pass)
-      for (int k = 0; k < kept; ++k) v -= mass_basis.col(k).dot(v) * basis.col(k);
+      v.noalias() -= basis.leftCols(kept) * (mass_basis.leftCols(kept).transpose() * v);
     const Eigen::VectorXd mass_v = mass * v;
     const double norm = std::sqrt(v.dot(mass_v));
     if (norm <= relative_drop_tolerance * initial_norm) continue;

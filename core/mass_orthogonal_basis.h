@@ -19,8 +19,8 @@ Eigen::MatrixXd RigidModes(const FemModel& model);
 void ProjectOutRigidModes(const Eigen::SparseMatrix<double>& mass, const Eigen::MatrixXd& rigid,
                           Eigen::MatrixXd* vectors);
 
-// Modified Gram–Schmidt in the mass inner product, column by column in order (twice per column,
-// for stability). A column whose M-norm after orthogonalization falls below
+// Gram–Schmidt in the mass inner product, column by column in order (two orthogonalization
+// passes per column, for stability). A column whose M-norm after orthogonalization falls below
 // relative_drop_tolerance × its M-norm before is dropped as dependent. Returns the kept,
 // M-orthonormal columns (3V × k', k' ≤ k); leading columns that are already M-orthonormal are
 // returned unchanged up to round-off.

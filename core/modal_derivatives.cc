@@ -7,6 +7,8 @@
 #include <vector>
 
 #include <Eigen/QR>
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include "core/mass_orthogonal_basis.h"
@@ -35,30 +37,39 @@ Eigen::MatrixXd ModeGradients(const FemModel& model, const Eigen::MatrixXd& mode
   return gradients;
 }
 
-// 3V × r(r+1)/2: column PairColumn(i, j) is −(H : φ_i) φ_j. This is the per-pair batch of
-// StvkRestHessianContraction, sharing the mode gradients across all pairs.
+// 3V × r(r+1)/2: column PairColumn(i, j) is −(H : φ_i) φ_j. This is the batch of
+// StvkRestHessianContraction over all pairs: elements outer (each element's mode gradients
+// are read once), pairs inner, accumulated per thread as P × 3V so that one DOF's pair values
+// are contiguous.
 Eigen::MatrixXd NegativeHessianContractions(const FemModel& model, const Eigen::MatrixXd& modes,
                                             const ModalDerivatives& layout) {
   const int r = layout.num_modes;
+  const int num_pairs = r * (r + 1) / 2;
   const Eigen::MatrixXd gradients = ModeGradients(model, modes);
-  std::vector<std::pair<int, int>> pairs;
-  for (int i = 0; i < r; ++i)
-    for (int j = i; j < r; ++j) pairs.emplace_back(i, j);
-  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(modes.rows(), static_cast<Eigen::Index>(pairs.size()));
-  tbb::parallel_for(0, static_cast<int>(pairs.size()), [&](int p) {
-    const auto [i, j] = pairs[p];
-    const int column = layout.PairColumn(i, j);
-    for (int t = 0; t < model.num_tets(); ++t) {
-      const Eigen::Matrix3d dp = StvkRestStressSecondDifferential(
-          model.material, Eigen::Map<const Eigen::Matrix3d>(gradients.col(t).data() + 9 * i),
-          Eigen::Map<const Eigen::Matrix3d>(gradients.col(t).data() + 9 * j));
-      const Eigen::Matrix<double, 12, 1> force = model.element_volumes(t) *
-          model.gradient_operators[t].transpose() * Eigen::Map<const Eigen::Matrix<double, 9, 1>>(dp.data());
+  tbb::enumerable_thread_specific<Eigen::MatrixXd> partial_sums(
+      [&]() -> Eigen::MatrixXd { return Eigen::MatrixXd::Zero(num_pairs, modes.rows()); });
+  tbb::parallel_for(tbb::blocked_range<int>(0, model.num_tets()), [&](const tbb::blocked_range<int>& range) {
+    Eigen::MatrixXd& sum = partial_sums.local();
+    Eigen::Matrix<double, 9, Eigen::Dynamic> stress(9, num_pairs);
+    Eigen::Matrix<double, 12, Eigen::Dynamic> force(12, num_pairs);
+    for (int t = range.begin(); t < range.end(); ++t) {
+      const double* gradient = gradients.col(t).data();
+      for (int i = 0; i < r; ++i)
+        for (int j = i; j < r; ++j) {
+          const Eigen::Matrix3d dp = StvkRestStressSecondDifferential(
+              model.material, Eigen::Map<const Eigen::Matrix3d>(gradient + 9 * i),
+              Eigen::Map<const Eigen::Matrix3d>(gradient + 9 * j));
+          stress.col(layout.PairColumn(i, j)) = Eigen::Map<const Eigen::Matrix<double, 9, 1>>(dp.data());
+        }
+      force.noalias() = model.gradient_operators[t].transpose() * stress;
       for (int c = 0; c < 4; ++c)
-        rhs.block<3, 1>(3 * model.mesh.tets(c, t), column) -= force.segment<3>(3 * c);
+        for (int k = 0; k < 3; ++k)
+          sum.col(3 * model.mesh.tets(c, t) + k) -= model.element_volumes(t) * force.row(3 * c + k).transpose();
     }
   });
-  return rhs;
+  Eigen::MatrixXd total = Eigen::MatrixXd::Zero(num_pairs, modes.rows());
+  for (const Eigen::MatrixXd& sum : partial_sums) total += sum;
+  return total.transpose();
 }
 
 // Six DOFs on which the rigid modes are best conditioned (pivoted QR of Rᵀ): fixing them to
