@@ -1,5 +1,6 @@
 #include "core/mass_orthogonal_basis.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -34,23 +35,33 @@ void ProjectOutRigidModes(const Eigen::SparseMatrix<double>& mass, const Eigen::
 Eigen::MatrixXd MassGramSchmidt(const Eigen::SparseMatrix<double>& mass, const Eigen::MatrixXd& vectors,
                                 double relative_drop_tolerance) {
   CHECK_EQ(mass.rows(), vectors.rows());
+  // Columns are taken in blocks: the projection against all earlier blocks is a matrix–matrix
+  // product, only the projection within a block goes column by column. Classical Gram–Schmidt
+  // applied twice ("twice is enough") is as stable as the modified variant.
+  constexpr int kBlock = 32;
   Eigen::MatrixXd basis(vectors.rows(), vectors.cols());
   Eigen::MatrixXd mass_basis(vectors.rows(), vectors.cols());  // M times each kept column.
   int kept = 0;
-  for (int c = 0; c < vectors.cols(); ++c) {
-    Eigen::VectorXd v = vectors.col(c);
-    const double initial_norm = std::sqrt(v.dot(mass * v));
-    if (!(initial_norm > 0)) continue;
-    // Classical Gram–Schmidt applied twice ("twice is enough"): as stable as the modified
-    // variant, but as matrix–vector products.
+  for (int start = 0; start < vectors.cols(); start += kBlock) {
+    const int width = std::min<int>(kBlock, static_cast<int>(vectors.cols()) - start);
+    Eigen::MatrixXd block = vectors.middleCols(start, width);
+    const Eigen::VectorXd initial_norms = (block.transpose() * (mass * block)).diagonal().cwiseSqrt();
     for (int pass = 0; pass < 2; ++pass)
-      v.noalias() -= basis.leftCols(kept) * (mass_basis.leftCols(kept).transpose() * v);
-    const Eigen::VectorXd mass_v = mass * v;
-    const double norm = std::sqrt(v.dot(mass_v));
-    if (norm <= relative_drop_tolerance * initial_norm) continue;
-    basis.col(kept) = v / norm;
-    mass_basis.col(kept) = mass_v / norm;
-    ++kept;
+      block.noalias() -= basis.leftCols(kept) * (mass_basis.leftCols(kept).transpose() * block);
+    const int block_begin = kept;
+    for (int c = 0; c < width; ++c) {
+      if (!(initial_norms(c) > 0)) continue;
+      Eigen::VectorXd v = block.col(c);
+      for (int pass = 0; pass < 2; ++pass)
+        v.noalias() -= basis.middleCols(block_begin, kept - block_begin) *
+                       (mass_basis.middleCols(block_begin, kept - block_begin).transpose() * v);
+      const Eigen::VectorXd mass_v = mass * v;
+      const double norm = std::sqrt(v.dot(mass_v));
+      if (norm <= relative_drop_tolerance * initial_norms(c)) continue;
+      basis.col(kept) = v / norm;
+      mass_basis.col(kept) = mass_v / norm;
+      ++kept;
+    }
   }
   return basis.leftCols(kept);
 }
