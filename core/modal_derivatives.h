@@ -5,8 +5,9 @@
 //   K Ψ_ij = −Π (H : φ_i) φ_j,   RᵀM Ψ_ij = 0,
 // with H the third derivative of the StVK energy at rest (core/stvk.h), R the M-orthonormal
 // rigid modes and Π = I − M R Rᵀ the projection that removes the force's rigid part (the same
-// system with Lagrange multipliers for the constraint). Ψ_ij is the second-order term of the
-// static response to a load along K φ: u(α) = α φ_i + ½ α² Ψ_ii + O(α³).
+// system with Lagrange multipliers for the constraint). Ψ_ii is the second-order term of the
+// nonlinear static response to the load α K φ_i, with the load's rigid part balanced by a
+// rigid body force M R μ and RᵀM u = 0: u(α) = α φ_i + ½ α² Ψ_ii + O(α³) (tested so).
 #ifndef DEFORMPLAN_CORE_MODAL_DERIVATIVES_H_
 #define DEFORMPLAN_CORE_MODAL_DERIVATIVES_H_
 
