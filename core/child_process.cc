@@ -1,6 +1,7 @@
 #include "core/child_process.h"
 
 #include <fcntl.h>
+#include <glog/logging.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/resource.h>
@@ -11,13 +12,12 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <exception>
 #include <fstream>
 #include <sstream>
 #include <thread>
-
-#include <glog/logging.h>
 
 namespace deformplan {
 namespace {
@@ -73,9 +73,7 @@ double VirtualMemoryBytes() {
   _exit(sent ? 0 : 1);
 }
 
-std::string ErrnoMessage(const std::string& action) {
-  return action + ": " + std::strerror(errno);
-}
+std::string ErrnoMessage(const std::string& action) { return action + ": " + std::strerror(errno); }
 
 }  // namespace
 
@@ -102,6 +100,8 @@ StatusOr<std::string> RunInChildProcess(const std::string& what,
   // O_CLOEXEC: children forked concurrently by other threads must not inherit the write end,
   // or the read below would not see end-of-file when our child exits.
   if (pipe2(fds, O_CLOEXEC) != 0) return Status::Error(ErrnoMessage("cannot create a pipe"));
+  // Unflushed stdio output would otherwise be copied into the child and printed twice.
+  std::fflush(nullptr);
   const pid_t pid = fork();
   if (pid < 0) {
     const Status error = Status::Error(ErrnoMessage("cannot fork " + what));
@@ -117,8 +117,8 @@ StatusOr<std::string> RunInChildProcess(const std::string& what,
 
   using Clock = std::chrono::steady_clock;
   const Clock::time_point deadline =
-      Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                         std::chrono::duration<double>(limits.timeout_s));
+      Clock::now() +
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limits.timeout_s));
   auto remaining_ms = [&deadline] {
     return std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
   };
@@ -161,8 +161,7 @@ StatusOr<std::string> RunInChildProcess(const std::string& what,
   std::ostringstream out;
   if (WIFSIGNALED(status)) {
     const int signal_number = WTERMSIG(status);
-    out << what << " crashed (signal " << signal_number << ": " << strsignal(signal_number)
-        << ")";
+    out << what << " crashed (signal " << signal_number << ": " << strsignal(signal_number) << ")";
     return Status::Error(out.str());
   }
   if (read_failed || received.empty() || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {

@@ -1,17 +1,17 @@
 #include "core/mesh_import.h"
 
+#include <assimp/config.h>
+#include <assimp/mesh.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <assimp/Importer.hpp>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <system_error>
 #include <vector>
-
-#include <assimp/Importer.hpp>
-#include <assimp/config.h>
-#include <assimp/mesh.h>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
 
 #include "core/child_process.h"
 
@@ -23,8 +23,8 @@ namespace {
 // Wire layout: int32 meshes, int64 V, int64 F, 3V doubles (x, y, z per vertex), 3F int32.
 struct TriangleSoup {
   int32_t num_meshes = 0;
-  std::vector<double> xyz;        // 3V.
-  std::vector<int32_t> corners;   // 3F.
+  std::vector<double> xyz;       // 3V.
+  std::vector<int32_t> corners;  // 3F.
 };
 
 template <typename T>
@@ -69,12 +69,15 @@ TriangleSoup Deserialize(const std::string& bytes) {
 StatusOr<std::string> ReadWithAssimp(const std::string& path) {
   Assimp::Importer importer;
   // Only positions matter: without normals, UVs and colours, JoinIdenticalVertices merges
-  // the vertices that seams of those attributes had split.
+  // the vertices that seams of those attributes had split. Cameras and lights go too: Debian's
+  // assimp 5.2 aborts in PreTransformVertices on OpenGEX files whose cameras lack a node.
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
                               aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
                                   aiComponent_COLORS | aiComponent_TEXCOORDS |
-                                  aiComponent_BONEWEIGHTS);
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+                                  aiComponent_BONEWEIGHTS | aiComponent_CAMERAS |
+                                  aiComponent_LIGHTS);
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
+                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const aiScene* scene = importer.ReadFile(
       path, aiProcess_RemoveComponent | aiProcess_PreTransformVertices | aiProcess_Triangulate |
                 aiProcess_SortByPType | aiProcess_JoinIdenticalVertices);

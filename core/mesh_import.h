@@ -17,8 +17,8 @@
 namespace deformplan {
 
 struct MeshImportOptions {
-  WeldOptions weld;          // Merging coincident vertices across sub-meshes.
-  MeshScaleOptions units;    // Real size, applied after the weld.
+  WeldOptions weld;                    // Merging coincident vertices across sub-meshes.
+  MeshScaleOptions units;              // Real size, applied after the weld.
   ChildProcessLimits importer_limits;  // Time and memory for the isolated assimp process.
 
   bool IsValid(std::string* why) const;
@@ -30,8 +30,8 @@ struct MeshImportReport {
   int num_raw_vertices = 0;   // Vertices as assimp delivered them, before the weld.
   int num_raw_triangles = 0;  // Triangles as assimp delivered them (polygons triangulated).
   WeldReport weld;
-  double scale = 1.0;         // Factor applied by `units`.
-  MeshTopology topology;      // Of the final mesh, in meters.
+  double scale = 1.0;     // Factor applied by `units`.
+  MeshTopology topology;  // Of the final mesh, in meters.
 };
 
 struct ImportedMesh {

@@ -1,5 +1,8 @@
 #include "core/mesh_topology.h"
 
+#include <glog/logging.h>
+
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cstdint>
 #include <numeric>
@@ -7,9 +10,6 @@
 #include <tuple>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Geometry>
-#include <glog/logging.h>
 
 namespace deformplan {
 namespace {

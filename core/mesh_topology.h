@@ -3,10 +3,9 @@
 #ifndef DEFORMPLAN_CORE_MESH_TOPOLOGY_H_
 #define DEFORMPLAN_CORE_MESH_TOPOLOGY_H_
 
+#include <Eigen/Core>
 #include <optional>
 #include <string>
-
-#include <Eigen/Core>
 
 #include "core/surface_mesh.h"
 
@@ -18,9 +17,9 @@ struct MeshTopology {
   int num_triangles = 0;
   Eigen::Vector3d bbox_min = Eigen::Vector3d::Zero();  // Component-wise minimum of the vertices.
   Eigen::Vector3d bbox_max = Eigen::Vector3d::Zero();  // Component-wise maximum of the vertices.
-  int num_edges = 0;              // Distinct undirected edges.
-  int num_boundary_edges = 0;     // Edges used by exactly one triangle.
-  int num_nonmanifold_edges = 0;  // Edges used by three or more triangles.
+  int num_edges = 0;                                   // Distinct undirected edges.
+  int num_boundary_edges = 0;                          // Edges used by exactly one triangle.
+  int num_nonmanifold_edges = 0;                       // Edges used by three or more triangles.
   // Manifold edges (valence 2) whose two triangles traverse them in the same direction, i.e.
   // neighbours with inconsistent winding.
   int num_misoriented_edges = 0;

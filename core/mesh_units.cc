@@ -1,9 +1,9 @@
 #include "core/mesh_units.h"
 
+#include <glog/logging.h>
+
 #include <cmath>
 #include <sstream>
-
-#include <glog/logging.h>
 
 namespace deformplan {
 namespace {

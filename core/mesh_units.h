@@ -18,9 +18,9 @@ struct MeshScaleOptions {
     kTargetDiagonal,  // Scale so the bounding-box diagonal is `target_diagonal_m`.
   };
   Mode mode = Mode::kKeep;
-  double uniform_scale = 1.0;    // Used by kUniformScale; > 0 (e.g. 0.001 for millimetres).
-  double target_height_m = 1.0;  // Used by kTargetHeight; > 0, meters.
-  int height_axis = 2;           // Used by kTargetHeight; 0 = x, 1 = y, 2 = z.
+  double uniform_scale = 1.0;      // Used by kUniformScale; > 0 (e.g. 0.001 for millimetres).
+  double target_height_m = 1.0;    // Used by kTargetHeight; > 0, meters.
+  int height_axis = 2;             // Used by kTargetHeight; 0 = x, 1 = y, 2 = z.
   double target_diagonal_m = 1.0;  // Used by kTargetDiagonal; > 0, meters.
 
   bool IsValid(std::string* why) const;

@@ -1,13 +1,14 @@
 #include "core/mesh_weld.h"
 
+#include <glog/logging.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <sstream>
 #include <unordered_map>
 #include <vector>
-
-#include <Eigen/Geometry>
-#include <glog/logging.h>
 
 namespace deformplan {
 namespace {
@@ -111,8 +112,10 @@ WeldReport WeldVertices(const WeldOptions& options, SurfaceMesh* mesh) {
       ++report.num_repeated_index_triangles;
       continue;
     }
-    const double twice_area = (kept[t[1]] - kept[t[0]]).cross(kept[t[2]] - kept[t[0]]).norm();
-    if (twice_area <= tolerance * diagonal) {
+    // Height over the longest side = twice the area / that side's length.
+    const Eigen::Vector3d ab = kept[t[1]] - kept[t[0]], ac = kept[t[2]] - kept[t[0]];
+    const double longest = std::max({ab.norm(), ac.norm(), (ac - ab).norm()});
+    if (ab.cross(ac).norm() <= tolerance * longest) {
       ++report.num_zero_area_triangles;
       continue;
     }

@@ -18,7 +18,7 @@ struct WeldOptions {
 
 // What the weld changed; counts refer to the input mesh.
 struct WeldReport {
-  int num_merged_vertices = 0;          // Input vertices replaced by an earlier coincident one.
+  int num_merged_vertices = 0;           // Input vertices replaced by an earlier coincident one.
   int num_repeated_index_triangles = 0;  // Dropped: two corners are the same welded vertex.
   int num_zero_area_triangles = 0;       // Dropped: distinct corners but (near) collinear.
   int num_unreferenced_vertices = 0;     // Welded vertices no kept triangle uses; removed.
@@ -30,8 +30,8 @@ struct WeldReport {
 };
 
 // Welds `mesh` in place. A vertex merges into the first earlier kept vertex within the
-// tolerance (greedy, in input order). A triangle is zero-area when twice its area is at most
-// tolerance × diagonal, i.e. its height over its longest side is below the weld tolerance.
+// tolerance (greedy, in input order). A triangle is zero-area when its height over its longest
+// side is at most the weld tolerance: flat within the precision the weld assumes.
 // Vertices keep their first-seen order; triangles keep their order and winding.
 // CHECKs that `options` is valid and every index is in range.
 WeldReport WeldVertices(const WeldOptions& options, SurfaceMesh* mesh);

@@ -1,5 +1,8 @@
 #include "core/tet_mesh_io.h"
 
+#include <glog/logging.h>
+
+#include <Eigen/Dense>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -8,9 +11,6 @@
 #include <sstream>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Dense>
-#include <glog/logging.h>
 
 #include "core/atomic_file.h"
 
@@ -77,8 +77,8 @@ Status ReadInt(const TetGenLineReader& reader, const std::vector<std::string>& t
   return Status::Ok();
 }
 
-Status ReadDouble(const TetGenLineReader& reader, const std::vector<std::string>& tokens,
-                  size_t i, const std::string& field, double* value) {
+Status ReadDouble(const TetGenLineReader& reader, const std::vector<std::string>& tokens, size_t i,
+                  const std::string& field, double* value) {
   if (!ParseDouble(tokens[i], value)) {
     return reader.Error("expected a number " + field + ", got '" + tokens[i] + "'");
   }
@@ -135,8 +135,9 @@ Status ReadNodes(const std::string& path, TetGenMesh* data, int* first_index) {
   TetGenLineReader reader(path);
   if (!reader.is_open()) return Status::Error(path + ": cannot open: " + std::strerror(errno));
   std::vector<int> header = {0, 3, 0, 0};
-  if (Status s = ReadHeader(&reader, {"point count", "dimension", "attribute count",
-                                      "boundary marker flag"}, 1, &header);
+  if (Status s = ReadHeader(&reader,
+                            {"point count", "dimension", "attribute count", "boundary marker flag"},
+                            1, &header);
       !s.ok()) {
     return s;
   }
@@ -173,8 +174,8 @@ Status ReadNodes(const std::string& path, TetGenMesh* data, int* first_index) {
       }
     }
     if (has_markers) {
-      if (Status s = ReadInt(reader, tokens, expected - 1, "boundary marker",
-                             &data->node_markers[p]);
+      if (Status s =
+              ReadInt(reader, tokens, expected - 1, "boundary marker", &data->node_markers[p]);
           !s.ok()) {
         return s;
       }
@@ -188,8 +189,8 @@ Status ReadElements(const std::string& path, int first_index, TetGenMesh* data) 
   TetGenLineReader reader(path);
   if (!reader.is_open()) return Status::Error(path + ": cannot open: " + std::strerror(errno));
   std::vector<int> header = {0, 4, 0};
-  if (Status s = ReadHeader(&reader, {"tetrahedron count", "nodes per tetrahedron",
-                                      "attribute count"}, 1, &header);
+  if (Status s = ReadHeader(
+          &reader, {"tetrahedron count", "nodes per tetrahedron", "attribute count"}, 1, &header);
       !s.ok()) {
     return s;
   }
@@ -206,8 +207,8 @@ Status ReadElements(const std::string& path, int first_index, TetGenMesh* data) 
   // The .ele numbering follows the .node base; only the tet indices' own sequence is checked.
   int first_tet_index = -1;
   for (int t = 0; t < num_tets; ++t) {
-    if (Status s = ReadItemLine(&reader, "tetrahedron", t, num_tets, expected, &first_tet_index,
-                                &tokens);
+    if (Status s =
+            ReadItemLine(&reader, "tetrahedron", t, num_tets, expected, &first_tet_index, &tokens);
         !s.ok()) {
       return s;
     }

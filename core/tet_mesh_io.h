@@ -11,9 +11,8 @@
 #ifndef DEFORMPLAN_CORE_TET_MESH_IO_H_
 #define DEFORMPLAN_CORE_TET_MESH_IO_H_
 
-#include <string>
-
 #include <Eigen/Core>
+#include <string>
 
 #include "core/status.h"
 #include "core/tet_mesh.h"
@@ -21,10 +20,10 @@
 namespace deformplan {
 
 struct TetGenMesh {
-  TetMesh mesh;                      // Positively oriented, 0-based.
-  Eigen::MatrixXd node_attributes;   // A × V per-point attributes (A may be 0).
-  Eigen::VectorXi node_markers;      // V boundary markers; size 0 when the file has none.
-  Eigen::MatrixXd tet_attributes;    // B × E per-tet attributes (B may be 0); row 0 = region.
+  TetMesh mesh;                     // Positively oriented, 0-based.
+  Eigen::MatrixXd node_attributes;  // A × V per-point attributes (A may be 0).
+  Eigen::VectorXi node_markers;     // V boundary markers; size 0 when the file has none.
+  Eigen::MatrixXd tet_attributes;   // B × E per-tet attributes (B may be 0); row 0 = region.
   // Tets read with negative orientation whose corners 3 and 4 were swapped to meet the TetMesh
   // contract, since meshers differ in their orientation convention.
   int num_reoriented_tets = 0;

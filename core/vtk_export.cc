@@ -11,7 +11,8 @@ namespace {
 constexpr int kVtkTetra = 10;  // VTK's cell type id for a linear tetrahedron.
 
 bool EndsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 Status CheckFields(const std::string& path, const std::vector<VtkField>& fields, const char* kind,
@@ -19,8 +20,9 @@ Status CheckFields(const std::string& path, const std::vector<VtkField>& fields,
   for (const VtkField& f : fields) {
     const std::string what = path + ": " + kind + " field '" + f.name + "'";
     if (f.name.empty() || f.name.find_first_of(" \t\n\"'<>&") != std::string::npos) {
-      return Status::Error(what + ": the name must be non-empty without whitespace, quotes, "
-                                  "'<', '>' or '&'");
+      return Status::Error(what +
+                           ": the name must be non-empty without whitespace, quotes, "
+                           "'<', '>' or '&'");
     }
     if (f.values.rows() != 1 && f.values.rows() != 3) {
       return Status::Error(what + ": needs 1 or 3 components, got " +
@@ -132,8 +134,7 @@ std::string Xml(const TetMesh& mesh, const std::vector<VtkField>& point_data,
 }  // namespace
 
 Status WriteVtk(const std::string& path, const TetMesh& mesh,
-                const std::vector<VtkField>& point_data,
-                const std::vector<VtkField>& cell_data) {
+                const std::vector<VtkField>& point_data, const std::vector<VtkField>& cell_data) {
   const bool legacy = EndsWith(path, ".vtk");
   if (!legacy && !EndsWith(path, ".vtu")) {
     return Status::Error(path + ": unknown VTK extension (use .vtk or .vtu)");

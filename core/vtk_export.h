@@ -3,10 +3,9 @@
 #ifndef DEFORMPLAN_CORE_VTK_EXPORT_H_
 #define DEFORMPLAN_CORE_VTK_EXPORT_H_
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/status.h"
 #include "core/tet_mesh.h"

@@ -1,5 +1,7 @@
 #include "core/child_process.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -7,9 +9,6 @@
 #include <cstdlib>
 #include <thread>
 #include <vector>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 namespace deformplan {
 namespace {
@@ -26,8 +25,8 @@ TEST(ChildProcess, ReturnsTheChildsBytesEvenBeyondOnePipeBuffer) {
   // 1 MiB is far beyond the 64 KiB pipe buffer: the parent must read while the child writes.
   std::string big(1 << 20, '\0');
   for (size_t i = 0; i < big.size(); ++i) big[i] = static_cast<char>(i * 7919 % 251);
-  const StatusOr<std::string> r =
-      RunInChildProcess("test", [&big]() -> StatusOr<std::string> { return big; }, Limits(30));
+  const StatusOr<std::string> r = RunInChildProcess(
+      "test", [&big]() -> StatusOr<std::string> { return big; }, Limits(30));
   ASSERT_TRUE(r.ok()) << r.status().message();
   EXPECT_TRUE(r.value() == big);
 }

@@ -1,12 +1,15 @@
 #include "core/mesh_import.h"
 
-#include <filesystem>
-#include <fstream>
-#include <string>
-#include <vector>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <vector>
 
 namespace deformplan {
 namespace {
@@ -99,7 +102,8 @@ TEST(MeshImport, OpenMultiPartModelsReportTheirBoundary) {
     LOG(INFO) << name << ": " << r.num_meshes << " meshes, " << r.num_raw_vertices
               << " raw vertices, " << r.num_raw_triangles << " raw triangles, merged "
               << r.weld.num_merged_vertices << ", dropped " << r.weld.num_dropped_triangles()
-              << "\n" << MeshTopologySummary(r.topology);
+              << "\n"
+              << MeshTopologySummary(r.topology);
     EXPECT_FALSE(r.topology.closed) << name;
     EXPECT_GT(r.topology.num_boundary_edges, 0) << name;
     EXPECT_FALSE(r.topology.signed_volume.has_value()) << name;
@@ -129,10 +133,23 @@ TEST(MeshImport, EveryInvalidTestModelFailsNamingTheFile) {
 }
 
 TEST(MeshImport, ImporterCrashesBecomeErrors) {
-  ExpectFailureNaming(kModels + "/RAW/WithColor.raw", "crashed (signal");
-  ExpectFailureNaming(kModels + "/RAW/WithTexture.raw", "crashed (signal");
-  ExpectFailureNaming(kModels + "/OpenGEX/camera.ogex", "crashed (signal");
-  ExpectFailureNaming(kModels + "/OpenGEX/collada.ogex", "crashed (signal");
+  // Debian's assimp 5.2 segfaults in its RAW reader on these.
+  ExpectFailureNaming(kModels + "/RAW/WithColor.raw", "the importer crashed (signal 11");
+  ExpectFailureNaming(kModels + "/RAW/WithTexture.raw", "the importer crashed (signal 11");
+}
+
+TEST(MeshImport, OpenGexFilesWithCamerasLoadOnceCamerasAreRemoved) {
+  // With cameras kept, PreTransformVertices aborts on these (ai_assert "nullptr != nd").
+  const StatusOr<ImportedMesh> camera = ImportSurfaceMesh(kModels + "/OpenGEX/camera.ogex");
+  ASSERT_TRUE(camera.ok()) << camera.status().message();
+  const MeshTopology& t = camera.value().report.topology;
+  EXPECT_EQ(t.num_vertices, 8);
+  EXPECT_TRUE(t.closed);
+  // The file's cube has side 2; assimp applies its node transform in single precision.
+  EXPECT_NEAR(*t.signed_volume, 8.0, 8.0 * 4 * std::numeric_limits<float>::epsilon());
+  const StatusOr<ImportedMesh> collada = ImportSurfaceMesh(kModels + "/OpenGEX/collada.ogex");
+  ASSERT_TRUE(collada.ok()) << collada.status().message();
+  EXPECT_GT(collada.value().report.topology.num_triangles, 6000);
 }
 
 TEST(MeshImport, FilesystemProblemsAreCaughtBeforeTheImporter) {

@@ -1,10 +1,10 @@
 #include "core/mesh_units.h"
 
-#include <cmath>
-#include <limits>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
 
 namespace deformplan {
 namespace {
@@ -42,8 +42,8 @@ TEST(MeshUnits, ApplyScalesAboutTheOrigin) {
   o.target_height_m = 3.0;
   SurfaceMesh m = Box236();
   ASSERT_NEAR(ApplyMeshScale(o, &m).value(), 0.5, 1e-15);
-  EXPECT_TRUE(m.vertices.isApprox((Eigen::Matrix<double, 3, 2>() << 0.5, 1.5, 0.5, 2, 0.5, 3.5)
-                                      .finished()));
+  EXPECT_TRUE(m.vertices.isApprox(
+      (Eigen::Matrix<double, 3, 2>() << 0.5, 1.5, 0.5, 2, 0.5, 3.5).finished()));
   EXPECT_NEAR(m.vertices(2, 1) - m.vertices(2, 0), 3.0, 1e-15);
 }
 

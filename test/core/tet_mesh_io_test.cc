@@ -1,15 +1,13 @@
 #include "core/tet_mesh_io.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <Eigen/Dense>
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
-
-#include <Eigen/Dense>
 
 #include "core/box_tet_mesh.h"
 
@@ -101,7 +99,8 @@ TEST_F(TetMeshIoTest, ReadsOneBasedFilesWithCommentsAndFixesOrientation) {
 
 double TetVolume(const TetMesh& m, int t) {
   Eigen::Matrix3d edges;
-  for (int k = 0; k < 3; ++k) edges.col(k) = m.rest.col(m.tets(k + 1, t)) - m.rest.col(m.tets(0, t));
+  for (int k = 0; k < 3; ++k)
+    edges.col(k) = m.rest.col(m.tets(k + 1, t)) - m.rest.col(m.tets(0, t));
   return edges.determinant() / 6.0;
 }
 
@@ -129,8 +128,8 @@ TEST_F(TetMeshIoTest, ReadsRealTetGenOutput) {
 }
 
 TEST_F(TetMeshIoTest, ShortHeadersTakeTetGenDefaults) {
-  const StatusOr<TetGenMesh> m = ReadTetGen(
-      WritePair("short", "4\n0 0 0 0\n1 1 0 0\n2 0 1 0\n3 0 0 1\n", "1\n0 0 1 2 3\n"));
+  const StatusOr<TetGenMesh> m =
+      ReadTetGen(WritePair("short", "4\n0 0 0 0\n1 1 0 0\n2 0 1 0\n3 0 0 1\n", "1\n0 0 1 2 3\n"));
   ASSERT_TRUE(m.ok()) << m.status().message();
   EXPECT_EQ(m.value().node_attributes.rows(), 0);
   EXPECT_EQ(m.value().node_markers.size(), 0);
@@ -141,8 +140,7 @@ TEST_F(TetMeshIoTest, ShortHeadersTakeTetGenDefaults) {
 TEST_F(TetMeshIoTest, ReadErrorsNameFileLineAndReason) {
   const std::string ok_ele = "1 4 0\n0 0 1 2 3\n";
   const std::string node = "4 3 0 0\n0 0 0 0\n1 1 0 0\n2 0 1 0\n3 0 0 1\n";
-  ExpectReadError("4 3 0 0\n0 0 0 0\n1 1 0 0\n2 0 x 0\n3 0 0 1\n", ok_ele,
-                  {"bad.node:4:", "'x'"});
+  ExpectReadError("4 3 0 0\n0 0 0 0\n1 1 0 0\n2 0 x 0\n3 0 0 1\n", ok_ele, {"bad.node:4:", "'x'"});
   ExpectReadError("4 3 0 0\n0 0 0 0\n1 1 0 0\n", ok_ele, {"bad.node:3:", "2 of 4 points"});
   ExpectReadError("4 3 0 0\n0 0 0 0\n1 1 0\n2 0 1 0\n3 0 0 1\n", ok_ele,
                   {"bad.node:3:", "4 values, got 3"});
