@@ -53,6 +53,8 @@ TEST(MeshImport, BoxIsClosedWithUnitVolume) {
   const StatusOr<ImportedMesh> box = ImportSurfaceMesh(kModels + "/OBJ/box.obj");
   ASSERT_TRUE(box.ok()) << box.status().message();
   const MeshTopology& t = box.value().report.topology;
+  EXPECT_EQ(box.value().mesh.num_vertices(), 8);
+  EXPECT_EQ(box.value().mesh.num_triangles(), 12);
   EXPECT_EQ(t.num_vertices, 8);
   EXPECT_EQ(t.num_triangles, 12);
   EXPECT_TRUE(t.closed);
