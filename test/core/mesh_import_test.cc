@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <string>
 #include <vector>
@@ -166,6 +167,10 @@ TEST(MeshImport, BadContentsFailNamingTheFile) {
   const ScratchDir dir;
   // Not a mesh at all, under a name no reader claims.
   ExpectFailureNaming(dir.Write("notes.xyz123", "shopping list: eggs, milk\n"), "assimp");
+  // A good OBJ under the wrong extension: assimp trusts ".stl" and its STL reader rejects it.
+  std::ifstream box(kModels + "/OBJ/box.obj");
+  const std::string box_text((std::istreambuf_iterator<char>(box)), {});
+  ExpectFailureNaming(dir.Write("box.stl", box_text), "STL");
   // Text where a binary format is expected by extension.
   ExpectFailureNaming(dir.Write("text.3ds", "this is not a 3ds file\n"));
   // A binary STL whose header promises 12 triangles but holds one.
