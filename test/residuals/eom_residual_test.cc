@@ -1,14 +1,13 @@
 #include "residuals/eom_residual.h"
 
-#include <memory>
-#include <numeric>
 #include <random>
 
 #include <gtest/gtest.h>
 
-#include "core/box_tet_mesh.h"
-#include "core/linear_modal_model.h"
+#include <Eigen/Dense>
+
 #include "test/testing/cost_function_checker.h"
+#include "test/testing/small_linear_model.h"
 
 namespace deformplan {
 namespace {
@@ -18,26 +17,13 @@ using testing_util::RandomVector;
 
 const Eigen::Vector3d kGravity(0.0, 0.0, -9.81);
 
-// A 2 × 1 × 1-cell box (0.4 × 0.2 × 0.2 m) with uneven masses and a random 3-mode basis.
 struct Fixture {
-  TetMesh mesh = MakeBoxTetMesh({2, 1, 1}, {0.4, 0.2, 0.2});
-  std::unique_ptr<LinearModalModel> model;
+  std::unique_ptr<LinearModalModel> model = testing_util::MakeSmallLinearModel(kGravity);
   EomWeights weights;
 
   Fixture() {
-    std::mt19937 rng(3);
-    std::uniform_real_distribution<double> unit(-1.0, 1.0);
-    const int v = mesh.num_vertices();
-    const Eigen::VectorXd masses = Eigen::VectorXd::NullaryExpr(v, [&] { return 2.0 + unit(rng); });
-    const Eigen::MatrixXd basis =
-        Eigen::MatrixXd::NullaryExpr(3 * v, 3, [&] { return 0.2 * unit(rng); });
-    LinearModalModelOptions options;
-    options.gravity = kGravity;
-    model = std::move(LinearModalModel::Create(mesh.rest, masses, basis,
-                                               Eigen::Vector3d(40, 90, 150), options))
-                .value();
-    weights.kinetic_vertices.resize(v);
-    std::iota(weights.kinetic_vertices.begin(), weights.kinetic_vertices.end(), 0);
+    const int v = model->num_vertices();
+    weights.kinetic_vertices = testing_util::AllVertices(*model);
     weights.kinetic_weights = Eigen::VectorXd::Ones(v);
     weights.eom = 2.0;
     weights.dmp = 0.5;
@@ -52,12 +38,8 @@ struct Fixture {
     return frame;
   }
 
-  // Frame configuration at rest shape with translation c and rotation w.
   Eigen::VectorXd Pose(const Eigen::Vector3d& c, const Eigen::Vector3d& w) const {
-    Eigen::VectorXd p = Eigen::VectorXd::Zero(model->dof());
-    p.segment<3>(model->layout().c()) = c;
-    p.segment<3>(model->layout().w()) = w;
-    return p;
+    return testing_util::RigidPose(*model, c, w);
   }
 };
 

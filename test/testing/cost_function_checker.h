@@ -1,5 +1,5 @@
-// The one Jacobian check every residual uses: ceres::GradientChecker (central differences,
-// an independent code path from the analytic Jacobians) at seeded random points.
+// The one Jacobian check every residual uses: central differences of the residuals against
+// the analytic Jacobians, at seeded random points.
 #ifndef DEFORMPLAN_TEST_TESTING_COST_FUNCTION_CHECKER_H_
 #define DEFORMPLAN_TEST_TESTING_COST_FUNCTION_CHECKER_H_
 
@@ -7,52 +7,72 @@
 #include <random>
 #include <vector>
 
-#include <ceres/gradient_checker.h>
-#include <ceres/manifold.h>
+#include <ceres/cost_function.h>
+#include <ceres/types.h>
 #include <gtest/gtest.h>
 #include <Eigen/Core>
 
 namespace deformplan {
 namespace testing_util {
 
-// Checks `cost`'s Jacobians at `parameters` (one vector per block) against GradientChecker's
-// central differences: every entry within `relative_precision` × the block's largest entry.
+// Evaluates `cost` at `blocks`; fills the residuals and, when `jacobians` is non-null, one
+// row-major (residuals × block size) Jacobian per block.
+inline bool EvaluateCost(const ceres::CostFunction& cost, const std::vector<Eigen::VectorXd>& blocks,
+                         Eigen::VectorXd* residuals, std::vector<Eigen::MatrixXd>* jacobians) {
+  std::vector<const double*> pointers;
+  for (const Eigen::VectorXd& block : blocks) pointers.push_back(block.data());
+  residuals->resize(cost.num_residuals());
+  if (jacobians == nullptr) return cost.Evaluate(pointers.data(), residuals->data(), nullptr);
+  std::vector<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> rows;
+  std::vector<double*> jacobian_pointers;
+  for (const Eigen::VectorXd& block : blocks)
+    rows.emplace_back(cost.num_residuals(), block.size());
+  for (auto& m : rows) jacobian_pointers.push_back(m.data());
+  if (!cost.Evaluate(pointers.data(), residuals->data(), jacobian_pointers.data())) return false;
+  jacobians->assign(rows.begin(), rows.end());
+  return true;
+}
+
+// Checks `cost`'s analytic Jacobians at `parameters` (one vector per block) against central
+// differences of its residuals (an independent code path: residuals only, never the
+// Jacobians): every entry within `relative_precision` × the block's largest entry.
 inline void ExpectJacobiansMatchFiniteDifferences(const ceres::CostFunction& cost,
                                                   const std::vector<Eigen::VectorXd>& parameters,
                                                   double relative_precision = 1e-6) {
   ASSERT_EQ(parameters.size(), cost.parameter_block_sizes().size());
-  std::vector<const double*> blocks;
-  for (size_t b = 0; b < parameters.size(); ++b) {
+  for (size_t b = 0; b < parameters.size(); ++b)
     ASSERT_EQ(parameters[b].size(), cost.parameter_block_sizes()[b]) << "block " << b;
-    blocks.push_back(parameters[b].data());
-  }
-  ceres::NumericDiffOptions options;
-  options.relative_step_size = 1e-6;
-  // A typed null manifold list: a bare nullptr is ambiguous in Ceres 2.1.
-  const std::vector<const ceres::Manifold*> manifolds(parameters.size(), nullptr);
-  ceres::GradientChecker checker(&cost, &manifolds, options);
-  ceres::GradientChecker::ProbeResults results;
-  checker.Probe(blocks.data(), relative_precision, &results);
-  // GradientChecker's own verdict divides by each entry's magnitude, which flags round-off on
-  // entries that are exactly zero; compare each block relative to its largest entry instead.
-  double analytic = 0, numeric = 0;
+  Eigen::VectorXd residuals;
+  std::vector<Eigen::MatrixXd> analytic;
+  ASSERT_TRUE(EvaluateCost(cost, parameters, &residuals, &analytic)) << "evaluation failed";
+  double analytic_norm = 0, numeric_norm = 0;
   for (size_t b = 0; b < parameters.size(); ++b) {
-    const ceres::Matrix& a = results.jacobians[b];
-    const ceres::Matrix& n = results.numeric_jacobians[b];
-    const double scale = std::max({a.cwiseAbs().maxCoeff(), n.cwiseAbs().maxCoeff(), 1e-12});
+    Eigen::MatrixXd numeric(cost.num_residuals(), parameters[b].size());
+    for (Eigen::Index k = 0; k < parameters[b].size(); ++k) {
+      const double step = 1e-6 * std::max(1.0, std::abs(parameters[b][k]));
+      std::vector<Eigen::VectorXd> plus = parameters, minus = parameters;
+      plus[b][k] += step;
+      minus[b][k] -= step;
+      Eigen::VectorXd r_plus, r_minus;
+      ASSERT_TRUE(EvaluateCost(cost, plus, &r_plus, nullptr));
+      ASSERT_TRUE(EvaluateCost(cost, minus, &r_minus, nullptr));
+      numeric.col(k) = (r_plus - r_minus) / (2.0 * step);
+    }
+    const Eigen::MatrixXd& a = analytic[b];
+    const double scale = std::max({a.cwiseAbs().maxCoeff(), numeric.cwiseAbs().maxCoeff(), 1e-12});
     Eigen::Index row = 0, col = 0;
-    const double error = (a - n).cwiseAbs().maxCoeff(&row, &col);
+    const double error = (a - numeric).cwiseAbs().maxCoeff(&row, &col);
     EXPECT_LE(error, relative_precision * scale)
         << "block " << b << " entry (" << row << ", " << col << "): analytic " << a(row, col)
-        << ", numeric " << n(row, col) << "; relative error " << error / scale
+        << ", numeric " << numeric(row, col) << "; relative error " << error / scale
         << " against the block's largest entry " << scale;
-    analytic += a.norm();
-    numeric += n.norm();
+    analytic_norm += a.norm();
+    numeric_norm += numeric.norm();
   }
   // Guard against a vacuous pass: the Jacobian must not be identically zero unless the
   // numeric one is too.
-  if (numeric > 0) {
-    EXPECT_GT(analytic, 0.0) << "analytic Jacobians are all zero";
+  if (numeric_norm > 0) {
+    EXPECT_GT(analytic_norm, 0.0) << "analytic Jacobians are all zero";
   }
 }
 
