@@ -6,6 +6,7 @@
 #include <glog/logging.h>
 
 #include "core/centre_of_mass.h"
+#include "core/modal_potential.h"
 #include "core/rigid_motion.h"
 
 namespace deformplan {
@@ -48,13 +49,13 @@ StatusOr<std::unique_ptr<LinearModalModel>> LinearModalModel::Create(
 }
 
 LinearModalModel::LinearModalModel(Eigen::Matrix3Xd rest, Eigen::VectorXd masses,
-                                   Eigen::MatrixXd basis, Eigen::VectorXd stiffness,
+                                   Eigen::MatrixXd basis, const Eigen::VectorXd& stiffness,
                                    const LinearModalModelOptions& options)
     : rest_(std::move(rest)),
       masses_(std::move(masses)),
       total_mass_(masses_.sum()),
       basis_(std::move(basis)),
-      stiffness_(std::move(stiffness)),
+      stiffness_(stiffness.asDiagonal()),
       options_(options) {}
 
 void LinearModalModel::EvaluateVertices(const Eigen::VectorXd& p,
@@ -80,21 +81,7 @@ void LinearModalModel::EvaluateVertices(const Eigen::VectorXd& p,
 
 double LinearModalModel::Potential(const Eigen::VectorXd& p, Eigen::VectorXd* gradient,
                                    Eigen::MatrixXd* hessian) const {
-  const FrameLayout layout = this->layout();
-  CHECK_EQ(p.size(), layout.dof());
-  const Eigen::VectorXd u = p.head(layout.r);
-  const Eigen::Vector3d c = p.segment<3>(layout.c());
-  const Eigen::VectorXd lambda_u = stiffness_.cwiseProduct(u);
-  if (gradient != nullptr) {
-    gradient->setZero(layout.dof());
-    gradient->head(layout.r) = lambda_u;
-    gradient->segment<3>(layout.c()) = -total_mass_ * options_.gravity;
-  }
-  if (hessian != nullptr) {
-    hessian->setZero(layout.dof(), layout.dof());
-    hessian->topLeftCorner(layout.r, layout.r).diagonal() = stiffness_;
-  }
-  return 0.5 * u.dot(lambda_u) - total_mass_ * options_.gravity.dot(c);
+  return QuadraticModalPotential(stiffness_, total_mass_, options_.gravity, p, gradient, hessian);
 }
 
 }  // namespace deformplan

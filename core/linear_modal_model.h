@@ -32,7 +32,7 @@ class LinearModalModel final : public ReducedModel {
       const Eigen::Matrix3Xd& rest, const Eigen::VectorXd& masses, const Eigen::MatrixXd& basis,
       const Eigen::VectorXd& stiffness, const LinearModalModelOptions& options);
 
-  int num_modes() const override { return static_cast<int>(stiffness_.size()); }
+  int num_modes() const override { return static_cast<int>(stiffness_.rows()); }
   int num_vertices() const override { return static_cast<int>(rest_.cols()); }
   const Eigen::VectorXd& vertex_masses() const override { return masses_; }
   double total_mass() const override { return total_mass_; }
@@ -47,13 +47,13 @@ class LinearModalModel final : public ReducedModel {
 
  private:
   LinearModalModel(Eigen::Matrix3Xd rest, Eigen::VectorXd masses, Eigen::MatrixXd basis,
-                   Eigen::VectorXd stiffness, const LinearModalModelOptions& options);
+                   const Eigen::VectorXd& stiffness, const LinearModalModelOptions& options);
 
   Eigen::Matrix3Xd rest_;
   Eigen::VectorXd masses_;
   double total_mass_;
   Eigen::MatrixXd basis_;
-  Eigen::VectorXd stiffness_;
+  Eigen::MatrixXd stiffness_;  // r × r diagonal Λ.
   LinearModalModelOptions options_;
 };
 
