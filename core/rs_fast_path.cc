@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include <glog/logging.h>
 
@@ -61,9 +62,8 @@ StatusOr<std::unique_ptr<RsFastPath>> RsFastPath::Create(const FemModel& fem,
   std::unique_ptr<RsFastPath> out(new RsFastPath());
   out->num_modes_ = static_cast<int>(rs_basis.cols());
   out->rest_ = fem.mesh.rest.colwise() - CentreOfMass(fem.mesh.rest, fem.vertex_masses);
-  out->subspace_basis_ = subspace_basis;
-  RemoveMassWeightedMean(fem.vertex_masses, &out->subspace_basis_);
-  const Eigen::MatrixXd& u = out->subspace_basis_;
+  Eigen::MatrixXd u = subspace_basis;
+  RemoveMassWeightedMean(fem.vertex_masses, &u);
   const int m = static_cast<int>(u.cols());
 
   // Uᵀ L U = Σ_e V_e (G_e U_e)ᵀ (G_e U_e) over every element: the left side is exact, only the
@@ -99,6 +99,7 @@ StatusOr<std::unique_ptr<RsFastPath>> RsFastPath::Create(const FemModel& fem,
     out->maps_.push_back(MakeRsElementMap(g, ElementBasis(fem.mesh, e, rs_basis)));
     out->projections_.push_back(fem.element_volumes[e] * g * ElementBasis(fem.mesh, e, u));
   }
+  out->subspace_basis_ = std::move(u);
   return out;
 }
 

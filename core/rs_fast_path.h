@@ -64,7 +64,9 @@ class RsFastPath final : public RsReconstruction {
 
   int num_modes_ = 0;
   Eigen::Matrix3Xd rest_;            // 3 × V, centre of mass at the origin.
-  Eigen::MatrixXd subspace_basis_;   // 3V × m, mass-centred U.
+  // 3V × m, mass-centred U; row-major so the 3 × m block of one vertex is contiguous (K
+  // scattered vertices of a large mesh then cost K cache-friendly reads, not 3K strided ones).
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> subspace_basis_;
   std::vector<int> elements_;        // T
   Eigen::VectorXd weights_;          // |T|
   std::vector<RsElementMap> maps_;   // |T| of B_e (9 × r)
