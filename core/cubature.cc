@@ -174,39 +174,47 @@ Support TrainGreedy(const NormalizedProblem& problem, const CubatureOptions& opt
     Compact(&support);
     residual = problem.b - GatherColumns(problem.a, support.items) * support.v;
     support.error = residual.norm();
+    VLOG(2) << "cubature greedy: |T| = " << support.items.size() << ", error " << support.error;
   }
   return support;
 }
 
-// Solves the weighted non-negative Lasso on all items by coordinate descent on a working set,
-// growing the set with the items that violate optimality (Aᵀr ≤ λ penalty at a zero weight)
-// until none does. `x` (K) and `residual` = b − A x are warm starts and results.
+// Solves the weighted non-negative Lasso on all items by coordinate descent on a working set:
+// solve on the set, drop the items it zeroed, add the worst violators of optimality
+// (Aᵀr > λ penalty at a zero weight) from a full correlation pass, until none is left. Adding a
+// small batch per pass matters: neighbouring elements have nearly parallel columns, and adding
+// all violators at once floods the set with items the next solve zeroes again. `x` (K) and
+// `residual` = b − A x are warm starts and results; `working_set` holds the support on exit.
 void SolveLassoOnWorkingSet(const NormalizedProblem& problem, double lambda,
                             const Eigen::VectorXd& penalty, const CubatureOptions& options,
                             std::vector<int>* working_set, Eigen::VectorXd* x,
                             Eigen::VectorXd* residual) {
+  constexpr size_t kViolatorBatch = 32;
   const int k_items = static_cast<int>(problem.a.cols());
-  std::vector<bool> in_set(k_items, false);
-  for (const int k : *working_set) in_set[k] = true;
   const double step_tolerance = 1e-3 * options.tolerance;
-  while (true) {
+  std::vector<bool> in_set(k_items, false);
+  // Each pass costs one full correlation pass over A; the bound only guards against cycling.
+  constexpr int kMaxPasses = 200;
+  for (int pass = 0; pass < kMaxPasses; ++pass) {
     SolveNonNegativeLassoCd(problem.a, *working_set, lambda, penalty, options.max_sweeps,
                             step_tolerance, x, residual);
+    std::fill(in_set.begin(), in_set.end(), false);
+    working_set->erase(std::remove_if(working_set->begin(), working_set->end(),
+                                      [x](int k) { return (*x)(k) <= 0; }),
+                       working_set->end());
+    for (const int k : *working_set) in_set[k] = true;
     const Eigen::VectorXd c = Correlations(problem.a, *residual);
+    // With unit columns a zero item's coordinate step equals its excess, so items below the
+    // step tolerance would not move (exact duplicates of support items sit at excess ≈ 0).
     std::vector<std::pair<double, int>> violators;
     for (const int k : problem.candidates) {
       const double excess = c(k) - lambda * penalty(k);
-      if (!in_set[k] && excess > 0) violators.emplace_back(-excess, k);
+      if (!in_set[k] && excess > step_tolerance) violators.emplace_back(-excess, k);
     }
     if (violators.empty()) return;
-    // Add the worst violators only: at most as many as the set holds (at least 16), so the
-    // set stays near the support size instead of filling with items the next solve zeroes.
-    const size_t add = std::min(violators.size(), std::max<size_t>(16, working_set->size()));
+    const size_t add = std::min(violators.size(), kViolatorBatch);
     std::partial_sort(violators.begin(), violators.begin() + add, violators.end());
-    for (size_t i = 0; i < add; ++i) {
-      working_set->push_back(violators[i].second);
-      in_set[violators[i].second] = true;
-    }
+    for (size_t i = 0; i < add; ++i) working_set->push_back(violators[i].second);
   }
 }
 
@@ -224,10 +232,6 @@ Support TrainReweightedLasso(const NormalizedProblem& problem, const CubatureOpt
   std::vector<int> working_set;
   for (int step = 1; step <= options.max_lambda_steps; ++step) {
     const double lambda = lambda_max * std::pow(options.lambda_decay, step);
-    // Restart the working set from the current support; optimality checks re-add the rest.
-    working_set.clear();
-    for (int k = 0; k < k_items; ++k)
-      if (x(k) > 0) working_set.push_back(k);
     Eigen::VectorXd penalty = Eigen::VectorXd::Ones(k_items);
     for (int round = 0; round < options.reweighting_rounds; ++round) {
       if (round > 0) {
@@ -239,12 +243,14 @@ Support TrainReweightedLasso(const NormalizedProblem& problem, const CubatureOpt
       SolveLassoOnWorkingSet(problem, lambda, penalty, options, &working_set, &x, &residual);
       ++iterations;
     }
-    std::vector<int> items;
-    for (int k = 0; k < k_items; ++k)
-      if (x(k) > 0) items.push_back(k);
+    std::vector<int> items = working_set;
+    std::sort(items.begin(), items.end());
     if (static_cast<int>(items.size()) > options.max_support) break;  // Supports only grow.
     if (items.empty()) continue;
     Support refit = RefitSupport(problem, std::move(items));
+    VLOG(1) << "cubature lasso: λ/λ_max = " << lambda / lambda_max << ", Lasso support "
+            << working_set.size() << ", refit |T| = " << refit.items.size() << ", error "
+            << refit.error;
     const bool reached = refit.error <= options.tolerance;
     if (reached || refit.error < best.error) best = std::move(refit);
     if (reached) break;
