@@ -38,6 +38,9 @@ Eigen::Vector3d NearestEquivalentRotationVector(const Eigen::Vector3d& w,
 // Rewrites each column of a 3 × T sequence of rotation vectors as the equivalent closest to
 // the previous (already unwrapped) column, so a body rolling through many turns gets a
 // continuous w instead of jumps of 2π (as from RotationVectorFromMatrix per frame).
+// Caveat: at |w| = 2πk (k ≥ 1) ∂R/∂w loses rank in the directions perpendicular to w, so an
+// unwrapped w passing such a shell gives a locally rank-deficient Jacobian (harmless for a
+// damped solver; re-anchoring w per frame would avoid it).
 void UnwrapRotationVectors(Eigen::Matrix3Xd* rotation_vectors);
 
 }  // namespace deformplan
