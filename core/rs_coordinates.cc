@@ -105,13 +105,14 @@ void EvaluateRsElement(const RsElementMap& map, const Eigen::VectorXd& u, Deriva
       for (int c = 0; c < 9; ++c) x[c](k, m) = v[c];
     }
   }
-  jet->second.resize(9, r * r);
+  jet->second.resize(9, PackedSymmetricSize(r));
   Eigen::MatrixXd hessian(r, r);
   for (int c = 0; c < 9; ++c) {
     const Eigen::MatrixXd mixed = b_rotation.transpose() * (x[c] * b_stretch);
     hessian.noalias() = b_rotation.transpose() * (w[c] * b_rotation);
     hessian += mixed + mixed.transpose();
-    jet->second.row(c) = Eigen::Map<const Eigen::RowVectorXd>(hessian.data(), r * r);
+    for (int j = 0; j < r; ++j)
+      for (int i = 0; i <= j; ++i) jet->second(c, PackedSymmetricIndex(i, j)) = hessian(i, j);
   }
 }
 

@@ -28,8 +28,16 @@ RsElementMap MakeRsElementMap(const ElementGradientOperator& gradient,
 // S(σ): the symmetric 3 × 3 matrix of a stretch vector.
 Eigen::Matrix3d StretchMatrix(const Eigen::Matrix<double, 6, 1>& sigma);
 
-// vec F̃_e(u) (column-major 9) with, on request, ∂/∂u (9 × r) and ∂²/∂u² (9 × r², row c holds
-// ∂²(vec F̃)_c/∂u² as a column-major r × r matrix, so weighted sums over c are one product).
+// Symmetric r × r matrices (Hessians in u) are stored packed: the upper triangle column by
+// column, entry (i, j) with i ≤ j at j (j + 1) / 2 + i, r (r + 1) / 2 entries in all. Halves
+// the products and solves that carry second derivatives.
+inline int PackedSymmetricSize(int r) { return r * (r + 1) / 2; }
+inline int PackedSymmetricIndex(int i, int j) {
+  return i <= j ? j * (j + 1) / 2 + i : i * (i + 1) / 2 + j;
+}
+
+// vec F̃_e(u) (column-major 9) with, on request, ∂/∂u (9 × r) and ∂²/∂u² (9 × r(r+1)/2, row c
+// the packed Hessian of (vec F̃)_c, so weighted sums over c are one matrix product).
 struct RsElementJet {
   Eigen::Matrix<double, 9, 1> deformation;
   Eigen::Matrix<double, 9, Eigen::Dynamic> first;

@@ -64,11 +64,12 @@ void RsExactReconstruction::EvaluateShape(const Eigen::VectorXd& u,
   const int v = num_vertices();
   CHECK_EQ(u.size(), r);
   // Right-hand sides b = Σ_e V_e G_eᵀ vec F̃_e and its derivatives, side by side:
-  // column 0 the value, then r first derivatives, then r² second derivatives.
+  // column 0 the value, then r first derivatives, then r(r+1)/2 packed second derivatives.
   const bool first = derivatives != Derivatives::kNone;
   const bool second = derivatives == Derivatives::kFirstAndSecond;
   const int first_col = 1, second_col = 1 + (first ? r : 0);
-  const int cols = second_col + (second ? r * r : 0);
+  const int packed = PackedSymmetricSize(r);
+  const int cols = second_col + (second ? packed : 0);
   Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(3 * v, cols);
   Eigen::Matrix<double, 12, Eigen::Dynamic> local(12, cols);
   RsElementJet jet;
@@ -77,7 +78,7 @@ void RsExactReconstruction::EvaluateShape(const Eigen::VectorXd& u,
     const Eigen::Matrix<double, 12, 9>& gtv = weighted_gradient_transposes_[e];
     local.col(0) = gtv * jet.deformation;
     if (first) local.middleCols(first_col, r).noalias() = gtv * jet.first;
-    if (second) local.middleCols(second_col, r * r).noalias() = gtv * jet.second;
+    if (second) local.middleCols(second_col, packed).noalias() = gtv * jet.second;
     for (int a = 0; a < 4; ++a) rhs.middleRows<3>(3 * tets_(a, e)) += local.middleRows<3>(3 * a);
   }
   // G_e annihilates translations, so b ⟂ translations and the pinned solution satisfies the
@@ -97,7 +98,7 @@ void RsExactReconstruction::EvaluateShape(const Eigen::VectorXd& u,
     const auto rows = solution.middleRows<3>(3 * j);
     shape->positions.col(a) = rows.col(0);
     if (first) shape->jacobians[a] = rows.middleCols(first_col, r);
-    if (second) UnpackVertexHessian(rows.middleCols(second_col, r * r), r, &shape->hessians[a]);
+    if (second) UnpackVertexHessian(rows.middleCols(second_col, packed), r, &shape->hessians[a]);
   }
 }
 

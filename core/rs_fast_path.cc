@@ -123,7 +123,7 @@ void RsFastPath::EvaluateSubspaceCoordinates(const Eigen::VectorXd& u, Derivativ
   const bool second = derivatives == Derivatives::kFirstAndSecond;
   Eigen::VectorXd sum = Eigen::VectorXd::Zero(m);
   Eigen::MatrixXd sum_first = Eigen::MatrixXd::Zero(m, first ? r : 0);
-  Eigen::MatrixXd sum_second = Eigen::MatrixXd::Zero(m, second ? r * r : 0);
+  Eigen::MatrixXd sum_second = Eigen::MatrixXd::Zero(m, second ? PackedSymmetricSize(r) : 0);
   RsElementJet element;
   for (size_t k = 0; k < elements_.size(); ++k) {
     EvaluateRsElement(maps_[k], u, derivatives, &element);

@@ -20,8 +20,8 @@
 
 namespace deformplan {
 
-// z(u) (m) with, on request, ∂z/∂u (m × r) and ∂²z/∂u² (m × r², row α the column-major r × r
-// Hessian of z_α).
+// z(u) (m) with, on request, ∂z/∂u (m × r) and ∂²z/∂u² (m × r(r+1)/2, row α the packed
+// symmetric Hessian of z_α, see PackedSymmetricIndex).
 struct SubspaceJet {
   Eigen::VectorXd z;
   Eigen::MatrixXd first;

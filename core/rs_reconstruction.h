@@ -27,8 +27,8 @@ class RsReconstruction {
                              Derivatives derivatives, BodyShape* shape) const = 0;
 };
 
-// Writes the second derivatives of one vertex, given as 3 rows of r² (row a: column-major
-// ∂²(x̂_j)_a/∂u²), in BodyShape's 3r × r layout.
+// Writes the second derivatives of one vertex, given as 3 rows of r(r+1)/2 (row a: the packed
+// symmetric ∂²(x̂_j)_a/∂u², see PackedSymmetricIndex), in BodyShape's 3r × r layout.
 void UnpackVertexHessian(const Eigen::Ref<const Eigen::MatrixXd>& rows, int r,
                          Eigen::MatrixXd* hessian);
 

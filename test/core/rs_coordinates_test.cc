@@ -57,12 +57,13 @@ TEST(RsCoordinates, DeformationGradientDerivativesMatchCentralDifferences) {
     return Eigen::VectorXd(j.deformation);
   };
   EXPECT_TRUE(testing::CheckJacobian(deformation, jet.first, u, {}, "∂F̃/∂u"));
-  // Row c of jet.second is vec(∂²F̃_c/∂u²); column l of its r × r block is ∂/∂u_l of row c of
-  // jet.first, so the stacked check is over (c, k) pairs.
+  // Row c of jet.second is the packed ∂²F̃_c/∂u²; entry (k, l) is ∂/∂u_l of jet.first(c, k),
+  // so the stacked check is over (c, k) pairs.
   const int r = 4;
   Eigen::MatrixXd second(9 * r, r);
   for (int c = 0; c < 9; ++c)
-    second.middleRows(c * r, r) = Eigen::Map<const Eigen::MatrixXd>(jet.second.row(c).eval().data(), r, r);
+    for (int k = 0; k < r; ++k)
+      for (int l = 0; l < r; ++l) second(c * r + k, l) = jet.second(c, PackedSymmetricIndex(k, l));
   const auto first = [&](const Eigen::VectorXd& x) {
     RsElementJet j;
     EvaluateRsElement(map, x, Derivatives::kFirst, &j);
