@@ -5,6 +5,7 @@
 #include <set>
 
 #include <gtest/gtest.h>
+#include <tbb/parallel_for.h>
 
 #include "test/core/test_meshes.h"
 
@@ -58,6 +59,26 @@ TEST(DeformingSurface, RefitFrameAnswersLikeARebuiltOne) {
     // The untouched frames still answer for the rest shape.
     EXPECT_NEAR(surface.ClosestPoint(0, x)->distance,
                 BruteDistance(x, rest.vertices, rest.triangles), 1e-12);
+  }
+}
+
+TEST(DeformingSurface, FramesUpdateInParallel) {
+  std::mt19937 rng(4);
+  const SurfaceMesh rest = MakeLumpySphere(24, 12, 0.5, &rng);
+  const int frames = 8;
+  DeformingSurface surface(rest, frames);
+  auto positions = [&](int i) -> Eigen::Matrix3Xd {
+    return (rest.vertices * (1 + 0.1 * i)).colwise() + Eigen::Vector3d(0.2 * i, 0, 0);
+  };
+  tbb::parallel_for(0, frames, [&](int i) { surface.Update(i, positions(i)); });
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < frames; ++i) {
+    for (int n = 0; n < 20; ++n) {
+      const Eigen::Vector3d x(u(rng), u(rng), u(rng));
+      EXPECT_NEAR(surface.ClosestPoint(i, x)->distance,
+                  BruteDistance(x, positions(i), rest.triangles), 1e-12)
+          << "frame " << i;
+    }
   }
 }
 

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "core/scene_schema.h"
+#include "test/core/test_meshes.h"
 
 namespace deformplan {
 namespace {
@@ -179,43 +180,15 @@ TEST(Scene, SaveThenLoadGivesTheSameScene) {
   EXPECT_FALSE(again.value().environment.ground.has_value());
 }
 
-// Reads the v/f lines of a triangle OBJ (1-based indices, no slashes).
-SurfaceMesh ReadTriangleObj(const std::string& path) {
-  std::ifstream file(path);
-  std::vector<Eigen::Vector3d> v;
-  std::vector<Eigen::Vector3i> f;
-  std::string line;
-  while (std::getline(file, line)) {
-    std::istringstream in(line);
-    std::string tag;
-    in >> tag;
-    if (tag == "v") {
-      Eigen::Vector3d p;
-      in >> p.x() >> p.y() >> p.z();
-      v.push_back(p);
-    } else if (tag == "f") {
-      Eigen::Vector3i t;
-      in >> t.x() >> t.y() >> t.z();
-      f.push_back(t.array() - 1);
-    }
-  }
-  SurfaceMesh m;
-  m.vertices.resize(3, v.size());
-  m.triangles.resize(3, f.size());
-  for (size_t k = 0; k < v.size(); ++k) m.vertices.col(k) = v[k];
-  for (size_t k = 0; k < f.size(); ++k) m.triangles.col(k) = f[k];
-  return m;
-}
-
 TEST(Scene, ShippedMeshesAreClosedAndOutward) {
   // Environment::Create rejects open, inconsistently oriented or inward meshes.
   for (const char* name : {"letter_t.obj", "swimmer.obj"}) {
-    const SurfaceMesh mesh = ReadTriangleObj(kScenes + "/meshes/" + name);
+    const SurfaceMesh mesh = testing_meshes::ReadTriangleObj(kScenes + "/meshes/" + name);
     ASSERT_GT(mesh.num_triangles(), 0) << name;
     StatusOr<Environment> env = Environment::Create(std::nullopt, {{mesh, MeshPose()}});
     EXPECT_TRUE(env.ok()) << name << ": " << env.status().message();
   }
-  const SurfaceMesh t = ReadTriangleObj(kScenes + "/meshes/letter_t.obj");
+  const SurfaceMesh t = testing_meshes::ReadTriangleObj(kScenes + "/meshes/letter_t.obj");
   EXPECT_NEAR(t.vertices.row(2).maxCoeff() - t.vertices.row(2).minCoeff(), 0.5, 1e-12);
 }
 

@@ -5,8 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <random>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -116,6 +120,34 @@ inline double WindingNumber(const Eigen::Vector3d& x, const SurfaceMesh& m) {
                             la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la);
   }
   return total / (4 * M_PI);
+}
+
+// Reads the v/f lines of a triangle OBJ (1-based indices, no slashes).
+inline SurfaceMesh ReadTriangleObj(const std::string& path) {
+  std::ifstream file(path);
+  std::vector<Eigen::Vector3d> v;
+  std::vector<Eigen::Vector3i> f;
+  std::string line;
+  while (std::getline(file, line)) {
+    std::istringstream in(line);
+    std::string tag;
+    in >> tag;
+    if (tag == "v") {
+      Eigen::Vector3d p;
+      in >> p.x() >> p.y() >> p.z();
+      v.push_back(p);
+    } else if (tag == "f") {
+      Eigen::Vector3i t;
+      in >> t.x() >> t.y() >> t.z();
+      f.push_back(t.array() - 1);
+    }
+  }
+  SurfaceMesh m;
+  m.vertices.resize(3, v.size());
+  m.triangles.resize(3, f.size());
+  for (size_t k = 0; k < v.size(); ++k) m.vertices.col(k) = v[k];
+  for (size_t k = 0; k < f.size(); ++k) m.triangles.col(k) = f[k];
+  return m;
 }
 
 }  // namespace testing_meshes
