@@ -19,11 +19,13 @@ EomResidual::EomResidual(const ReducedModel& model, const EomWeights& weights,
   CHECK_EQ(frame_.contact_forces.cols(), static_cast<int>(frame_.contact_vertices.size()));
   CHECK_EQ(weights.kinetic_weights.size(), static_cast<int>(weights.kinetic_vertices.size()));
   CHECK(weights.eom > 0 && weights.dmp > 0);
+  CHECK_GT(weights.force_scale, 0.0);
   set_num_residuals(n);
   for (size_t b = 0; b < coefficients_.size(); ++b) mutable_parameter_block_sizes()->push_back(n);
   scale_.resize(n);
   scale_.head(r).setConstant(std::sqrt(weights.eom * weights.dmp / (weights.eom + weights.dmp)));
   scale_.tail(6).setConstant(std::sqrt(weights.eom));
+  scale_ /= weights.force_scale;
   vertices_ = weights.kinetic_vertices;
   vertices_.insert(vertices_.end(), frame_.contact_vertices.begin(),
                    frame_.contact_vertices.end());

@@ -23,6 +23,9 @@ struct EomFrameData {
 struct EomWeights {
   double eom = 1.0;  // λ_EOM.
   double dmp = 1.0;  // λ_DMP; the control q_i is eliminated in closed form against it.
+  // F_ref, N: residuals are divided by it, so that λ_EOM weighs the physics violation in
+  // units of a reference force (the planner uses the body's weight) against the task terms.
+  double force_scale = 1.0;
   // The kinetic sum Σ_k w_k m_k (...) runs over these vertices with these weights: all
   // vertices with unit weights, or a kinetic cubature set.
   std::vector<int> kinetic_vertices;
@@ -31,7 +34,7 @@ struct EomWeights {
 
 // g_i(p) = Σ_k w_k m_k (∂v_k/∂p)ᵀ A_k / h² + ∇P(p_{i+1}) − Σ_j (∂v_j/∂p)ᵀ f_j − [D(t_i); 0],
 // all derivatives at p_{i+1}, A_k = v_k(p_{i+1}) − 2 v_k(p_i) + v_k(p_{i−1}) (the discrete
-// acceleration times h²). The residual is S g_i with S = diag(s_u I_r, s_rigid I_6):
+// acceleration times h²). The residual is S g_i / F_ref with S = diag(s_u I_r, s_rigid I_6):
 // eliminating q_i = (λ_EOM a_i + λ_DMP D_i) / (λ_EOM + λ_DMP) (method.md §5.1) from
 // λ_EOM |a_i − q_i|² + λ_DMP |q_i − D_i|² leaves λ_EOM λ_DMP / (λ_EOM + λ_DMP) |a_i − D_i|²
 // on the actuated u-block, so s_u = sqrt of that; the rigid block (c, w) is unactuated and
@@ -50,6 +53,9 @@ class EomResidual final : public ceres::CostFunction {
   // The unweighted g_i without the control term (n): its u-block is the a_i of the Q-step,
   // its rigid block the "hand of god" force and torque the plan leans on.
   Eigen::VectorXd Force(double const* const* parameters) const;
+
+  // The diagonal of S / F_ref (n): the residual is scale() ⊙ g_i.
+  const Eigen::VectorXd& scale() const { return scale_; }
 
  private:
   // Coefficient of each block in A: {1, −2, 1}, or {1, −1} for the first frame.

@@ -27,6 +27,7 @@ struct Fixture {
     weights.kinetic_weights = Eigen::VectorXd::Ones(v);
     weights.eom = 2.0;
     weights.dmp = 0.5;
+    weights.force_scale = 1.0;
   }
 
   EomFrameData Frame(const Eigen::Matrix3Xd& forces, std::vector<int> vertices) const {

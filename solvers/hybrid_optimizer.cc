@@ -1,0 +1,170 @@
+#include "solvers/hybrid_optimizer.h"
+
+#include <chrono>
+
+#include <glog/logging.h>
+
+#include "core/contact_set.h"
+#include "solvers/contact_force_step.h"
+
+namespace deformplan {
+namespace {
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Candidate positions paired with each frame's forces: v_j(p_{i+1}) (3 × |candidates|).
+std::vector<Eigen::Matrix3Xd> CandidatePositions(const PlanProblem& plan,
+                                                 const Trajectory& frames) {
+  std::vector<Eigen::Matrix3Xd> positions(plan.num_frames);
+  for (int i = 0; i < plan.num_frames; ++i) {
+    VertexEvaluation eval;
+    plan.model->EvaluateVertices(frames.col(i + 1), plan.contact_candidates, Derivatives::kNone,
+                                 &eval);
+    positions[i] = eval.positions;
+  }
+  return positions;
+}
+
+// Convergence: the cost fell by less than the tolerance over the patience window.
+bool ShouldStop(const std::vector<OuterIterationLog>& log, const HybridOptions& options) {
+  if (static_cast<int>(log.size()) <= options.patience) return false;
+  const double before = log[log.size() - 1 - options.patience].total_cost;
+  const double now = log.back().total_cost;
+  return before - now <= options.relative_tolerance * before;
+}
+
+}  // namespace
+
+bool HybridOptions::IsValid(std::string* why) const {
+  auto fail = [&](const std::string& message) {
+    if (why != nullptr) *why = message;
+    return false;
+  };
+  if (outer_iterations < 1)
+    return fail("HybridOptions.outer_iterations = " + std::to_string(outer_iterations) +
+                " must be at least 1");
+  if (!(relative_tolerance >= 0))
+    return fail("HybridOptions.relative_tolerance = " + std::to_string(relative_tolerance) +
+                " must be non-negative");
+  if (patience < 1)
+    return fail("HybridOptions.patience = " + std::to_string(patience) + " must be at least 1");
+  return lm.IsValid(why) && qcqp.IsValid(why) && controller.IsValid(why);
+}
+
+const char* ToString(HybridStatus status) {
+  switch (status) {
+    case HybridStatus::kConverged: return "converged";
+    case HybridStatus::kMaxIterations: return "max_iterations";
+    case HybridStatus::kFailed: return "failed";
+  }
+  LOG(FATAL) << "unknown HybridStatus " << static_cast<int>(status);
+  return "";
+}
+
+StatusOr<HybridResult> RunHybridOptimizer(
+    const PlanProblem& plan, const HybridOptions& options, const Trajectory& initial,
+    const std::function<void(const OuterIterationLog&)>& progress) {
+  std::string why;
+  if (!plan.IsValid(&why)) return Status::Error(why);
+  if (!options.IsValid(&why)) return Status::Error(why);
+  if (initial.rows() != plan.dof() || initial.cols() != plan.num_frames + 1)
+    return Status::Error("initial trajectory is " + std::to_string(initial.rows()) + " x " +
+                         std::to_string(initial.cols()) + ", expected " +
+                         std::to_string(plan.dof()) + " x " + std::to_string(plan.num_frames + 1));
+  const auto start = std::chrono::steady_clock::now();
+
+  HybridResult result;
+  result.frames = initial;
+  result.frames.col(0) = plan.initial;
+  const bool has_contacts = plan.environment != nullptr && !plan.contact_candidates.empty();
+  const int num_candidates = static_cast<int>(plan.contact_candidates.size());
+
+  PlanState& state = result.state;
+  state.contacts.assign(plan.num_frames, {});
+  if (has_contacts)
+    state.forces.assign(plan.num_frames, Eigen::Matrix3Xd::Zero(3, num_candidates));
+  ContactSet contact_set(plan.num_frames, std::max(num_candidates, 1), plan.contact_set);
+  StatusOr<ContactForceStep> force_step = ContactForceStep::Create(plan, options.qcqp);
+  if (!force_step.ok()) return force_step.status();
+  ControllerStep controller(plan, options.controller);
+  if (has_contacts) {
+    contact_set.Update(*plan.environment, CandidatePositions(plan, result.frames), state.forces);
+    for (int i = 0; i < plan.num_frames; ++i) state.contacts[i] = contact_set.env_members(i);
+  }
+
+  double previous_tau = 0;
+  for (int k = 0; k < options.outer_iterations; ++k) {
+    OuterIterationLog entry;
+    entry.iteration = k;
+    const auto iteration_start = std::chrono::steady_clock::now();
+
+    // Q and W.
+    auto phase = std::chrono::steady_clock::now();
+    if (Status s = controller.Step(k, result.frames, state); !s.ok()) {
+      result.status = HybridStatus::kFailed;
+      result.message = "W-step: " + s.message();
+      break;
+    }
+    state.dmp_targets = controller.targets();
+    entry.dmp_cost = controller.dmp_cost();
+    entry.candidates = controller.num_candidates();
+    entry.tau = controller.tau();
+    if (k > 0 && entry.tau != 0 && std::abs(entry.tau - previous_tau) > 1e-3 * previous_tau)
+      entry.event += "tau changed; ";
+    previous_tau = entry.tau;
+    entry.seconds_controller = SecondsSince(phase);
+
+    // f_E.
+    phase = std::chrono::steady_clock::now();
+    if (has_contacts) {
+      const ContactForceStepReport report =
+          force_step.value().Solve(result.frames, state.dmp_targets, state.contacts, &state.forces);
+      entry.qcqp_failures = report.frames_failed;
+    }
+    entry.seconds_forces = SecondsSince(phase);
+
+    // P.
+    phase = std::chrono::steady_clock::now();
+    {
+      PlanObjective objective(plan, state, &result.frames);
+      StatusOr<MinimizerSummary> lm = SolveLevenbergMarquardt(options.lm, objective.problem());
+      if (!lm.ok()) {
+        result.status = HybridStatus::kFailed;
+        result.message = "P-step: " + lm.status().message();
+        break;
+      }
+      entry.terms = objective.TermCosts();
+    }
+    entry.seconds_trajectory = SecondsSince(phase);
+    for (const auto& [term, cost] : entry.terms) entry.total_cost += cost;
+
+    // Contact sets follow the new trajectory.
+    if (has_contacts) {
+      const ContactSetChange change = contact_set.Update(
+          *plan.environment, CandidatePositions(plan, result.frames), state.forces);
+      entry.contacts_added = change.added;
+      entry.contacts_removed = change.removed;
+      if (change.added + change.removed > 0) entry.event += "contacts changed; ";
+      for (int i = 0; i < plan.num_frames; ++i) {
+        state.contacts[i] = contact_set.env_members(i);
+        entry.contacts += static_cast<int>(state.contacts[i].size());
+      }
+    }
+    entry.seconds_total = SecondsSince(iteration_start);
+    result.log.push_back(entry);
+    if (progress) progress(entry);
+    if (ShouldStop(result.log, options)) {
+      result.status = HybridStatus::kConverged;
+      break;
+    }
+    result.status = HybridStatus::kMaxIterations;
+  }
+  result.dmp_parameters = controller.parameters();
+  result.tau = controller.tau();
+  result.wall_seconds = SecondsSince(start);
+  return result;
+}
+
+}  // namespace deformplan

@@ -1,0 +1,108 @@
+#include "solvers/plan_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/rotation.h"
+
+namespace deformplan {
+namespace {
+
+Eigen::Vector3d Com(const PlanProblem& plan, const Trajectory& frames, int i) {
+  return frames.col(i).segment<3>(plan.model->layout().c());
+}
+Eigen::Vector3d RotationVector(const PlanProblem& plan, const Trajectory& frames, int i) {
+  return frames.col(i).segment<3>(plan.model->layout().w());
+}
+
+std::map<std::string, TaskError> TaskErrors(const PlanProblem& plan, const Trajectory& frames) {
+  std::map<std::string, TaskError> errors;
+  const TaskSettings& task = plan.task;
+  const double h = plan.time_step;
+  if (task.com_target)
+    errors["com_target"] = {(Com(plan, frames, task.com_target->frame) - task.com_target->point).norm(), "m"};
+  if (task.height) {
+    const Eigen::Vector3d up = plan.gravity.norm() > 0 ? Eigen::Vector3d(-plan.gravity.normalized())
+                                                       : Eigen::Vector3d::UnitZ();
+    errors["height"] = {std::abs(up.dot(Com(plan, frames, task.height->frame)) - task.height->height), "m"};
+  }
+  if (task.com_velocity) {
+    double sum = 0;
+    const FrameRange& range = task.com_velocity->frames;
+    for (int i = range.first; i <= range.last; ++i)
+      sum += ((Com(plan, frames, i) - Com(plan, frames, i - 1)) / h - task.com_velocity->velocity).squaredNorm();
+    errors["com_velocity"] = {std::sqrt(sum / (range.last - range.first + 1)), "m/s"};
+  }
+  if (task.orientation) {
+    double worst = 0;
+    const Eigen::Matrix3d target = RotationFromVector(task.orientation->target);
+    for (int i = task.orientation->frames.first; i <= task.orientation->frames.last; ++i) {
+      const Eigen::Matrix3d relative = RotationFromVector(RotationVector(plan, frames, i)) * target.transpose();
+      worst = std::max(worst, RotationVectorFromMatrix(relative).norm());
+    }
+    errors["orientation"] = {worst, "rad"};
+  }
+  if (task.angular_velocity) {
+    double sum = 0;
+    const FrameRange& range = task.angular_velocity->frames;
+    for (int i = range.first; i <= range.last; ++i)
+      sum += ((RotationVector(plan, frames, i) - RotationVector(plan, frames, i - 1)) / h -
+              task.angular_velocity->angular_velocity).squaredNorm();
+    errors["angular_velocity"] = {std::sqrt(sum / (range.last - range.first + 1)), "rad/s"};
+  }
+  if (task.waypoints) {
+    double worst = 0;
+    for (const Waypoint& waypoint : task.waypoints->points)
+      worst = std::max(worst, (Com(plan, frames, waypoint.frame) - waypoint.point).norm());
+    errors["waypoints"] = {worst, "m"};
+  }
+  return errors;
+}
+
+}  // namespace
+
+PlanMetrics ComputePlanMetrics(const PlanProblem& plan, const Trajectory& frames,
+                               const PlanState& state) {
+  PlanMetrics metrics;
+  const ReducedModel& model = *plan.model;
+  const int r = model.num_modes();
+  const double mass = model.total_mass();
+  const double acceleration =
+      std::max(plan.gravity.norm(), plan.body_size / (plan.t_end() * plan.t_end()));
+  const double force_scale = mass * acceleration;
+  const double torque_scale = force_scale * plan.body_size;
+  double sum = 0;
+  for (int i = 0; i < plan.num_frames; ++i) {
+    const EomResidual equations(model, plan.eom, MakeEomFrameData(plan, state, i, Eigen::VectorXd::Zero(r)),
+                                i == 0);
+    const double* blocks[] = {frames.col(i + 1).data(), frames.col(i).data(),
+                              frames.col(i == 0 ? 0 : i - 1).data()};
+    const Eigen::VectorXd g = equations.Force(blocks);
+    sum += (g.segment<3>(r) / force_scale).squaredNorm() +
+           (g.segment<3>(r + 3) / torque_scale).squaredNorm();
+  }
+  metrics.rigid_residual_ratio = std::sqrt(sum / plan.num_frames);
+
+  if (plan.environment != nullptr && !state.forces.empty()) {
+    for (int i = 0; i < plan.num_frames; ++i) {
+      if (state.contacts[i].empty()) continue;
+      std::vector<int> vertices;
+      for (int c : state.contacts[i]) vertices.push_back(plan.contact_candidates[c]);
+      VertexEvaluation eval;
+      model.EvaluateVertices(frames.col(i + 1), vertices, Derivatives::kNone, &eval);
+      for (size_t k = 0; k < vertices.size(); ++k) {
+        const std::optional<EnvironmentPoint> nearest = plan.environment->Query(eval.positions.col(k));
+        if (!nearest) continue;
+        const Eigen::Vector3d f = state.forces[i].col(state.contacts[i][k]);
+        const double normal = nearest->normal.dot(f);
+        const double tangential = (f - normal * nearest->normal).norm();
+        metrics.max_cone_violation =
+            std::max({metrics.max_cone_violation, -normal, tangential - plan.friction * normal});
+      }
+    }
+  }
+  metrics.task_errors = TaskErrors(plan, frames);
+  return metrics;
+}
+
+}  // namespace deformplan

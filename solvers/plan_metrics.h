@@ -1,0 +1,35 @@
+// Physical quality figures of a finished plan, for summaries and tests.
+#ifndef DEFORMPLAN_SOLVERS_PLAN_METRICS_H_
+#define DEFORMPLAN_SOLVERS_PLAN_METRICS_H_
+
+#include <map>
+#include <string>
+
+#include "solvers/plan_objective.h"
+
+namespace deformplan {
+
+struct TaskError {
+  double value = 0;  // Distance from the term's target.
+  std::string unit;  // "m", "m/s", "rad" or "rad/s".
+};
+
+struct PlanMetrics {
+  // The "hand of god" a plan leans on: RMS over frames of the unactuated rigid block of the
+  // equations of motion (with the plan's contact forces, without control), the force part
+  // divided by the reference force F = M max(|g|, L/t_end²) and the torque part by F L, with
+  // L the body size: sqrt(|g_c/F|² + |g_w/(F L)|²) per frame. (Without gravity, as in a
+  // fluid, L/t_end² — the acceleration that moves the body its size over the horizon —
+  // replaces |g|.) The torque part is the generalized force on the rotation vector w.
+  double rigid_residual_ratio = 0;
+  // Largest friction-cone violation over frames and contacts, max(−f_n, |f_t| − μ f_n), N.
+  double max_cone_violation = 0;
+  std::map<std::string, TaskError> task_errors;  // One per task term present.
+};
+
+PlanMetrics ComputePlanMetrics(const PlanProblem& plan, const Trajectory& frames,
+                               const PlanState& state);
+
+}  // namespace deformplan
+
+#endif  // DEFORMPLAN_SOLVERS_PLAN_METRICS_H_

@@ -1,0 +1,198 @@
+#include "solvers/plan_objective.h"
+
+#include <ceres/manifold.h>
+#include <ceres/problem.h>
+#include <glog/logging.h>
+
+#include "residuals/contact_env_residual.h"
+#include "residuals/contact_shuffle_residual.h"
+#include "residuals/linear_task_residual.h"
+#include "residuals/obstacle_collision_residual.h"
+
+namespace deformplan {
+namespace {
+
+// The unit "up" direction: against gravity, or +z without gravity.
+Eigen::Vector3d Up(const Eigen::Vector3d& gravity) {
+  return gravity.norm() > 0 ? Eigen::Vector3d(-gravity.normalized()) : Eigen::Vector3d::UnitZ();
+}
+
+// Planar mode: the coordinates of p that stay constant (out-of-plane translation and
+// rotation about in-plane axes). Only axis-aligned plane normals are supported.
+std::vector<int> OutOfPlaneCoordinates(const FrameLayout& layout, const Eigen::Vector3d& normal) {
+  int axis = 0;
+  normal.cwiseAbs().maxCoeff(&axis);
+  std::vector<int> fixed = {layout.c() + axis};
+  for (int k = 0; k < 3; ++k)
+    if (k != axis) fixed.push_back(layout.w() + k);
+  return fixed;
+}
+
+}  // namespace
+
+EomFrameData MakeEomFrameData(const PlanProblem& plan, const PlanState& state, int i,
+                              const Eigen::VectorXd& dmp_target) {
+  EomFrameData frame;
+  frame.time_step = plan.time_step;
+  frame.dmp_target = dmp_target;
+  frame.contact_forces.resize(3, 0);
+  if (state.forces.empty()) return frame;
+  for (int c : state.contacts[i]) frame.contact_vertices.push_back(plan.contact_candidates[c]);
+  frame.contact_forces.resize(3, frame.contact_vertices.size());
+  for (size_t k = 0; k < state.contacts[i].size(); ++k)
+    frame.contact_forces.col(k) = state.forces[i].col(state.contacts[i][k]);
+  return frame;
+}
+
+const char* ToString(PlanTerm term) {
+  switch (term) {
+    case PlanTerm::kEom: return "eom";
+    case PlanTerm::kEnv: return "env";
+    case PlanTerm::kShuffle: return "shuffle";
+    case PlanTerm::kCollision: return "collision";
+    case PlanTerm::kComTarget: return "com_target";
+    case PlanTerm::kComVelocity: return "com_velocity";
+    case PlanTerm::kHeight: return "height";
+    case PlanTerm::kOrientation: return "orientation";
+    case PlanTerm::kAngularVelocity: return "angular_velocity";
+    case PlanTerm::kWaypoints: return "waypoints";
+  }
+  LOG(FATAL) << "unknown PlanTerm " << static_cast<int>(term);
+  return "";
+}
+
+PlanObjective::PlanObjective(const PlanProblem& problem, const PlanState& state,
+                             Trajectory* frames)
+    : plan_(problem), frames_(frames), problem_(std::make_unique<ceres::Problem>()) {
+  CHECK_EQ(frames->rows(), problem.dof());
+  CHECK_EQ(frames->cols(), problem.num_frames + 1);
+  CHECK_EQ(state.dmp_targets.cols(), problem.num_frames);
+  for (int i = 0; i <= problem.num_frames; ++i)
+    problem_->AddParameterBlock(frames->col(i).data(), problem.dof());
+  AddEquationsOfMotion(state);
+  AddContactTerms(state);
+  AddCollisionTerms();
+  AddTaskTerms();
+  problem_->SetParameterBlockConstant(frames->col(0).data());
+  if (problem.planar_normal) {
+    const std::vector<int> fixed = OutOfPlaneCoordinates(problem.model->layout(), *problem.planar_normal);
+    for (int i = 1; i <= problem.num_frames; ++i)
+      problem_->SetManifold(frames->col(i).data(), new ceres::SubsetManifold(problem.dof(), fixed));
+  }
+}
+
+PlanObjective::~PlanObjective() = default;
+
+void PlanObjective::Add(PlanTerm term, std::unique_ptr<ceres::CostFunction> cost,
+                        std::vector<int> frame_indices) {
+  std::vector<double*> blocks;
+  for (int i : frame_indices) blocks.push_back(frames_->col(i).data());
+  blocks_[term].push_back(problem_->AddResidualBlock(cost.release(), nullptr, blocks));
+}
+
+void PlanObjective::AddEquationsOfMotion(const PlanState& state) {
+  const ReducedModel& model = *plan_.model;
+  for (int i = 0; i < plan_.num_frames; ++i) {
+    EomFrameData frame = MakeEomFrameData(plan_, state, i, state.dmp_targets.col(i));
+    const bool first = i == 0;
+    Add(PlanTerm::kEom, std::make_unique<EomResidual>(model, plan_.eom, std::move(frame), first),
+        first ? std::vector<int>{1, 0} : std::vector<int>{i + 1, i, i - 1});
+  }
+}
+
+void PlanObjective::AddContactTerms(const PlanState& state) {
+  if (plan_.environment == nullptr || state.forces.empty()) return;
+  for (int i = 0; i < plan_.num_frames; ++i) {
+    for (int c : state.contacts[i]) {
+      const double magnitude = state.forces[i].col(c).norm();
+      if (magnitude == 0) continue;
+      const int vertex = plan_.contact_candidates[c];
+      if (plan_.weights.env > 0)
+        Add(PlanTerm::kEnv,
+            std::make_unique<ContactEnvResidual>(*plan_.model, *plan_.environment, vertex,
+                                                 magnitude, plan_.weights.env),
+            {i + 1});
+      if (plan_.weights.shuffle > 0) {
+        // The tangent plane at the contact's current closest point, held fixed in this step.
+        VertexEvaluation eval;
+        plan_.model->EvaluateVertices(frames_->col(i + 1), {vertex}, Derivatives::kNone, &eval);
+        const std::optional<EnvironmentPoint> nearest = plan_.environment->Query(eval.positions.col(0));
+        if (!nearest) continue;
+        Add(PlanTerm::kShuffle,
+            std::make_unique<ContactShuffleResidual>(*plan_.model, vertex, nearest->normal,
+                                                     magnitude, plan_.time_step,
+                                                     plan_.weights.shuffle),
+            {i + 1, i});
+      }
+    }
+  }
+}
+
+void PlanObjective::AddCollisionTerms() {
+  if (plan_.environment == nullptr || plan_.weights.collision <= 0) return;
+  // Every candidate in every frame: the hinge is zero (and cheap) away from the world, and
+  // LM may move any vertex into it during the step.
+  for (int i = 1; i <= plan_.num_frames; ++i)
+    for (int vertex : plan_.contact_candidates)
+      Add(PlanTerm::kCollision,
+          std::make_unique<ObstacleCollisionResidual>(*plan_.model, *plan_.environment, vertex,
+                                                      plan_.collision_margin,
+                                                      plan_.weights.collision),
+          {i});
+}
+
+void PlanObjective::AddTaskTerms() {
+  const FrameLayout layout = plan_.model->layout();
+  const TaskSettings& task = plan_.task;
+  if (task.com_target)
+    Add(PlanTerm::kComTarget,
+        MakeComTargetResidual(layout, task.com_target->point, task.com_target->weight),
+        {task.com_target->frame});
+  if (task.com_velocity)
+    for (int i = task.com_velocity->frames.first; i <= task.com_velocity->frames.last; ++i)
+      Add(PlanTerm::kComVelocity,
+          MakeComVelocityResidual(layout, task.com_velocity->velocity, plan_.time_step,
+                                  task.com_velocity->weight),
+          {i, i - 1});
+  if (task.height)
+    Add(PlanTerm::kHeight,
+        MakeHeightResidual(layout, Up(plan_.gravity), task.height->height, task.height->weight),
+        {task.height->frame});
+  if (task.orientation)
+    for (int i = std::max(1, task.orientation->frames.first); i <= task.orientation->frames.last; ++i)
+      Add(PlanTerm::kOrientation,
+          MakeOrientationResidual(layout, task.orientation->target, task.orientation->weight),
+          {i});
+  if (task.angular_velocity)
+    for (int i = task.angular_velocity->frames.first; i <= task.angular_velocity->frames.last; ++i)
+      Add(PlanTerm::kAngularVelocity,
+          MakeAngularVelocityResidual(layout, task.angular_velocity->angular_velocity,
+                                      plan_.time_step, task.angular_velocity->weight),
+          {i, i - 1});
+  if (task.waypoints)
+    for (const Waypoint& waypoint : task.waypoints->points)
+      Add(PlanTerm::kWaypoints,
+          MakeComTargetResidual(layout, waypoint.point, task.waypoints->weight),
+          {waypoint.frame});
+}
+
+std::map<PlanTerm, double> PlanObjective::TermCosts() {
+  std::map<PlanTerm, double> costs;
+  for (const auto& [term, blocks] : blocks_) {
+    ceres::Problem::EvaluateOptions options;
+    options.residual_blocks = blocks;
+    options.apply_loss_function = false;
+    double cost = 0;
+    CHECK(problem_->Evaluate(options, &cost, nullptr, nullptr, nullptr));
+    costs[term] = 2.0 * cost;
+  }
+  return costs;
+}
+
+double PlanObjective::TotalCost() {
+  double total = 0;
+  for (const auto& [term, cost] : TermCosts()) total += cost;
+  return total;
+}
+
+}  // namespace deformplan

@@ -1,0 +1,75 @@
+// The whole objective C(P, Q, f_E, W) of one state as a Ceres problem over the trajectory,
+// with each term's share (method.md §2). The P-step minimizes it; the logs report its terms.
+#ifndef DEFORMPLAN_SOLVERS_PLAN_OBJECTIVE_H_
+#define DEFORMPLAN_SOLVERS_PLAN_OBJECTIVE_H_
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "solvers/plan_problem.h"
+
+#include <ceres/problem.h>
+
+
+namespace deformplan {
+
+// Everything but P that the objective depends on, held fixed while P moves.
+struct PlanState {
+  Eigen::MatrixXd dmp_targets;  // r × T: D(t_i; W) for the equations of frames i = 0..T−1.
+  ContactForces forces;         // T entries (see plan_problem.h).
+  // C_ENV per frame: indices into PlanProblem::contact_candidates; C_SHUFFLE equals it.
+  std::vector<std::vector<int>> contacts;
+};
+
+// Frame i's equations-of-motion data: its contact members' vertices and forces under
+// `dmp_target`.
+EomFrameData MakeEomFrameData(const PlanProblem& plan, const PlanState& state, int frame,
+                              const Eigen::VectorXd& dmp_target);
+
+// The objective's terms, as named in logs and summaries.
+enum class PlanTerm {
+  kEom,              // C_EOM with Q eliminated (includes C_DMP's share).
+  kEnv,              // C_ENV.
+  kShuffle,          // C_SHUFFLE.
+  kCollision,        // Static-obstacle penetration.
+  kComTarget,        // Task terms follow.
+  kComVelocity,
+  kHeight,
+  kOrientation,
+  kAngularVelocity,
+  kWaypoints,
+};
+const char* ToString(PlanTerm term);
+
+// Owns a ceres::Problem whose parameter blocks are the columns of *frames (p_0 constant).
+class PlanObjective {
+ public:
+  PlanObjective(const PlanProblem& problem, const PlanState& state, Trajectory* frames);
+  ~PlanObjective();
+
+  ceres::Problem* problem() { return problem_.get(); }
+
+  // Σ |r|² of each term present (C's convention, twice Ceres' ½ Σ r²) at the current frames.
+  std::map<PlanTerm, double> TermCosts();
+  double TotalCost();
+
+ private:
+  void AddEquationsOfMotion(const PlanState& state);
+  void AddContactTerms(const PlanState& state);
+  void AddCollisionTerms();
+  void AddTaskTerms();
+  void Add(PlanTerm term, std::unique_ptr<ceres::CostFunction> cost, std::vector<int> frames);
+
+  const PlanProblem& plan_;
+  Trajectory* frames_;
+  std::unique_ptr<ceres::Problem> problem_;
+  std::map<PlanTerm, std::vector<ceres::ResidualBlockId>> blocks_;
+};
+
+}  // namespace deformplan
+
+#endif  // DEFORMPLAN_SOLVERS_PLAN_OBJECTIVE_H_

@@ -1,0 +1,41 @@
+#include "solvers/plan_problem.h"
+
+#include <sstream>
+
+namespace deformplan {
+
+bool PlanProblem::IsValid(std::string* why) const {
+  std::ostringstream message;
+  if (model == nullptr) {
+    message << "PlanProblem.model is null";
+  } else if (num_frames < 1) {
+    message << "PlanProblem.num_frames = " << num_frames << " must be at least 1";
+  } else if (!(time_step > 0)) {
+    message << "PlanProblem.time_step = " << time_step << " must be positive";
+  } else if (initial.size() != model->dof()) {
+    message << "PlanProblem.initial has " << initial.size() << " entries, expected "
+            << model->dof();
+  } else if (!contact_candidates.empty() && environment == nullptr) {
+    message << "PlanProblem has contact candidates but no environment";
+  } else if (environment != nullptr && !(friction > 0)) {
+    message << "PlanProblem.friction = " << friction << " must be positive with contacts";
+  } else if (!(eom.eom > 0) || !(eom.dmp > 0)) {
+    message << "PlanProblem.eom weights (" << eom.eom << ", " << eom.dmp << ") must be positive";
+  } else if (eom.kinetic_vertices.empty() ||
+             eom.kinetic_weights.size() != static_cast<int>(eom.kinetic_vertices.size())) {
+    message << "PlanProblem.eom kinetic set is empty or its weights do not match";
+  } else if (dmp.num_outputs != model->num_modes()) {
+    message << "PlanProblem.dmp.num_outputs = " << dmp.num_outputs << ", expected r = "
+            << model->num_modes();
+  } else if (!(body_size > 0)) {
+    message << "PlanProblem.body_size = " << body_size << " must be positive";
+  } else {
+    std::string dmp_why;
+    if (dmp.IsValid(&dmp_why)) return true;
+    message << "PlanProblem.dmp: " << dmp_why;
+  }
+  if (why != nullptr) *why = message.str();
+  return false;
+}
+
+}  // namespace deformplan

@@ -1,0 +1,54 @@
+// What one spacetime optimization solves: the body's reduced model, its environment, the
+// horizon, the task and the weights (method.md §2). Built from a Scene by the tools.
+#ifndef DEFORMPLAN_SOLVERS_PLAN_PROBLEM_H_
+#define DEFORMPLAN_SOLVERS_PLAN_PROBLEM_H_
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/contact_set.h"
+#include "core/dmp.h"
+#include "core/environment.h"
+#include "core/reduced_model.h"
+#include "core/scene.h"
+#include "residuals/eom_residual.h"
+
+namespace deformplan {
+
+struct PlanProblem {
+  const ReducedModel* model = nullptr;        // Not owned; must outlive the optimizer.
+  const Environment* environment = nullptr;   // Static world; null for a fluid-only scene.
+  std::vector<int> contact_candidates;        // Surface vertices that may touch the world.
+  double friction = 0.7;                      // Coulomb μ > 0.
+  int num_frames = 40;                        // T: frames 0..T, p_0 given and held fixed.
+  double time_step = 0.025;                   // h, s.
+  Eigen::VectorXd initial;                    // p_0 (n); the body starts at rest.
+  Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);
+  double body_size = 1.0;                     // Bounding-box diagonal, m (torque scale).
+  EomWeights eom;                             // λ_EOM, λ_DMP, kinetic vertex set.
+  PhysicsWeights weights;                     // env, shuffle, collision (eom/dmp from `eom`).
+  ContactSetOptions contact_set;
+  double collision_margin = 0.005;            // δ, m.
+  TaskSettings task;
+  DmpShape dmp;                               // num_outputs = r; t_end = T h if non-periodic.
+  std::optional<Eigen::Vector3d> planar_normal;  // Restrict motion to this vertical plane.
+
+  int dof() const { return model->dof(); }
+  double t_end() const { return num_frames * time_step; }
+  // False, naming the field and value, when a field is inconsistent.
+  bool IsValid(std::string* why) const;
+};
+
+// Frame configurations over the horizon: column i is p_i, i = 0..T (n × (T + 1)).
+using Trajectory = Eigen::MatrixXd;
+
+// External (contact) forces: forces[i] is 3 × |contact_candidates|, the force f_E,j,i on
+// candidate j in frame i's equations (acting at v_j(p_{i+1})), zero off the contact set.
+using ContactForces = std::vector<Eigen::Matrix3Xd>;
+
+}  // namespace deformplan
+
+#endif  // DEFORMPLAN_SOLVERS_PLAN_PROBLEM_H_
