@@ -53,6 +53,11 @@ enum class CubatureMethod {
   // Run both and keep the smaller support that meets the tolerance (else the lower error).
   kBestOfBoth,
 };
+// Choosing (test/benchmarks/cubature_benchmark.cc, 30 720 elements, d = 20, S = 100, tolerance
+// 1e-2): the Lasso kept 147 elements at ~15× the time of greedy NNLS, which kept 170. The Lasso
+// spends its time in full correlation passes along the λ path; prefer kGreedyNnls (with
+// greedy_candidates) when training time matters more than the last few percent of support.
+
 
 // "ReweightedLasso", "GreedyNnls" or "BestOfBoth".
 const char* CubatureMethodName(CubatureMethod method);
