@@ -1,5 +1,8 @@
 #include "core/cubature.h"
 
+#include <glog/logging.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -7,9 +10,6 @@
 #include <random>
 #include <sstream>
 #include <utility>
-
-#include <glog/logging.h>
-#include <tbb/parallel_for.h>
 
 #include "core/nnls.h"
 
@@ -21,10 +21,10 @@ namespace {
 // relative error; then every column is scaled to unit norm, so one Lasso penalty fits all
 // items whatever their size. Weights in these units are v_k = w_k · column_norms_k.
 struct NormalizedProblem {
-  Eigen::MatrixXd a;              // n × K, n = d·S, unit (or zero) columns.
-  Eigen::VectorXd b;              // n, the scaled full sums; |b| = 1.
-  Eigen::VectorXd column_norms;   // K norms of the scaled columns before normalization.
-  std::vector<int> candidates;    // Items with a non-zero column, ascending.
+  Eigen::MatrixXd a;             // n × K, n = d·S, unit (or zero) columns.
+  Eigen::VectorXd b;             // n, the scaled full sums; |b| = 1.
+  Eigen::VectorXd column_norms;  // K norms of the scaled columns before normalization.
+  std::vector<int> candidates;   // Items with a non-zero column, ascending.
 };
 
 // A support in normalized units with its training error |b − A_T v|.
@@ -119,7 +119,6 @@ Support TrainGreedy(const NormalizedProblem& problem, const CubatureOptions& opt
   std::vector<int> pool = problem.candidates;
   std::vector<bool> in_support(k_items, false);
   Support support;
-  support.v.resize(0);
   Eigen::MatrixXd gram(0, 0);  // A_Tᵀ A_T, grown and shrunk with the support.
   Eigen::VectorXd h(0);        // A_Tᵀ b.
   Eigen::VectorXd residual = problem.b;
@@ -164,8 +163,10 @@ Support TrainGreedy(const NormalizedProblem& problem, const CubatureOptions& opt
     // Items whose weight dropped to zero leave the support (and may come back later).
     std::vector<int> keep;
     for (int i = 0; i <= m; ++i) {
-      if (support.v(i) > 0) keep.push_back(i);
-      else in_support[support.items[i]] = false;
+      if (support.v(i) > 0)
+        keep.push_back(i);
+      else
+        in_support[support.items[i]] = false;
     }
     const Eigen::VectorXi keep_index =
         Eigen::Map<const Eigen::VectorXi>(keep.data(), static_cast<Eigen::Index>(keep.size()));
@@ -332,16 +333,15 @@ StatusOr<CubatureResult> TrainCubature(const CubatureSamples& training,
   if (!options.IsValid(&why)) return Status::Error("TrainCubature: " + why);
   if (training.num_items() < 1 || training.dimension() < 1 || training.num_samples() < 1)
     return Status::Error("TrainCubature: training samples must have K, d, S ≥ 1, got K = " +
-                         std::to_string(training.num_items()) + ", d = " +
-                         std::to_string(training.dimension()) + ", S = " +
-                         std::to_string(training.num_samples()));
+                         std::to_string(training.num_items()) +
+                         ", d = " + std::to_string(training.dimension()) +
+                         ", S = " + std::to_string(training.num_samples()));
   if (heldout != nullptr && (heldout->num_items() != training.num_items() ||
                              heldout->dimension() != training.dimension()))
-    return Status::Error("TrainCubature: held-out samples have K = " +
-                         std::to_string(heldout->num_items()) + ", d = " +
-                         std::to_string(heldout->dimension()) + ", training has K = " +
-                         std::to_string(training.num_items()) + ", d = " +
-                         std::to_string(training.dimension()));
+    return Status::Error(
+        "TrainCubature: held-out samples have K = " + std::to_string(heldout->num_items()) +
+        ", d = " + std::to_string(heldout->dimension()) + ", training has K = " +
+        std::to_string(training.num_items()) + ", d = " + std::to_string(training.dimension()));
   StatusOr<NormalizedProblem> problem = BuildProblem(training);
   if (!problem.ok()) return problem.status();
 
@@ -402,8 +402,8 @@ StatusOr<double> CubatureRelativeError(const CubatureSamples& samples,
                          " indices but " + std::to_string(weights.size()) + " weights");
   for (const int k : indices)
     if (k < 0 || k >= samples.num_items())
-      return Status::Error("CubatureRelativeError: index " + std::to_string(k) +
-                           " outside [0, " + std::to_string(samples.num_items()) + ")");
+      return Status::Error("CubatureRelativeError: index " + std::to_string(k) + " outside [0, " +
+                           std::to_string(samples.num_items()) + ")");
   const int s_count = samples.num_samples();
   if (s_count < 1) return Status::Error("CubatureRelativeError: no samples");
   std::vector<double> relative(s_count);
@@ -427,15 +427,13 @@ StatusOr<double> CubatureRelativeError(const CubatureSamples& samples,
   return std::sqrt(sum_squares / s_count);
 }
 
-StatusOr<Eigen::MatrixXd> SampleModalCoordinates(const Eigen::VectorXd& frequencies,
-                                                 double scale, int num_samples, uint64_t seed) {
-  if (frequencies.size() < 1)
-    return Status::Error("SampleModalCoordinates: frequencies is empty");
+StatusOr<Eigen::MatrixXd> SampleModalCoordinates(const Eigen::VectorXd& frequencies, double scale,
+                                                 int num_samples, uint64_t seed) {
+  if (frequencies.size() < 1) return Status::Error("SampleModalCoordinates: frequencies is empty");
   for (Eigen::Index k = 0; k < frequencies.size(); ++k)
     if (!(frequencies(k) > 0) || !std::isfinite(frequencies(k)))
       return Status::Error("SampleModalCoordinates: frequencies[" + std::to_string(k) +
-                           "] must be positive and finite, got " +
-                           std::to_string(frequencies(k)));
+                           "] must be positive and finite, got " + std::to_string(frequencies(k)));
   if (!(scale > 0) || !std::isfinite(scale))
     return Status::Error("SampleModalCoordinates: scale must be positive, got " +
                          std::to_string(scale));

@@ -6,11 +6,10 @@
 #ifndef DEFORMPLAN_CORE_CUBATURE_H_
 #define DEFORMPLAN_CORE_CUBATURE_H_
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/status.h"
 
@@ -58,7 +57,6 @@ enum class CubatureMethod {
 // spends its time in full correlation passes along the λ path; prefer kGreedyNnls (with
 // greedy_candidates) when training time matters more than the last few percent of support.
 
-
 // "ReweightedLasso", "GreedyNnls" or "BestOfBoth".
 const char* CubatureMethodName(CubatureMethod method);
 
@@ -89,12 +87,12 @@ struct CubatureOptions {
 };
 
 struct CubatureResult {
-  std::vector<int> indices;   // T, ascending item indices.
-  Eigen::VectorXd weights;    // |T| weights, each > 0, in the order of `indices`.
-  double fraction = 0.0;      // |T| / K.
-  double train_error = 0.0;   // RMS relative error on the training samples.
-  double heldout_error = 0.0; // Same on the held-out samples (NaN when none were given).
-  int iterations = 0;         // Outer iterations: λ steps × reweightings, or greedy steps.
+  std::vector<int> indices;        // T, ascending item indices.
+  Eigen::VectorXd weights;         // |T| weights, each > 0, in the order of `indices`.
+  double fraction = 0.0;           // |T| / K.
+  double train_error = 0.0;        // RMS relative error on the training samples.
+  double heldout_error = 0.0;      // Same on the held-out samples (NaN when none were given).
+  int iterations = 0;              // Outer iterations: λ steps × reweightings, or greedy steps.
   bool reached_tolerance = false;  // train_error ≤ options.tolerance.
   CubatureMethod method = CubatureMethod::kGreedyNnls;  // The method that produced T.
 };
@@ -117,8 +115,8 @@ StatusOr<double> CubatureRelativeError(const CubatureSamples& samples,
 // σ_k = scale · ω_min / ω_k, so the stiffest modes get the smallest amplitudes and the softest
 // (ω_min; ω_1 when sorted) gets `scale`. `frequencies` (r) must be positive; scale > 0, S ≥ 1.
 // Returns r × S, one pose per column; deterministic for a given seed.
-StatusOr<Eigen::MatrixXd> SampleModalCoordinates(const Eigen::VectorXd& frequencies,
-                                                 double scale, int num_samples, uint64_t seed);
+StatusOr<Eigen::MatrixXd> SampleModalCoordinates(const Eigen::VectorXd& frequencies, double scale,
+                                                 int num_samples, uint64_t seed);
 
 }  // namespace deformplan
 

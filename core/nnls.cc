@@ -1,10 +1,10 @@
 #include "core/nnls.h"
 
-#include <algorithm>
-#include <cmath>
+#include <glog/logging.h>
 
 #include <Eigen/Cholesky>
-#include <glog/logging.h>
+#include <algorithm>
+#include <cmath>
 
 namespace deformplan {
 namespace {
@@ -57,7 +57,7 @@ NnlsSummary SolveNnlsNormal(const Eigen::MatrixXd& gram, const Eigen::VectorXd& 
       int blocking = -1;
       for (int i = 0; i < m; ++i) {
         if (!passive[i] || z(i) > 0) continue;
-        const double step = (*x)(i) / ((*x)(i) - z(i));
+        const double step = (*x)(i) / ((*x)(i)-z(i));
         if (step < alpha) alpha = step, blocking = i;
       }
       if (blocking < 0) {
@@ -100,8 +100,8 @@ Eigen::VectorXd SolveNnls(const Eigen::MatrixXd& a, const Eigen::VectorXd& b,
 }
 
 NnlsSummary SolveNonNegativeLassoCd(const Eigen::MatrixXd& a, const std::vector<int>& columns,
-                                    double lambda, const Eigen::VectorXd& penalty,
-                                    int max_sweeps, double step_tolerance, Eigen::VectorXd* x,
+                                    double lambda, const Eigen::VectorXd& penalty, int max_sweeps,
+                                    double step_tolerance, Eigen::VectorXd* x,
                                     Eigen::VectorXd* residual) {
   CHECK(x != nullptr && residual != nullptr);
   CHECK_EQ(x->size(), a.cols());

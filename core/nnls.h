@@ -2,9 +2,8 @@
 #ifndef DEFORMPLAN_CORE_NNLS_H_
 #define DEFORMPLAN_CORE_NNLS_H_
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 namespace deformplan {
 
@@ -33,8 +32,8 @@ Eigen::VectorXd SolveNnls(const Eigen::MatrixXd& a, const Eigen::VectorXd& b,
 // equal b − A x on entry (warm start) and is kept equal to it. Stops when a sweep moves no
 // coordinate by more than `step_tolerance`, or after `max_sweeps` sweeps.
 NnlsSummary SolveNonNegativeLassoCd(const Eigen::MatrixXd& a, const std::vector<int>& columns,
-                                    double lambda, const Eigen::VectorXd& penalty,
-                                    int max_sweeps, double step_tolerance, Eigen::VectorXd* x,
+                                    double lambda, const Eigen::VectorXd& penalty, int max_sweeps,
+                                    double step_tolerance, Eigen::VectorXd* x,
                                     Eigen::VectorXd* residual);
 
 }  // namespace deformplan

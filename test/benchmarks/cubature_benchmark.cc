@@ -7,17 +7,16 @@
 // held-out poses. Stored training matrix: 30 720 × 20 × 100 doubles = 492 MB.
 //
 // Run: ./build/test/benchmarks/deformplan_cubature_benchmark  (GLOG_v=1 logs the λ path)
+#include <benchmark/benchmark.h>
+#include <glog/logging.h>
+
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <benchmark/benchmark.h>
-#include <glog/logging.h>
-
-#include <Eigen/Dense>
 
 #include "core/box_tet_mesh.h"
 #include "core/cubature.h"
@@ -81,7 +80,8 @@ const Problem& GetProblem() {
       }
       p->volumes(e) = edges.determinant() / 6.0;
       for (int i = 0; i < kModes; ++i) {
-        const Eigen::Vector3d phase = M_PI * waves[i].second.cwiseProduct(centroid).cwiseQuotient(size);
+        const Eigen::Vector3d phase =
+            M_PI * waves[i].second.cwiseProduct(centroid).cwiseQuotient(size);
         p->modes(i, e) = std::cos(phase.x()) * std::cos(phase.y()) * std::cos(phase.z());
       }
     }
@@ -110,9 +110,9 @@ void BM_TrainCubature(benchmark::State& state) {
     CHECK(trained.ok()) << trained.status().message();
     result = std::move(trained).value();
   }
-  state.SetLabel(std::string(CubatureMethodName(options.method)) + " K=" +
-                 std::to_string(problem.training->num_items()) + " d=" +
-                 std::to_string(kModes) + " S=100+50");
+  state.SetLabel(std::string(CubatureMethodName(options.method)) +
+                 " K=" + std::to_string(problem.training->num_items()) +
+                 " d=" + std::to_string(kModes) + " S=100+50");
   state.counters["tolerance"] = options.tolerance;
   state.counters["support"] = static_cast<double>(result.indices.size());
   state.counters["fraction_pct"] = 100.0 * result.fraction;

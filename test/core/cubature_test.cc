@@ -1,16 +1,15 @@
 #include "core/cubature.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
 #include <random>
 #include <set>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
-
-#include <Eigen/Dense>
 
 #include "core/box_tet_mesh.h"
 
@@ -42,8 +41,7 @@ void ExpectWellFormed(const CubatureResult& result, const CubatureSamples& train
 
 // K items, each a positive multiple of one of `basis` random contributions: the full sum is
 // exactly Σ_b (Σ_{k of b} c_k) g_b, so one item per basis vector represents it.
-std::vector<Eigen::MatrixXd> ScaledCopies(int basis, int items, int d, int samples,
-                                          uint64_t seed) {
+std::vector<Eigen::MatrixXd> ScaledCopies(int basis, int items, int d, int samples, uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> scale(0.1, 3.0);
   std::vector<int> owner(items);
@@ -82,7 +80,7 @@ TEST_P(CubatureMethodTest, RecoversAnExactlyRepresentableSum) {
 // Items g_k(s) = Φ_k c(s) with a latent c ∈ R^q: every sample lies in the same q-dimensional
 // family, so weights that fit the training samples carry over to unseen c.
 std::vector<Eigen::MatrixXd> LatentSamples(const std::vector<Eigen::MatrixXd>& phi, int samples,
-                                            std::mt19937_64* rng) {
+                                           std::mt19937_64* rng) {
   const int d = static_cast<int>(phi.front().rows()), q = static_cast<int>(phi.front().cols());
   std::vector<Eigen::MatrixXd> out;
   for (int s = 0; s < samples; ++s) {
@@ -354,8 +352,7 @@ TEST(SampleModalCoordinates, RejectsBadInput) {
   EXPECT_THAT(SampleModalCoordinates(Eigen::Vector3d(1.0, 0.0, 2.0), 1.0, 5, 1).status().message(),
               HasSubstr("frequencies[1]"));
   EXPECT_THAT(SampleModalCoordinates(good, 0.0, 5, 1).status().message(), HasSubstr("scale"));
-  EXPECT_THAT(SampleModalCoordinates(good, 1.0, 0, 1).status().message(),
-              HasSubstr("num_samples"));
+  EXPECT_THAT(SampleModalCoordinates(good, 1.0, 0, 1).status().message(), HasSubstr("num_samples"));
 }
 
 }  // namespace

@@ -1,13 +1,12 @@
 // The kinetic term of C_EOM as a cubature over vertices (method.md §2, §6): items are the
 // vertices j, contributing m_j (∂v_j/∂p)ᵀ A_j with A_j = v_j(p_{i+1}) − 2 v_j(p_i) + v_j(p_{i−1}),
 // evaluated through a real ReducedModel.
-#include <memory>
-#include <random>
-#include <vector>
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <memory>
+#include <random>
+#include <vector>
 
 #include "core/box_tet_mesh.h"
 #include "core/cubature.h"
@@ -86,10 +85,10 @@ TEST(KineticCubature, ReproducesTheMassWeightedVertexSumOnHeldOutFrames) {
   Eigen::MatrixXd basis = Eigen::MatrixXd::Zero(3 * v_count, r);
   for (int j = 0; j < v_count; ++j) {
     const Eigen::Vector3d x = mesh.rest.col(j);
-    basis(3 * j + 2, 0) = x.x() * x.x();  // bend in z along x
-    basis(3 * j + 1, 1) = x.x() * x.x();  // bend in y along x
+    basis(3 * j + 2, 0) = x.x() * x.x();                                        // bend in z along x
+    basis(3 * j + 1, 1) = x.x() * x.x();                                        // bend in y along x
     basis.block<3, 1>(3 * j, 2) = x.x() * Eigen::Vector3d(0.0, -x.z(), x.y());  // twist
-    basis(3 * j + 0, 3) = x.y() * x.z();  // shear
+    basis(3 * j + 0, 3) = x.y() * x.z();                                        // shear
   }
   const Eigen::VectorXd stiffness = (Eigen::VectorXd(r) << 1.0, 2.0, 5.0, 9.0).finished();
   StatusOr<std::unique_ptr<LinearModalModel>> model = LinearModalModel::Create(

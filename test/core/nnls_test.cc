@@ -1,12 +1,11 @@
 #include "core/nnls.h"
 
-#include <limits>
-#include <numeric>
-#include <random>
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <limits>
+#include <numeric>
+#include <random>
 
 namespace deformplan {
 namespace {
@@ -131,8 +130,7 @@ TEST(NonNegativeLassoCd, WithoutPenaltyAgreesWithNnls) {
   std::vector<int> columns(6);
   std::iota(columns.begin(), columns.end(), 0);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(6), residual = b;
-  SolveNonNegativeLassoCd(a, columns, 0.0, Eigen::VectorXd::Ones(6), 100000, 1e-14, &x,
-                          &residual);
+  SolveNonNegativeLassoCd(a, columns, 0.0, Eigen::VectorXd::Ones(6), 100000, 1e-14, &x, &residual);
   EXPECT_LT((x - BruteForceNnls(a, b)).norm(), 1e-8);
 }
 
