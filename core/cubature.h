@@ -52,10 +52,11 @@ enum class CubatureMethod {
   // Run both and keep the smaller support that meets the tolerance (else the lower error).
   kBestOfBoth,
 };
-// Choosing (test/benchmarks/cubature_benchmark.cc, 30 720 elements, d = 20, S = 100, tolerance
-// 1e-2): the Lasso kept 147 elements at ~15× the time of greedy NNLS, which kept 170. The Lasso
-// spends its time in full correlation passes along the λ path; prefer kGreedyNnls (with
-// greedy_candidates) when training time matters more than the last few percent of support.
+// Choosing (test/benchmarks/cubature_benchmark.cc: 30 720 elements, d = 20, 100 training and
+// 50 held-out poses, 2 shared cores): at tolerance 1e-2 the Lasso kept 153 elements (held-out
+// error 1.00e-2) in 46 s, greedy NNLS 170 (1.40e-2) in 8 s; at 1e-3, 290 (1.36e-3) in 237 s
+// versus 309 (1.93e-3) in 13 s. The Lasso spends its time in full correlation passes along the
+// λ path: prefer kGreedyNnls (with greedy_candidates on huge K) when training time matters.
 
 // "ReweightedLasso", "GreedyNnls" or "BestOfBoth".
 const char* CubatureMethodName(CubatureMethod method);

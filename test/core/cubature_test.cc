@@ -264,6 +264,19 @@ TEST(Cubature, GreedyOnRandomCandidateSubsetsStillMeetsTheTolerance) {
   EXPECT_TRUE(result.value().reached_tolerance);
 }
 
+TEST(Cubature, TrainingIsDeterministic) {
+  const TetMesh mesh = MakeBoxTetMesh({12, 10, 10}, {1.0, 1.0, 1.0});  // 7200 elements
+  const PolynomialIntegrand training(mesh, 20, 47);
+  CubatureOptions options;
+  options.method = CubatureMethod::kReweightedLasso;
+  options.tolerance = 1e-4;
+  const StatusOr<CubatureResult> first = TrainCubature(training, nullptr, options);
+  const StatusOr<CubatureResult> second = TrainCubature(training, nullptr, options);
+  ASSERT_TRUE(first.ok() && second.ok());
+  EXPECT_EQ(first.value().indices, second.value().indices);
+  EXPECT_EQ(first.value().weights, second.value().weights);
+}
+
 TEST(Cubature, RejectsInvalidOptions) {
   const DenseCubatureSamples training(ScaledCopies(2, 10, 3, 4, 5));
   struct Case {
