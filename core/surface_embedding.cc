@@ -65,12 +65,65 @@ class TetGrid {
   std::vector<int> tets_;
 };
 
+// Barycentric weights of the point of triangle (a, b, c) closest to p, by the Voronoi region
+// of p: a corner, an edge or the interior (Ericson, Real-Time Collision Detection, 5.1.5).
+Eigen::Vector3d ClosestInTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                                  const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a;
+  const double d1 = ab.dot(p - a), d2 = ac.dot(p - a);
+  if (d1 <= 0 && d2 <= 0) return {1, 0, 0};
+  const double d3 = ab.dot(p - b), d4 = ac.dot(p - b);
+  if (d3 >= 0 && d4 <= d3) return {0, 1, 0};
+  const double d5 = ab.dot(p - c), d6 = ac.dot(p - c);
+  if (d6 >= 0 && d5 <= d6) return {0, 0, 1};
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+    const double v = d1 / (d1 - d3);
+    return {1 - v, v, 0};
+  }
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+    const double w = d2 / (d2 - d6);
+    return {1 - w, 0, w};
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return {0, 1 - w, w};
+  }
+  const double v = vb / (va + vb + vc), w = vc / (va + vb + vc);
+  return {1 - v - w, v, w};
+}
+
+// Tet weights of the point of tet x (corners as columns) closest to p, which lies outside it:
+// the closest point is on one of the four faces.
+Eigen::Vector4d ClosestInTet(const Eigen::Vector3d& p, const Eigen::Matrix<double, 3, 4>& x,
+                             double* distance) {
+  Eigen::Vector4d best;
+  *distance = std::numeric_limits<double>::infinity();
+  for (int skip = 0; skip < 4; ++skip) {
+    int corner[3], n = 0;
+    for (int k = 0; k < 4; ++k)
+      if (k != skip) corner[n++] = k;
+    const Eigen::Vector3d w =
+        ClosestInTriangle(p, x.col(corner[0]), x.col(corner[1]), x.col(corner[2]));
+    const Eigen::Vector3d q = w[0] * x.col(corner[0]) + w[1] * x.col(corner[1]) +
+                              w[2] * x.col(corner[2]);
+    if ((q - p).norm() < *distance) {
+      *distance = (q - p).norm();
+      best.setZero();
+      for (int k = 0; k < 3; ++k) best[corner[k]] = w[k];
+    }
+  }
+  return best;
+}
+
 // One vertex's binding while searching.
 struct Candidate {
   int tet = -1;
   Eigen::Vector4d weights = Eigen::Vector4d::Zero();
-  double min_weight = -std::numeric_limits<double>::infinity();  // Before clamping.
-  double distance = std::numeric_limits<double>::infinity();     // After clamping.
+  double min_weight = -std::numeric_limits<double>::infinity();  // Of the vertex itself.
+  double distance = std::numeric_limits<double>::infinity();     // To the bound point.
 };
 
 }  // namespace
@@ -108,19 +161,18 @@ StatusOr<SurfaceEmbedding> EmbedSurface(const TetMesh& mesh, const SurfaceMesh& 
 
   const auto consider = [&](int t, const Eigen::Vector3d& x, Candidate* best) {
     const Eigen::Vector3d w123 = inverse[t] * (x - mesh.rest.col(mesh.tets(0, t)));
-    Eigen::Vector4d w(1.0 - w123.sum(), w123.x(), w123.y(), w123.z());
+    const Eigen::Vector4d w(1.0 - w123.sum(), w123.x(), w123.y(), w123.z());
     const double min_weight = w.minCoeff();
     if (min_weight >= -options.tolerance) {
       if (min_weight > best->min_weight) *best = {t, w, min_weight, 0.0};
       return;
     }
-    w = w.cwiseMax(0.0);
-    w /= w.sum();
-    Eigen::Vector3d p = Eigen::Vector3d::Zero();
-    for (int k = 0; k < 4; ++k) p += w[k] * mesh.rest.col(mesh.tets(k, t));
-    const double distance = (p - x).norm();
-    if (best->min_weight < -options.tolerance && distance < best->distance)
-      *best = {t, w, min_weight, distance};
+    if (best->min_weight >= -options.tolerance) return;  // Already inside another tet.
+    Eigen::Matrix<double, 3, 4> corners;
+    for (int k = 0; k < 4; ++k) corners.col(k) = mesh.rest.col(mesh.tets(k, t));
+    double distance;
+    const Eigen::Vector4d closest = ClosestInTet(x, corners, &distance);
+    if (distance < best->distance) *best = {t, closest, min_weight, distance};
   };
 
   SurfaceEmbedding embedding;

@@ -20,13 +20,13 @@ struct SurfaceEmbeddingOptions {
 
 struct SurfaceEmbeddingReport {
   int num_outside = 0;        // Vertices inside no tet, bound to the nearest one instead.
-  double max_distance = 0.0;  // Largest |vertex − its embedded position| over those, meters.
+  double max_distance = 0.0;  // Largest distance from such a vertex to the mesh, meters.
 };
 
 // For every vertex of `surface`, finds a tet whose weights are all ≥ −tolerance (the one with
 // the largest smallest weight among candidates). A vertex outside every tet is bound to the
-// tet whose clamped weights (negative ones set to 0, renormalized) give the closest point,
-// and the distance is reported. Weights always sum to 1 and are ≥ −tolerance. Candidate tets
+// closest point of the mesh, with that point's weights in its tet (all ≥ 0), and the
+// distance is reported. Weights always sum to 1 and are ≥ −tolerance. Candidate tets
 // come from a uniform grid of tet bounding boxes searched in growing rings, so the cost is
 // about O(V_s + E). Errors for an invalid surface, an empty tet mesh or degenerate tets.
 StatusOr<SurfaceEmbedding> EmbedSurface(const TetMesh& mesh, const SurfaceMesh& surface,

@@ -64,7 +64,9 @@ TEST(VoxelTetrahedralizer, BoxVolumeIsWithinTheShellBoundAndConverges) {
     const double error = v.volume - exact;
     EXPECT_GE(error, 0) << "resolution " << resolution;
     EXPECT_LE(error, BoxShell(size, std::sqrt(3.0) * v.report.voxel_size));
-    if (previous_error > 0) EXPECT_LT(error, 0.7 * previous_error) << resolution;
+    if (previous_error > 0) {
+      EXPECT_LT(error, 0.7 * previous_error) << resolution;
+    }
     previous_error = error;
   }
 }
@@ -80,7 +82,9 @@ TEST(VoxelTetrahedralizer, SphereVolumeIsWithinTheShellBoundAndConverges) {
     const double eps = std::sqrt(3.0) * v.report.voxel_size;
     EXPECT_GE(error, 0) << "resolution " << resolution;
     EXPECT_LE(v.volume, 4.0 / 3.0 * M_PI * std::pow(radius + eps, 3));
-    if (previous_error > 0) EXPECT_LT(error, 0.7 * previous_error) << resolution;
+    if (previous_error > 0) {
+      EXPECT_LT(error, 0.7 * previous_error) << resolution;
+    }
     previous_error = error;
   }
 }
