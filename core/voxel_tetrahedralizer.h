@@ -26,7 +26,7 @@ struct VoxelTetrahedralizerOptions {
   // true: join every separate piece to the largest one by a one-cell-wide bridge of cells
   // (the body stays one piece and no part is lost); false: drop all but the largest piece.
   bool connect_components = true;
-  // Refuse grids larger than this many cells (memory: ~10 bytes per cell).
+  // Refuse grids larger than this many cells (peak memory is about 40 bytes per cell).
   int max_cells = 50'000'000;
 
   bool IsValid(std::string* why) const;

@@ -1,5 +1,7 @@
 #include "core/surface_embedding.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "core/box_tet_mesh.h"
@@ -52,21 +54,25 @@ TEST(SurfaceEmbedding, GridCornersAndFacesAreInside) {
     EXPECT_LT((Embedded(mesh, e.value(), v) - points.col(v)).norm(), 1e-12);
 }
 
-// A point 0.3 above the middle of the top face of a unit box binds to the face point below.
-TEST(SurfaceEmbedding, OutsideVertexBindsToTheNearestTetAndReportsTheDistance) {
+// Outside a unit box, a point 0.3 above the middle of the top face binds to the face point
+// below it, and a point at (−0.2, −0.2, −0.2) to the corner at distance 0.2 √3.
+TEST(SurfaceEmbedding, OutsideVertexBindsToTheClosestPointAndReportsTheDistance) {
   const TetMesh mesh = MakeBoxTetMesh({3, 3, 3}, {1, 1, 1});
-  Eigen::Matrix3Xd points(3, 2);
-  points << 0.5, 0.2,  //
-      0.5, 0.2,        //
-      1.3, 0.2;
+  Eigen::Matrix3Xd points(3, 3);
+  points << 0.5, -0.2, 0.2,  //
+      0.5, -0.2, 0.2,        //
+      1.3, -0.2, 0.2;
   SurfaceEmbeddingReport report;
   const StatusOr<SurfaceEmbedding> e = EmbedSurface(mesh, Points(points), {}, &report);
   ASSERT_TRUE(e.ok());
-  EXPECT_EQ(report.num_outside, 1);
-  EXPECT_NEAR(report.max_distance, 0.3, 1e-12);
-  EXPECT_GE(e.value().barycentric.col(0).minCoeff(), 0.0);
-  EXPECT_NEAR(e.value().barycentric.col(0).sum(), 1.0, 1e-12);
-  EXPECT_LT((Embedded(mesh, e.value(), 0) - Eigen::Vector3d(0.5, 0.5, 1.0)).norm(), 1e-12);
+  EXPECT_EQ(report.num_outside, 2);
+  EXPECT_NEAR(report.max_distance, 0.2 * std::sqrt(3.0), 1e-12);
+  const Eigen::Vector3d closest[2] = {{0.5, 0.5, 1.0}, {0, 0, 0}};
+  for (int v = 0; v < 2; ++v) {
+    EXPECT_GE(e.value().barycentric.col(v).minCoeff(), 0.0);
+    EXPECT_NEAR(e.value().barycentric.col(v).sum(), 1.0, 1e-12);
+    EXPECT_LT((Embedded(mesh, e.value(), v) - closest[v]).norm(), 1e-12) << v;
+  }
 }
 
 TEST(SurfaceEmbedding, RejectsEmptyMeshAndBadTolerance) {
