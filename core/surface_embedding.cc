@@ -5,8 +5,8 @@
 #include <limits>
 #include <vector>
 
-#include <Eigen/Dense>
 #include <tbb/parallel_for.h>
+#include <Eigen/Dense>
 
 #include "core/surface_mesh_validation.h"
 
@@ -107,8 +107,8 @@ Eigen::Vector4d ClosestInTet(const Eigen::Vector3d& p, const Eigen::Matrix<doubl
       if (k != skip) corner[n++] = k;
     const Eigen::Vector3d w =
         ClosestInTriangle(p, x.col(corner[0]), x.col(corner[1]), x.col(corner[2]));
-    const Eigen::Vector3d q = w[0] * x.col(corner[0]) + w[1] * x.col(corner[1]) +
-                              w[2] * x.col(corner[2]);
+    const Eigen::Vector3d q =
+        w[0] * x.col(corner[0]) + w[1] * x.col(corner[1]) + w[2] * x.col(corner[2]);
     if ((q - p).norm() < *distance) {
       *distance = (q - p).norm();
       best.setZero();

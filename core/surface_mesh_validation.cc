@@ -8,8 +8,7 @@ Status ValidateSurfaceMesh(const SurfaceMesh& surface) {
   if (surface.num_triangles() == 0) return Status::Error("SurfaceMesh.triangles is empty");
   for (int v = 0; v < surface.num_vertices(); ++v) {
     if (!surface.vertices.col(v).allFinite()) {
-      return Status::Error("SurfaceMesh.vertices column " + std::to_string(v) +
-                           " is not finite");
+      return Status::Error("SurfaceMesh.vertices column " + std::to_string(v) + " is not finite");
     }
   }
   for (int f = 0; f < surface.num_triangles(); ++f) {
@@ -17,8 +16,8 @@ Status ValidateSurfaceMesh(const SurfaceMesh& surface) {
       const int v = surface.triangles(c, f);
       if (v < 0 || v >= surface.num_vertices()) {
         return Status::Error("SurfaceMesh.triangles(" + std::to_string(c) + ", " +
-                             std::to_string(f) + ") = " + std::to_string(v) +
-                             " is outside [0, " + std::to_string(surface.num_vertices()) + ")");
+                             std::to_string(f) + ") = " + std::to_string(v) + " is outside [0, " +
+                             std::to_string(surface.num_vertices()) + ")");
       }
     }
   }

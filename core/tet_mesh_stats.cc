@@ -7,8 +7,8 @@
 #include <numeric>
 #include <vector>
 
-#include <Eigen/Dense>
 #include <glog/logging.h>
+#include <Eigen/Dense>
 
 namespace deformplan {
 namespace {

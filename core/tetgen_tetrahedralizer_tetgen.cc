@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <string>
 
-#include <Eigen/Dense>
 #include <tetgen.h>
+#include <Eigen/Dense>
 
 #include "core/surface_mesh_validation.h"
 #include "core/tetgen_tetrahedralizer.h"

@@ -41,8 +41,9 @@ StatusOr<TetMethod> ParseTetMethod(const std::string& name) {
 
 bool TetrahedralizeOptions::IsValid(std::string* why) const {
   if (method == TetMethod::kTetGen && !kTetGenAvailable) {
-    *why = "TetrahedralizeOptions.method = tetgen, but this build has no TetGen "
-           "(configure with -DDEFORMPLAN_WITH_TETGEN=ON)";
+    *why =
+        "TetrahedralizeOptions.method = tetgen, but this build has no TetGen "
+        "(configure with -DDEFORMPLAN_WITH_TETGEN=ON)";
     return false;
   }
   return voxel.IsValid(why) && tetgen.IsValid(why) && embedding.IsValid(why);

@@ -35,8 +35,8 @@ struct TetrahedralizeOptions {
 
 struct TetrahedralizeResult {
   TetMesh mesh;
-  SurfaceEmbedding embedding;              // The input surface bound to `mesh`.
-  VoxelTetrahedralizerReport voxel;        // Filled by kVoxel only.
+  SurfaceEmbedding embedding;        // The input surface bound to `mesh`.
+  VoxelTetrahedralizerReport voxel;  // Filled by kVoxel only.
   SurfaceEmbeddingReport embedding_report;
 };
 

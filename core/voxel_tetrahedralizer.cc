@@ -27,6 +27,11 @@ struct Grid {
   Eigen::Vector3i Coordinates(int index) const {
     return {index % n.x(), (index / n.x()) % n.y(), index / (n.x() * n.y())};
   }
+  // The cell holding x, clamped into the grid.
+  Eigen::Vector3i CellOf(const Eigen::Vector3d& x) const {
+    const Eigen::Array3i c = ((x - origin) / h).array().floor().cast<int>();
+    return c.max(0).min(n.array() - 1).matrix();
+  }
   Eigen::Vector3d Center(int index) const {
     return origin + h * (Coordinates(index).cast<double>().array() + 0.5).matrix();
   }
@@ -68,14 +73,8 @@ int MarkSurfaceCells(const SurfaceMesh& surface, const Grid& grid, std::vector<u
   for (int f = 0; f < surface.num_triangles(); ++f) {
     Eigen::Matrix3d triangle;
     for (int c = 0; c < 3; ++c) triangle.col(c) = surface.vertices.col(surface.triangles(c, f));
-    const auto to_cell = [&](const Eigen::Vector3d& x) {
-      return (((x - grid.origin) / grid.h).array().floor().cast<int>().max(0).min(
-                  grid.n.array() - 1))
-          .matrix()
-          .eval();
-    };
-    const Eigen::Vector3i lo = to_cell(triangle.rowwise().minCoeff());
-    const Eigen::Vector3i hi = to_cell(triangle.rowwise().maxCoeff());
+    const Eigen::Vector3i lo = grid.CellOf(triangle.rowwise().minCoeff());
+    const Eigen::Vector3i hi = grid.CellOf(triangle.rowwise().maxCoeff());
     for (int k = lo.z(); k <= hi.z(); ++k)
       for (int j = lo.y(); j <= hi.y(); ++j)
         for (int i = lo.x(); i <= hi.x(); ++i) {
@@ -174,8 +173,7 @@ void MakeOnePiece(const Grid& grid, bool connect, std::vector<uint8_t>* state,
   std::vector<int> sizes = LabelPieces(grid, *state, &label);
   report->num_components = static_cast<int>(sizes.size());
   while (sizes.size() > 1) {
-    const int main = static_cast<int>(std::max_element(sizes.begin(), sizes.end()) -
-                                      sizes.begin());
+    const int main = static_cast<int>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
     if (!connect) {
       for (int cell = 0; cell < grid.size(); ++cell) {
         if (label[cell] >= 0 && label[cell] != main) {

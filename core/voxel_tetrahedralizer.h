@@ -34,9 +34,9 @@ struct VoxelTetrahedralizerOptions {
 
 // What the voxelization did, for logs and for error bounds in tests.
 struct VoxelTetrahedralizerReport {
-  double voxel_size = 0.0;                             // Cell edge length h, meters.
-  Eigen::Vector3i cells = Eigen::Vector3i::Zero();     // Grid size in cells per axis.
-  Eigen::Vector3d origin = Eigen::Vector3d::Zero();    // Grid corner with the smallest coordinates.
+  double voxel_size = 0.0;                           // Cell edge length h, meters.
+  Eigen::Vector3i cells = Eigen::Vector3i::Zero();   // Grid size in cells per axis.
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // Grid corner with the smallest coordinates.
   int num_surface_cells = 0;  // Cells the surface passes through; always kept (thin parts).
   int num_winding_cells = 0;  // Other cells whose center passed the winding-number test.
   int num_components = 0;     // Face-connected pieces formed by those cells.

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <numeric>
 
-#include <Eigen/Geometry>
 #include <glog/logging.h>
 #include <tbb/parallel_for.h>
+#include <Eigen/Geometry>
 
 namespace deformplan {
 namespace {

@@ -29,7 +29,11 @@ void BM_VoxelTetrahedralize(benchmark::State& state) {
   for (auto _ : state) mesh = VoxelTetrahedralize(Sphere(), options).value();
   SetCounters(state, mesh);
 }
-BENCHMARK(BM_VoxelTetrahedralize)->ArgName("resolution")->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_VoxelTetrahedralize)
+    ->ArgName("resolution")
+    ->Arg(20)
+    ->Arg(40)
+    ->Unit(benchmark::kMillisecond);
 
 // Binding all surface vertices to the voxel mesh.
 void BM_EmbedSurface(benchmark::State& state) {
@@ -51,7 +55,11 @@ void BM_TetGenTetrahedralize(benchmark::State& state) {
   for (auto _ : state) mesh = TetGenTetrahedralize(Sphere(), options).value();
   SetCounters(state, mesh);
 }
-BENCHMARK(BM_TetGenTetrahedralize)->ArgName("max_volume_1e-6")->Arg(0)->Arg(800)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TetGenTetrahedralize)
+    ->ArgName("max_volume_1e-6")
+    ->Arg(0)
+    ->Arg(800)
+    ->Unit(benchmark::kMillisecond);
 #endif
 
 }  // namespace

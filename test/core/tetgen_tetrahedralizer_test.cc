@@ -60,8 +60,8 @@ TEST(TetGenTetrahedralizer, BoxVolumeIsExact) {
   EXPECT_LE(stats.max_volume, options.max_volume * (1 + 1e-12));
   EXPECT_GT(mesh.value().num_tets(), size.prod() / options.max_volume);
   EXPECT_EQ(stats.num_components, 1);
-  LOG(INFO) << "TetGen box: " << mesh.value().num_tets() << " tets, quality "
-            << stats.min_quality << " .. " << stats.max_quality;
+  LOG(INFO) << "TetGen box: " << mesh.value().num_tets() << " tets, quality " << stats.min_quality
+            << " .. " << stats.max_quality;
 }
 
 // The boundary is the input polyhedron, so the volume is the polyhedral one, not 4/3 π R³.
@@ -79,8 +79,8 @@ TEST(TetGenTetrahedralizer, SphereVolumeIsThePolyhedralVolume) {
 }
 
 TEST(TetGenTetrahedralizer, RejectsSelfIntersectingSurfaceWithAMessage) {
-  const SurfaceMesh both = Concatenate(MakeUvSphere({0, 0, 0}, 1.0, 8, 16),
-                                       MakeUvSphere({1, 0, 0}, 1.0, 8, 16));
+  const SurfaceMesh both =
+      Concatenate(MakeUvSphere({0, 0, 0}, 1.0, 8, 16), MakeUvSphere({1, 0, 0}, 1.0, 8, 16));
   const StatusOr<TetMesh> mesh = TetGenTetrahedralize(both, {});
   ASSERT_FALSE(mesh.ok());
   EXPECT_TRUE(Contains(mesh.status(), "self-intersections")) << mesh.status().message();

@@ -20,7 +20,8 @@ TEST(TriangleBoxOverlap, CornerInsideOverlaps) {
 
 // No corner is inside the box, but the triangle cuts right through it.
 TEST(TriangleBoxOverlap, LargeTriangleThroughTheBoxOverlaps) {
-  EXPECT_TRUE(TriangleOverlapsBox(Triangle({-10, -10, 0}, {10, -10, 0}, {0, 10, 0}), kCenter, kHalf));
+  EXPECT_TRUE(
+      TriangleOverlapsBox(Triangle({-10, -10, 0}, {10, -10, 0}, {0, 10, 0}), kCenter, kHalf));
 }
 
 // The triangle's bounding box and plane (z = 0) both meet the box; only e_z × the edge on
@@ -33,7 +34,8 @@ TEST(TriangleBoxOverlap, SeparatedOnlyByAnEdgeCrossAxis) {
 
 TEST(TriangleBoxOverlap, TouchingAFaceCountsAndBeyondDoesNot) {
   EXPECT_TRUE(TriangleOverlapsBox(Triangle({1, 0, 0}, {3, 0, 0}, {1, 1, 0}), kCenter, kHalf));
-  EXPECT_FALSE(TriangleOverlapsBox(Triangle({1.01, 0, 0}, {3, 0, 0}, {1.01, 1, 0}), kCenter, kHalf));
+  EXPECT_FALSE(
+      TriangleOverlapsBox(Triangle({1.01, 0, 0}, {3, 0, 0}, {1.01, 1, 0}), kCenter, kHalf));
 }
 
 }  // namespace
