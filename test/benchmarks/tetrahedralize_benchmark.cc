@@ -11,7 +11,7 @@ namespace deformplan {
 namespace {
 
 const SurfaceMesh& Sphere() {
-  static const SurfaceMesh sphere = testing::MakeUvSphere({0, 0, 0}, 1.0, 32, 64);
+  static const SurfaceMesh sphere = testing_util::MakeUvSphere({0, 0, 0}, 1.0, 32, 64);
   return sphere;
 }
 

@@ -10,7 +10,7 @@
 #include "core/surface_mesh.h"
 
 namespace deformplan {
-namespace testing {
+namespace testing_util {
 
 // Axis-aligned box [lo, hi], 8 vertices and 12 outward (counter-clockwise) triangles.
 inline SurfaceMesh MakeBoxSurface(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
@@ -91,7 +91,7 @@ inline double SurfaceVolume(const SurfaceMesh& s) {
   return v / 6.0;
 }
 
-}  // namespace testing
+}  // namespace testing_util
 }  // namespace deformplan
 
 #endif  // DEFORMPLAN_TEST_CORE_PROCEDURAL_SURFACES_H_

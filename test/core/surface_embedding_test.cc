@@ -26,7 +26,7 @@ Eigen::Vector3d Embedded(const TetMesh& mesh, const SurfaceEmbedding& e, int v) 
 
 TEST(SurfaceEmbedding, InsideVerticesAreReproducedWithValidWeights) {
   const TetMesh mesh = MakeBoxTetMesh({4, 3, 2}, {2, 1.5, 1}, {-1, 0, 0});
-  const SurfaceMesh surface = testing::MakeUvSphere({0, 0.75, 0.5}, 0.45, 8, 16);
+  const SurfaceMesh surface = testing_util::MakeUvSphere({0, 0.75, 0.5}, 0.45, 8, 16);
   SurfaceEmbeddingReport report;
   const StatusOr<SurfaceEmbedding> e = EmbedSurface(mesh, surface, {}, &report);
   ASSERT_TRUE(e.ok()) << e.status().message();

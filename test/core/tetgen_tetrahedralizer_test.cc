@@ -8,11 +8,11 @@
 namespace deformplan {
 namespace {
 
-using testing::Concatenate;
-using testing::MakeBoxSurface;
-using testing::MakeOpenBoxSurface;
-using testing::MakeUvSphere;
-using testing::SurfaceVolume;
+using testing_util::Concatenate;
+using testing_util::MakeBoxSurface;
+using testing_util::MakeOpenBoxSurface;
+using testing_util::MakeUvSphere;
+using testing_util::SurfaceVolume;
 
 bool Contains(const Status& status, const std::string& text) {
   return status.message().find(text) != std::string::npos;

@@ -2,34 +2,17 @@
 
 #include <gtest/gtest.h>
 
-#include "core/tet_mesh_stats.h"
 #include "test/core/procedural_surfaces.h"
+#include "test/core/usable_body.h"
 
 namespace deformplan {
 namespace {
 
-using testing::Concatenate;
-using testing::MakeBoxSurface;
-using testing::MakeOpenBoxSurface;
-using testing::MakeUvSphere;
-
-// The checks every tetrahedralization must pass: one face-connected piece, no inverted or
-// flat tet, and every render vertex bound by four weights ≥ −tolerance summing to 1.
-void ExpectUsableBody(const TetrahedralizeResult& result, const SurfaceMesh& surface,
-                      const TetrahedralizeOptions& options) {
-  const TetMeshStats stats = ComputeTetMeshStats(result.mesh);
-  EXPECT_EQ(stats.num_components, 1);
-  EXPECT_GT(stats.min_volume, 0);
-  const SurfaceEmbedding& e = result.embedding;
-  ASSERT_EQ(e.tet.size(), surface.num_vertices());
-  ASSERT_EQ(e.barycentric.cols(), surface.num_vertices());
-  EXPECT_EQ(e.surface.vertices, surface.vertices);
-  for (int v = 0; v < surface.num_vertices(); ++v) {
-    ASSERT_TRUE(e.tet[v] >= 0 && e.tet[v] < result.mesh.num_tets()) << v;
-    EXPECT_GE(e.barycentric.col(v).minCoeff(), -options.embedding.tolerance) << v;
-    EXPECT_NEAR(e.barycentric.col(v).sum(), 1.0, 1e-12) << v;
-  }
-}
+using testing_util::Concatenate;
+using testing_util::ExpectUsableBody;
+using testing_util::MakeBoxSurface;
+using testing_util::MakeOpenBoxSurface;
+using testing_util::MakeUvSphere;
 
 TEST(Tetrahedralize, MethodNamesRoundTrip) {
   for (TetMethod method : {TetMethod::kVoxel, TetMethod::kTetGen}) {

@@ -11,11 +11,11 @@
 namespace deformplan {
 namespace {
 
-using testing::Concatenate;
-using testing::MakeBoxSurface;
-using testing::MakeOpenBoxSurface;
-using testing::MakeUvSphere;
-using testing::SurfaceVolume;
+using testing_util::Concatenate;
+using testing_util::MakeBoxSurface;
+using testing_util::MakeOpenBoxSurface;
+using testing_util::MakeUvSphere;
+using testing_util::SurfaceVolume;
 
 // Error bound used throughout. Kept cells = cells the surface meets ∪ other cells whose center
 // is inside. For a closed surface a cell the surface misses lies wholly inside or outside, so

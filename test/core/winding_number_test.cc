@@ -9,10 +9,10 @@
 namespace deformplan {
 namespace {
 
-using testing::Concatenate;
-using testing::MakeBoxSurface;
-using testing::MakeOpenBoxSurface;
-using testing::MakeUvSphere;
+using testing_util::Concatenate;
+using testing_util::MakeBoxSurface;
+using testing_util::MakeOpenBoxSurface;
+using testing_util::MakeUvSphere;
 
 TEST(WindingNumber, ExactSumIsOneInsideAndZeroOutsideAClosedSurface) {
   const WindingNumber w(MakeUvSphere({0, 0, 0}, 1.0, 16, 32));
