@@ -21,7 +21,8 @@ void SetCounters(benchmark::State& state, const TetMesh& mesh) {
   state.counters["surface_triangles"] = Sphere().num_triangles();
 }
 
-// Argument: cells along the longest axis (20 gives about 30k tets).
+// Argument: cells along the longest axis (20 gives 31k tets). Runs on all TBB threads, so the
+// CPU column (this thread only) undercounts; read the wall time.
 void BM_VoxelTetrahedralize(benchmark::State& state) {
   VoxelTetrahedralizerOptions options;
   options.resolution = static_cast<int>(state.range(0));
@@ -46,8 +47,8 @@ void BM_EmbedSurface(benchmark::State& state) {
 BENCHMARK(BM_EmbedSurface)->ArgName("resolution")->Arg(20)->Unit(benchmark::kMillisecond);
 
 #ifdef DEFORMPLAN_WITH_TETGEN
-// Argument: tet volume bound in 1e-6 m³ (radius-edge ratio 1.414); 0 is unbounded, 800 gives
-// about 30k tets.
+// Argument: tet volume bound in 1e-6 m³ (radius-edge ratio 1.414); 0 (unbounded) gives 23k
+// tets, 800 gives 39k.
 void BM_TetGenTetrahedralize(benchmark::State& state) {
   TetGenOptions options;
   options.max_volume = state.range(0) * 1e-6;
