@@ -1,10 +1,9 @@
 // The parts of the TetGen path that do not need TetGen: option checks and the topology gate.
 #include "core/tetgen_tetrahedralizer.h"
 
-#include <algorithm>
-#include <array>
 #include <cmath>
-#include <vector>
+
+#include "core/mesh_topology.h"
 
 namespace deformplan {
 
@@ -24,36 +23,28 @@ bool TetGenOptions::IsValid(std::string* why) const {
 }
 
 Status CheckClosedManifold(const SurfaceMesh& surface) {
-  // Directed edges as (smaller corner, larger corner, +1 if stored ascending else −1).
-  std::vector<std::array<int, 3>> edges;
-  edges.reserve(3 * surface.num_triangles());
   for (int f = 0; f < surface.num_triangles(); ++f) {
     for (int c = 0; c < 3; ++c) {
-      const int a = surface.triangles(c, f), b = surface.triangles((c + 1) % 3, f);
-      if (a == b) {
+      if (surface.triangles(c, f) == surface.triangles((c + 1) % 3, f)) {
         return Status::Error("surface triangle " + std::to_string(f) + " repeats vertex " +
-                             std::to_string(a));
+                             std::to_string(surface.triangles(c, f)));
       }
-      edges.push_back({std::min(a, b), std::max(a, b), a < b ? 1 : -1});
     }
   }
-  std::sort(edges.begin(), edges.end());
-  for (size_t begin = 0; begin < edges.size();) {
-    size_t end = begin;
-    while (end < edges.size() && edges[end][0] == edges[begin][0] &&
-           edges[end][1] == edges[begin][1])
-      ++end;
-    const std::string edge =
-        "(" + std::to_string(edges[begin][0]) + ", " + std::to_string(edges[begin][1]) + ")";
-    if (end - begin == 1) return Status::Error("surface is open: edge " + edge + " has one face");
-    if (end - begin > 2) {
-      return Status::Error("surface is not manifold: edge " + edge + " has " +
-                           std::to_string(end - begin) + " faces");
-    }
-    if (edges[begin][2] == edges[begin + 1][2]) {
-      return Status::Error("surface is not consistently oriented at edge " + edge);
-    }
-    begin = end;
+  const MeshTopology topology = ComputeMeshTopology(surface);
+  if (topology.num_boundary_edges > 0) {
+    return Status::Error("surface is open: " + std::to_string(topology.num_boundary_edges) +
+                         " edges have one face");
+  }
+  if (topology.num_nonmanifold_edges > 0) {
+    return Status::Error("surface is not manifold: " +
+                         std::to_string(topology.num_nonmanifold_edges) +
+                         " edges have three or more faces");
+  }
+  if (topology.num_misoriented_edges > 0) {
+    return Status::Error("surface is not consistently oriented: " +
+                         std::to_string(topology.num_misoriented_edges) +
+                         " edges are traversed the same way by both faces");
   }
   return Status::Ok();
 }

@@ -30,9 +30,10 @@ struct TetGenOptions {
   bool IsValid(std::string* why) const;
 };
 
-// Checks that every undirected edge of `surface` is used by exactly two triangles with opposite
-// directions (closed, edge-manifold, consistently oriented) and that no triangle repeats a
-// corner; the error names the first offending edge or triangle. Needs no TetGen.
+// Checks that no triangle repeats a corner and, by ComputeMeshTopology's edge counts, that
+// every edge has exactly two triangles traversing it in opposite directions (closed,
+// edge-manifold, consistently oriented); the error names the fault and its count. Needs no
+// TetGen.
 Status CheckClosedManifold(const SurfaceMesh& surface);
 
 // Runs TetGen's self-intersection detection (switch d) first and returns an error naming the
