@@ -37,14 +37,14 @@ Status CheckClosedManifold(const SurfaceMesh& surface) {
                          " edges have one face");
   }
   if (topology.num_nonmanifold_edges > 0) {
-    return Status::Error("surface is not manifold: " +
-                         std::to_string(topology.num_nonmanifold_edges) +
-                         " edges have three or more faces");
+    return Status::Error(
+        "surface is not manifold: " + std::to_string(topology.num_nonmanifold_edges) +
+        " edges have three or more faces");
   }
   if (topology.num_misoriented_edges > 0) {
-    return Status::Error("surface is not consistently oriented: " +
-                         std::to_string(topology.num_misoriented_edges) +
-                         " edges are traversed the same way by both faces");
+    return Status::Error(
+        "surface is not consistently oriented: " + std::to_string(topology.num_misoriented_edges) +
+        " edges are traversed the same way by both faces");
   }
   return Status::Ok();
 }
