@@ -6,11 +6,10 @@
 #ifndef DEFORMPLAN_CORE_CUBATURE_H_
 #define DEFORMPLAN_CORE_CUBATURE_H_
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/status.h"
 
@@ -53,6 +52,11 @@ enum class CubatureMethod {
   // Run both and keep the smaller support that meets the tolerance (else the lower error).
   kBestOfBoth,
 };
+// Choosing (test/benchmarks/cubature_benchmark.cc: 30 720 elements, d = 20, 100 training and
+// 50 held-out poses, 2 shared cores): at tolerance 1e-2 the Lasso kept 153 elements (held-out
+// error 1.00e-2) in 46 s, greedy NNLS 170 (1.40e-2) in 8 s; at 1e-3, 290 (1.36e-3) in 237 s
+// versus 309 (1.93e-3) in 13 s. The Lasso spends its time in full correlation passes along the
+// λ path: prefer kGreedyNnls (with greedy_candidates on huge K) when training time matters.
 
 // "ReweightedLasso", "GreedyNnls" or "BestOfBoth".
 const char* CubatureMethodName(CubatureMethod method);
@@ -84,12 +88,12 @@ struct CubatureOptions {
 };
 
 struct CubatureResult {
-  std::vector<int> indices;   // T, ascending item indices.
-  Eigen::VectorXd weights;    // |T| weights, each > 0, in the order of `indices`.
-  double fraction = 0.0;      // |T| / K.
-  double train_error = 0.0;   // RMS relative error on the training samples.
-  double heldout_error = 0.0; // Same on the held-out samples (NaN when none were given).
-  int iterations = 0;         // Outer iterations: λ steps × reweightings, or greedy steps.
+  std::vector<int> indices;        // T, ascending item indices.
+  Eigen::VectorXd weights;         // |T| weights, each > 0, in the order of `indices`.
+  double fraction = 0.0;           // |T| / K.
+  double train_error = 0.0;        // RMS relative error on the training samples.
+  double heldout_error = 0.0;      // Same on the held-out samples (NaN when none were given).
+  int iterations = 0;              // Outer iterations: λ steps × reweightings, or greedy steps.
   bool reached_tolerance = false;  // train_error ≤ options.tolerance.
   CubatureMethod method = CubatureMethod::kGreedyNnls;  // The method that produced T.
 };
@@ -112,8 +116,8 @@ StatusOr<double> CubatureRelativeError(const CubatureSamples& samples,
 // σ_k = scale · ω_min / ω_k, so the stiffest modes get the smallest amplitudes and the softest
 // (ω_min; ω_1 when sorted) gets `scale`. `frequencies` (r) must be positive; scale > 0, S ≥ 1.
 // Returns r × S, one pose per column; deterministic for a given seed.
-StatusOr<Eigen::MatrixXd> SampleModalCoordinates(const Eigen::VectorXd& frequencies,
-                                                 double scale, int num_samples, uint64_t seed);
+StatusOr<Eigen::MatrixXd> SampleModalCoordinates(const Eigen::VectorXd& frequencies, double scale,
+                                                 int num_samples, uint64_t seed);
 
 }  // namespace deformplan
 
