@@ -1,0 +1,136 @@
+#include "solvers/scene_plan.h"
+
+#include <algorithm>
+#include <numeric>
+
+#include <glog/logging.h>
+
+#include "core/linear_modal_model.h"
+#include "core/rs_model.h"
+#include "core/surface_patches.h"
+
+namespace deformplan {
+namespace {
+
+const StoredCubature* FindCubature(const Body& body, const std::string& name) {
+  for (const StoredCubature& set : body.cubature)
+    if (set.name == name) return &set;
+  return nullptr;
+}
+
+StatusOr<std::unique_ptr<ReducedModel>> BuildModel(const Body& body, const FemModel& fem,
+                                                   ModelKind kind, const Eigen::Vector3d& gravity) {
+  if (body.modes.cols() == 0) return Status::Error("the body has no modes");
+  if (kind == ModelKind::kLinearModal) {
+    LinearModalModelOptions options;
+    options.gravity = gravity;
+    auto model = LinearModalModel::Create(body.mesh.rest, fem.vertex_masses, body.modes,
+                                          body.eigenvalues, options);
+    if (!model.ok()) return model.status();
+    return std::unique_ptr<ReducedModel>(std::move(model).value());
+  }
+  RsModelOptions options;
+  options.gravity = gravity;
+  const Eigen::MatrixXd& subspace =
+      body.extended_basis.cols() > 0 ? body.extended_basis : body.modes;
+  std::vector<int> elements;
+  Eigen::VectorXd weights;
+  if (const StoredCubature* set = FindCubature(body, "reconstruction")) {
+    elements.assign(set->indices.data(), set->indices.data() + set->indices.size());
+    weights = set->weights;
+  }
+  auto model = RsModel::CreateFast(fem, body.modes, subspace, elements, weights, options);
+  if (!model.ok()) return model.status();
+  return std::unique_ptr<ReducedModel>(std::move(model).value());
+}
+
+std::vector<int> BoundaryVertices(const SurfacePatches& patches) {
+  std::vector<int> vertices(patches.triangles.data(),
+                            patches.triangles.data() + patches.triangles.size());
+  std::sort(vertices.begin(), vertices.end());
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+  return vertices;
+}
+
+}  // namespace
+
+StatusOr<ModelKind> ParseModelKind(const std::string& name) {
+  if (name == "rs") return ModelKind::kRotationStrain;
+  if (name == "linear") return ModelKind::kLinearModal;
+  return Status::Error("model '" + name + "' is not one of: rs, linear");
+}
+
+const char* ToString(ModelKind kind) {
+  switch (kind) {
+    case ModelKind::kRotationStrain: return "rs";
+    case ModelKind::kLinearModal: return "linear";
+  }
+  LOG(FATAL) << "unknown ModelKind " << static_cast<int>(kind);
+  return "";
+}
+
+StatusOr<std::unique_ptr<ScenePlan>> BuildScenePlan(const Scene& scene, const Body& body,
+                                                    ModelKind kind,
+                                                    const SurfaceMeshLoader& load_mesh) {
+  auto result = std::make_unique<ScenePlan>();
+  StatusOr<FemModel> fem = BuildFemModel(body.mesh, body.material);
+  if (!fem.ok()) return fem.status();
+  result->fem = std::move(fem).value();
+  StatusOr<std::unique_ptr<ReducedModel>> model = BuildModel(body, result->fem, kind, scene.gravity);
+  if (!model.ok()) return model.status();
+  result->model = std::move(model).value();
+  const ReducedModel& m = *result->model;
+
+  const EnvironmentSettings& world = scene.environment;
+  if (world.ground || !world.obstacles.empty()) {
+    StatusOr<Environment> environment = BuildEnvironment(world, load_mesh);
+    if (!environment.ok()) return environment.status();
+    result->environment = std::make_unique<Environment>(std::move(environment).value());
+  }
+
+  PlanProblem& plan = result->plan;
+  plan.model = result->model.get();
+  plan.environment = result->environment.get();
+  plan.friction = world.friction;
+  plan.num_frames = scene.horizon.num_frames;
+  plan.time_step = scene.horizon.time_step;
+  plan.gravity = scene.gravity;
+  const Eigen::Vector3d extent = body.mesh.rest.rowwise().maxCoeff() - body.mesh.rest.rowwise().minCoeff();
+  plan.body_size = extent.norm();
+  plan.initial = Eigen::VectorXd::Zero(m.dof());
+  plan.initial.segment<3>(m.layout().c()) = scene.initial.translation;
+  plan.initial.segment<3>(m.layout().w()) = scene.initial.rotation;
+  if (plan.environment != nullptr) {
+    StatusOr<SurfacePatches> patches = ExtractSurfacePatches(body.mesh);
+    if (!patches.ok()) return patches.status();
+    plan.contact_candidates = BoundaryVertices(patches.value());
+  }
+  if (const StoredCubature* kinetic = FindCubature(body, "kinetic")) {
+    plan.eom.kinetic_vertices.assign(kinetic->indices.data(),
+                                     kinetic->indices.data() + kinetic->indices.size());
+    plan.eom.kinetic_weights = kinetic->weights;
+  } else {
+    plan.eom.kinetic_vertices.resize(m.num_vertices());
+    std::iota(plan.eom.kinetic_vertices.begin(), plan.eom.kinetic_vertices.end(), 0);
+    plan.eom.kinetic_weights = Eigen::VectorXd::Ones(m.num_vertices());
+  }
+  plan.eom.eom = scene.weights.eom;
+  plan.eom.dmp = scene.weights.dmp;
+  const double acceleration =
+      std::max(scene.gravity.norm(), plan.body_size / (plan.t_end() * plan.t_end()));
+  plan.eom.force_scale = m.total_mass() * acceleration;
+  plan.weights = scene.weights;
+  plan.contact_set = scene.contact.contact_set;
+  plan.collision_margin = scene.contact.collision_margin;
+  plan.task = scene.task;
+  plan.dmp.kind = scene.controller.periodic ? DmpKind::kPeriodic : DmpKind::kNonPeriodic;
+  plan.dmp.num_neurons = scene.controller.num_neurons;
+  plan.dmp.num_outputs = m.num_modes();
+  plan.dmp.t_end = plan.t_end();
+  plan.planar_normal = scene.planar_normal;
+  std::string why;
+  if (!plan.IsValid(&why)) return Status::Error(why);
+  return result;
+}
+
+}  // namespace deformplan

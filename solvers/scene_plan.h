@@ -1,0 +1,49 @@
+// A scene and its precomputed body turned into what the optimizer runs on: the reduced
+// model, the static environment and the PlanProblem.
+#ifndef DEFORMPLAN_SOLVERS_SCENE_PLAN_H_
+#define DEFORMPLAN_SOLVERS_SCENE_PLAN_H_
+
+#include <memory>
+#include <string>
+
+#include "core/body.h"
+#include "core/fem.h"
+#include "core/reduced_model.h"
+#include "core/scene.h"
+#include "core/scene_environment.h"
+#include "solvers/plan_problem.h"
+
+namespace deformplan {
+
+enum class ModelKind {
+  kRotationStrain,  // RsModel, fast path (reconstruction cubature when the body has one).
+  kLinearModal,     // LinearModalModel: v = R(w)(X + Φu) + c.
+};
+StatusOr<ModelKind> ParseModelKind(const std::string& name);  // "rs" or "linear".
+const char* ToString(ModelKind kind);
+
+// Owns everything PlanProblem points at. Not copyable or movable: `plan` holds pointers
+// into the members.
+struct ScenePlan {
+  FemModel fem;
+  std::unique_ptr<ReducedModel> model;
+  std::unique_ptr<Environment> environment;  // Null for a fluid scene without ground.
+  PlanProblem plan;
+
+  ScenePlan() = default;
+  ScenePlan(const ScenePlan&) = delete;
+  ScenePlan& operator=(const ScenePlan&) = delete;
+};
+
+// Builds the model from the body (FEM of its tet mesh, its modes and extended basis) and the
+// plan from the scene: horizon, initial pose (the body's centre of mass placed at
+// scene.initial), contact candidates (the boundary vertices of the tet mesh), kinetic set
+// (the body's "kinetic" cubature, or every vertex), weights with F_ref = M max(|g|, L/t_end²),
+// the task, the DMP and planar mode. `load_mesh` reads obstacle meshes.
+StatusOr<std::unique_ptr<ScenePlan>> BuildScenePlan(const Scene& scene, const Body& body,
+                                                    ModelKind kind,
+                                                    const SurfaceMeshLoader& load_mesh);
+
+}  // namespace deformplan
+
+#endif  // DEFORMPLAN_SOLVERS_SCENE_PLAN_H_
