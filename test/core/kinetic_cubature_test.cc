@@ -1,11 +1,9 @@
-// The kinetic term of C_EOM as a cubature over vertices (method.md §2, §6): items are the
-// vertices j, contributing m_j (∂v_j/∂p)ᵀ A_j with A_j = v_j(p_{i+1}) − 2 v_j(p_i) + v_j(p_{i−1}),
-// evaluated through a real ReducedModel.
+#include "core/kinetic_cubature.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <memory>
-#include <random>
 #include <vector>
 
 #include "core/box_tet_mesh.h"
@@ -15,62 +13,6 @@
 
 namespace deformplan {
 namespace {
-
-// Frame triples (p_{i−1}, p_i, p_{i+1}) of a reduced model; sample s contributes, per vertex,
-// m_j (∂v_j/∂p_{i+1})ᵀ (v_j(p_{i+1}) − 2 v_j(p_i) + v_j(p_{i−1})) ∈ R^n.
-class KineticSamples : public CubatureSamples {
- public:
-  KineticSamples(const ReducedModel& model, std::vector<Eigen::MatrixXd> triples)
-      : model_(model), triples_(std::move(triples)) {
-    for (int j = 0; j < model.num_vertices(); ++j) vertices_.push_back(j);
-  }
-  int num_items() const override { return model_.num_vertices(); }
-  int num_samples() const override { return static_cast<int>(triples_.size()); }
-  int dimension() const override { return model_.dof(); }
-  void Contributions(int sample, Eigen::MatrixXd* g) const override {
-    const Eigen::MatrixXd& p = triples_[sample];  // n × 3: p_{i−1}, p_i, p_{i+1}.
-    VertexEvaluation previous, current, next;
-    model_.EvaluateVertices(p.col(0), vertices_, Derivatives::kNone, &previous);
-    model_.EvaluateVertices(p.col(1), vertices_, Derivatives::kNone, &current);
-    model_.EvaluateVertices(p.col(2), vertices_, Derivatives::kFirst, &next);
-    const Eigen::Matrix3Xd acceleration =
-        next.positions - 2.0 * current.positions + previous.positions;
-    g->resize(dimension(), num_items());
-    for (int j = 0; j < num_items(); ++j)
-      g->col(j) = model_.vertex_masses()(j) * next.jacobians[j].transpose() * acceleration.col(j);
-  }
-
- private:
-  const ReducedModel& model_;
-  std::vector<Eigen::MatrixXd> triples_;
-  std::vector<int> vertices_;
-};
-
-// Poses p_i = (u, c, w) with u drawn by SampleModalCoordinates, c and w uniform, and neighbours
-// p_{i±1} = p_i ± a random step, as consecutive frames of a trajectory would be.
-std::vector<Eigen::MatrixXd> FrameTriples(const Eigen::VectorXd& frequencies, int samples,
-                                          uint64_t seed) {
-  const int r = static_cast<int>(frequencies.size()), n = r + 6;
-  const Eigen::MatrixXd u = SampleModalCoordinates(frequencies, 0.2, samples, seed).value();
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-  auto random_vector = [&](int size, double scale) {
-    Eigen::VectorXd v(size);
-    for (int i = 0; i < size; ++i) v(i) = scale * uniform(rng);
-    return v;
-  };
-  std::vector<Eigen::MatrixXd> triples;
-  for (int s = 0; s < samples; ++s) {
-    Eigen::VectorXd p(n);
-    p << u.col(s), random_vector(3, 1.0), random_vector(3, 1.0);
-    Eigen::MatrixXd triple(n, 3);
-    triple.col(0) = p - random_vector(n, 0.1);
-    triple.col(1) = p;
-    triple.col(2) = p + random_vector(n, 0.1);
-    triples.push_back(triple);
-  }
-  return triples;
-}
 
 // Quadratic displacement fields (bending and twisting shapes) as the modes: then v_j, ∂v_j/∂p
 // and A_j are quadratic in the rest position X_j, each contribution is a quartic polynomial in
@@ -96,8 +38,18 @@ TEST(KineticCubature, ReproducesTheMassWeightedVertexSumOnHeldOutFrames) {
   ASSERT_TRUE(model.ok()) << model.status().message();
 
   const Eigen::VectorXd frequencies = stiffness.cwiseSqrt();
-  const KineticSamples training(*model.value(), FrameTriples(frequencies, 30, 51));
-  const KineticSamples heldout(*model.value(), FrameTriples(frequencies, 30, 52));
+  KineticFrameSampling sampling;
+  sampling.num_samples = 30;
+  sampling.modal_scale = 0.2;
+  sampling.seed = 51;
+  const StatusOr<std::vector<Eigen::MatrixXd>> training_frames =
+      SampleKineticFrames(frequencies, sampling);
+  sampling.seed = 61;
+  const StatusOr<std::vector<Eigen::MatrixXd>> heldout_frames =
+      SampleKineticFrames(frequencies, sampling);
+  ASSERT_TRUE(training_frames.ok() && heldout_frames.ok());
+  const KineticCubatureSamples training(*model.value(), training_frames.value());
+  const KineticCubatureSamples heldout(*model.value(), heldout_frames.value());
   CubatureOptions options;
   options.tolerance = 1e-8;
   const StatusOr<CubatureResult> result = TrainCubature(training, &heldout, options);
@@ -106,6 +58,86 @@ TEST(KineticCubature, ReproducesTheMassWeightedVertexSumOnHeldOutFrames) {
   EXPECT_TRUE((result.value().weights.array() > 0).all());
   EXPECT_LE(result.value().heldout_error, options.tolerance);
   EXPECT_LE(result.value().indices.size(), 35u);  // Of 315 vertices.
+}
+
+// Σ_j g_j is the gradient in p_{i+1} of ½ Σ_j m_j |A_j|² (A_j depends on p_{i+1} through
+// v_j(p_{i+1}) with unit coefficient), which central differences check independently.
+TEST(KineticCubature, ContributionsSumToTheGradientOfTheAccelerationEnergy) {
+  const TetMesh mesh = MakeBoxTetMesh({2, 2, 1}, {1.0, 0.8, 0.4});
+  const StatusOr<FemModel> fem = BuildFemModel(mesh, Material());
+  ASSERT_TRUE(fem.ok()) << fem.status().message();
+  const int v_count = mesh.num_vertices(), r = 2;
+  Eigen::MatrixXd basis = Eigen::MatrixXd::Zero(3 * v_count, r);
+  for (int j = 0; j < v_count; ++j) {
+    basis(3 * j + 2, 0) = mesh.rest(0, j) * mesh.rest(0, j);
+    basis(3 * j + 0, 1) = mesh.rest(1, j);
+  }
+  const Eigen::Vector2d stiffness(1.0, 3.0);
+  StatusOr<std::unique_ptr<LinearModalModel>> model = LinearModalModel::Create(
+      mesh.rest, fem.value().vertex_masses, basis, stiffness, LinearModalModelOptions());
+  ASSERT_TRUE(model.ok()) << model.status().message();
+  KineticFrameSampling sampling;
+  sampling.num_samples = 3;
+  sampling.step = 0.5;
+  const StatusOr<std::vector<Eigen::MatrixXd>> frames =
+      SampleKineticFrames(stiffness.cwiseSqrt(), sampling);
+  ASSERT_TRUE(frames.ok()) << frames.status().message();
+  const KineticCubatureSamples samples(*model.value(), frames.value());
+  ASSERT_EQ(samples.num_items(), v_count);
+  ASSERT_EQ(samples.dimension(), r + 6);
+
+  std::vector<int> all(v_count);
+  for (int j = 0; j < v_count; ++j) all[j] = j;
+  auto energy = [&](const Eigen::MatrixXd& triple) {
+    VertexEvaluation a, b, c;
+    model.value()->EvaluateVertices(triple.col(0), all, Derivatives::kNone, &a);
+    model.value()->EvaluateVertices(triple.col(1), all, Derivatives::kNone, &b);
+    model.value()->EvaluateVertices(triple.col(2), all, Derivatives::kNone, &c);
+    const Eigen::Matrix3Xd acceleration = c.positions - 2 * b.positions + a.positions;
+    return 0.5 * (acceleration.colwise().squaredNorm().transpose().array() *
+                  fem.value().vertex_masses.array())
+                     .sum();
+  };
+  for (int s = 0; s < samples.num_samples(); ++s) {
+    Eigen::MatrixXd g;
+    samples.Contributions(s, &g);
+    const Eigen::VectorXd sum = g.rowwise().sum();
+    constexpr double kStep = 1e-6;
+    for (int k = 0; k < r + 6; ++k) {
+      Eigen::MatrixXd plus = frames.value()[s], minus = frames.value()[s];
+      plus(k, 2) += kStep;
+      minus(k, 2) -= kStep;
+      const double numeric = (energy(plus) - energy(minus)) / (2 * kStep);
+      EXPECT_NEAR(sum(k), numeric, 1e-6 * (1.0 + std::abs(numeric))) << "sample " << s << " p_" << k;
+    }
+  }
+}
+
+TEST(KineticCubature, FramesAreDeterministicNeighboursWithinTheStep) {
+  const Eigen::Vector3d frequencies(1.0, 2.0, 4.0);
+  KineticFrameSampling sampling;
+  sampling.num_samples = 20;
+  sampling.translation = 2.0;
+  sampling.rotation = 0.5;
+  sampling.step = 0.25;
+  const StatusOr<std::vector<Eigen::MatrixXd>> a = SampleKineticFrames(frequencies, sampling);
+  const StatusOr<std::vector<Eigen::MatrixXd>> b = SampleKineticFrames(frequencies, sampling);
+  ASSERT_TRUE(a.ok() && b.ok());
+  ASSERT_EQ(a.value().size(), 20u);
+  for (size_t s = 0; s < a.value().size(); ++s) {
+    const Eigen::MatrixXd& t = a.value()[s];
+    ASSERT_EQ(t.rows(), 9);
+    ASSERT_EQ(t.cols(), 3);
+    EXPECT_EQ(t, b.value()[s]);
+    for (int k = 3; k < 9; ++k) {
+      const double range = k < 6 ? sampling.translation : sampling.rotation;
+      EXPECT_LE(std::abs(t(k, 1)), range);
+      EXPECT_LE(std::abs(t(k, 1) - t(k, 0)), sampling.step * range);
+      EXPECT_LE(std::abs(t(k, 2) - t(k, 1)), sampling.step * range);
+    }
+  }
+  sampling.step = 0;
+  EXPECT_FALSE(SampleKineticFrames(frequencies, sampling).ok());
 }
 
 }  // namespace

@@ -91,6 +91,14 @@ inline double SurfaceVolume(const SurfaceMesh& s) {
   return v / 6.0;
 }
 
+// Volume of the outer parallel shell of width eps around an a × b × c box (Steiner):
+// A eps + π (a + b + c) eps² + (4/3) π eps³, A the box's area. Bounds what a voxelization
+// with cell diagonal eps adds to the box.
+inline double BoxShellVolume(const Eigen::Vector3d& size, double eps) {
+  const double area = 2 * (size.x() * size.y() + size.y() * size.z() + size.z() * size.x());
+  return area * eps + M_PI * size.sum() * eps * eps + 4.0 / 3.0 * M_PI * std::pow(eps, 3);
+}
+
 }  // namespace testing_util
 }  // namespace deformplan
 

@@ -9,28 +9,11 @@
 
 #include "core/box_tet_mesh.h"
 #include "core/cubature.h"
+#include "core/rs_cubature.h"
 #include "test/testing/dense_modes.h"
 
 namespace deformplan {
 namespace {
-
-// The reconstruction's element sum as cubature training data: item k is element
-// path.elements()[k], sample s the pose poses.col(s).
-class ReconstructionSamples : public CubatureSamples {
- public:
-  ReconstructionSamples(const RsFastPath& path, Eigen::MatrixXd poses)
-      : path_(path), poses_(std::move(poses)) {}
-  int num_items() const override { return static_cast<int>(path_.elements().size()); }
-  int num_samples() const override { return static_cast<int>(poses_.cols()); }
-  int dimension() const override { return path_.subspace_dimension(); }
-  void Contributions(int sample, Eigen::MatrixXd* contributions) const override {
-    path_.ElementContributions(poses_.col(sample), contributions);
-  }
-
- private:
-  const RsFastPath& path_;
-  Eigen::MatrixXd poses_;  // r × S
-};
 
 std::unique_ptr<RsFastPath> MakePath(const FemModel& fem, const Eigen::MatrixXd& rs_basis,
                                      const Eigen::MatrixXd& subspace,
@@ -80,8 +63,8 @@ TEST(RsFastPath, TrainedElementCubatureReproducesTheFullSumOnHeldOutPoses) {
   auto train_poses = SampleModalCoordinates(frequencies, scale, 40, 3);
   auto test_poses = SampleModalCoordinates(frequencies, scale, 10, 4);
   ASSERT_TRUE(train_poses.ok() && test_poses.ok());
-  const ReconstructionSamples training(*full, train_poses.value());
-  const ReconstructionSamples heldout(*full, test_poses.value());
+  const ReconstructionCubatureSamples training(*full, train_poses.value());
+  const ReconstructionCubatureSamples heldout(*full, test_poses.value());
   CubatureOptions options;
   options.tolerance = 1e-2;
   auto cubature = TrainCubature(training, &heldout, options);

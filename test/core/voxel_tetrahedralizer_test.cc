@@ -11,6 +11,7 @@
 namespace deformplan {
 namespace {
 
+using testing_util::BoxShellVolume;
 using testing_util::Concatenate;
 using testing_util::MakeBoxSurface;
 using testing_util::MakeOpenBoxSurface;
@@ -49,11 +50,6 @@ VoxelTetrahedralizerOptions Resolution(int resolution) {
   return options;
 }
 
-double BoxShell(const Eigen::Vector3d& size, double eps) {
-  const double area = 2 * (size.x() * size.y() + size.y() * size.z() + size.z() * size.x());
-  return area * eps + M_PI * size.sum() * eps * eps + 4.0 / 3.0 * M_PI * std::pow(eps, 3);
-}
-
 TEST(VoxelTetrahedralizer, BoxVolumeIsWithinTheShellBoundAndConverges) {
   const Eigen::Vector3d lo(0.03, 0.07, 0.11), size(1.0, 0.6, 0.4);
   const SurfaceMesh box = MakeBoxSurface(lo, lo + size);
@@ -63,7 +59,7 @@ TEST(VoxelTetrahedralizer, BoxVolumeIsWithinTheShellBoundAndConverges) {
     const Voxelized v = Voxelize(box, Resolution(resolution));
     const double error = v.volume - exact;
     EXPECT_GE(error, 0) << "resolution " << resolution;
-    EXPECT_LE(error, BoxShell(size, std::sqrt(3.0) * v.report.voxel_size));
+    EXPECT_LE(error, BoxShellVolume(size, std::sqrt(3.0) * v.report.voxel_size));
     if (previous_error > 0) {
       EXPECT_LT(error, 0.7 * previous_error) << resolution;
     }
@@ -111,7 +107,7 @@ TEST(VoxelTetrahedralizer, OpenBoxFillsWithinTheClosedBoxBound) {
   const Eigen::Vector3d lo(0.03, 0.07, 0.11), size(1.0, 0.6, 0.4);
   const Voxelized v = Voxelize(MakeOpenBoxSurface(lo, lo + size), Resolution(20));
   EXPECT_GE(v.volume, size.prod());
-  EXPECT_LE(v.volume - size.prod(), BoxShell(size, std::sqrt(3.0) * v.report.voxel_size));
+  EXPECT_LE(v.volume - size.prod(), BoxShellVolume(size, std::sqrt(3.0) * v.report.voxel_size));
 }
 
 // Two overlapping UV spheres: self-intersecting, w = 2 in the lens, which ray parity would

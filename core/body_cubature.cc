@@ -1,0 +1,162 @@
+#include "core/body_cubature.h"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <sstream>
+#include <utility>
+
+#include <glog/logging.h>
+
+#include "core/kinetic_cubature.h"
+#include "core/rs_cubature.h"
+#include "core/rs_fast_path.h"
+#include "core/rs_model.h"
+
+namespace deformplan {
+namespace {
+
+constexpr uint64_t kHeldoutSeedOffset = 1000;
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+StoredCubature Store(const std::string& name, const CubatureResult& result) {
+  StoredCubature stored;
+  stored.name = name;
+  stored.indices = Eigen::Map<const Eigen::VectorXi>(result.indices.data(),
+                                                     static_cast<int>(result.indices.size()));
+  stored.weights = result.weights;
+  stored.fraction = result.fraction;
+  stored.heldout_error = result.heldout_error;
+  return stored;
+}
+
+CubatureSetReport Report(const std::string& name, int num_items, const CubatureResult& result,
+                         double seconds) {
+  CubatureSetReport report;
+  report.name = name;
+  report.num_items = num_items;
+  report.num_selected = static_cast<int>(result.indices.size());
+  report.fraction = result.fraction;
+  report.train_error = result.train_error;
+  report.heldout_error = result.heldout_error;
+  report.reached_tolerance = result.reached_tolerance;
+  report.method = result.method;
+  report.seconds = seconds;
+  return report;
+}
+
+}  // namespace
+
+CubatureOptions DefaultBodyCubatureTrainer() {
+  CubatureOptions options;
+  options.method = CubatureMethod::kGreedyNnls;
+  options.greedy_candidates = 1000;
+  return options;
+}
+
+bool BodyCubatureOptions::IsValid(std::string* why) const {
+  std::ostringstream error;
+  std::string trainer_why;
+  if (!trainer.IsValid(&trainer_why)) {
+    error << "trainer: " << trainer_why;
+  } else if (training_samples < 1) {
+    error << "training_samples must be >= 1, got " << training_samples;
+  } else if (heldout_samples < 1) {
+    error << "heldout_samples must be >= 1, got " << heldout_samples;
+  } else if (!(pose_amplitude > 0 && pose_amplitude <= 1)) {
+    error << "pose_amplitude must be in (0, 1], got " << pose_amplitude;
+  } else if (!(frame_step > 0 && frame_step <= 1)) {
+    error << "frame_step must be in (0, 1], got " << frame_step;
+  }
+  if (why != nullptr) *why = error.str();
+  return error.str().empty();
+}
+
+StatusOr<std::vector<StoredCubature>> TrainBodyCubature(const FemModel& fem,
+                                                        const Eigen::MatrixXd& modes,
+                                                        const Eigen::VectorXd& eigenvalues,
+                                                        const Eigen::MatrixXd& subspace,
+                                                        const BodyCubatureOptions& options,
+                                                        std::vector<CubatureSetReport>* reports) {
+  std::string why;
+  if (!options.IsValid(&why)) return Status::Error("BodyCubatureOptions: " + why);
+  const int num_vertices = fem.num_vertices();
+  CHECK_EQ(modes.rows(), 3 * num_vertices);
+  CHECK_EQ(subspace.rows(), 3 * num_vertices);
+  CHECK_EQ(modes.cols(), eigenvalues.size());
+  CHECK_GT(modes.cols(), 0);
+  CHECK_GT(eigenvalues.minCoeff(), 0.0);
+  if (reports != nullptr) reports->clear();
+
+  // σ of the softest mode such that its largest vertex moves pose_amplitude × diagonal.
+  const Eigen::Matrix3Xd& rest = fem.mesh.rest;
+  const double diagonal = (rest.rowwise().maxCoeff() - rest.rowwise().minCoeff()).norm();
+  const double peak =
+      Eigen::Map<const Eigen::Matrix3Xd>(modes.col(0).data(), 3, num_vertices)
+          .colwise()
+          .norm()
+          .maxCoeff();
+  CHECK_GT(peak, 0.0);
+  const double modal_scale = options.pose_amplitude * diagonal / peak;
+  const Eigen::VectorXd frequencies = eigenvalues.cwiseSqrt();
+  std::vector<StoredCubature> sets;
+
+  // "reconstruction": the exact subspace sum over all elements, approximated on a subset.
+  auto start = std::chrono::steady_clock::now();
+  StatusOr<std::unique_ptr<RsFastPath>> full = RsFastPath::Create(fem, modes, subspace, {}, {});
+  if (!full.ok()) return Status::Error("reconstruction cubature: " + full.status().message());
+  StatusOr<Eigen::MatrixXd> train_poses = SampleModalCoordinates(
+      frequencies, modal_scale, options.training_samples, options.seed);
+  StatusOr<Eigen::MatrixXd> heldout_poses = SampleModalCoordinates(
+      frequencies, modal_scale, options.heldout_samples, options.seed + kHeldoutSeedOffset);
+  CHECK(train_poses.ok() && heldout_poses.ok());  // Inputs validated above.
+  const ReconstructionCubatureSamples train_elements(*full.value(), train_poses.value());
+  const ReconstructionCubatureSamples heldout_elements(*full.value(), heldout_poses.value());
+  StatusOr<CubatureResult> reconstruction =
+      TrainCubature(train_elements, &heldout_elements, options.trainer);
+  if (!reconstruction.ok()) {
+    return Status::Error("reconstruction cubature: " + reconstruction.status().message());
+  }
+  sets.push_back(Store(kReconstructionCubature, reconstruction.value()));
+  if (reports != nullptr) {
+    reports->push_back(Report(kReconstructionCubature, fem.num_tets(), reconstruction.value(),
+                              SecondsSince(start)));
+  }
+
+  // "kinetic": through the model the optimizer will evaluate (fast path on the trained set).
+  start = std::chrono::steady_clock::now();
+  StatusOr<std::unique_ptr<RsModel>> model =
+      RsModel::CreateFast(fem, modes, subspace, reconstruction.value().indices,
+                          reconstruction.value().weights, RsModelOptions());
+  if (!model.ok()) return Status::Error("kinetic cubature: " + model.status().message());
+  KineticFrameSampling sampling;
+  sampling.num_samples = options.training_samples;
+  sampling.modal_scale = modal_scale;
+  sampling.translation = diagonal;
+  sampling.rotation = M_PI;
+  sampling.step = options.frame_step;
+  sampling.seed = options.seed;
+  StatusOr<std::vector<Eigen::MatrixXd>> train_frames = SampleKineticFrames(frequencies, sampling);
+  sampling.num_samples = options.heldout_samples;
+  sampling.seed = options.seed + kHeldoutSeedOffset;
+  StatusOr<std::vector<Eigen::MatrixXd>> heldout_frames =
+      SampleKineticFrames(frequencies, sampling);
+  CHECK(train_frames.ok() && heldout_frames.ok());
+  const KineticCubatureSamples train_vertices(*model.value(), std::move(train_frames).value());
+  const KineticCubatureSamples heldout_vertices(*model.value(),
+                                                std::move(heldout_frames).value());
+  StatusOr<CubatureResult> kinetic =
+      TrainCubature(train_vertices, &heldout_vertices, options.trainer);
+  if (!kinetic.ok()) return Status::Error("kinetic cubature: " + kinetic.status().message());
+  sets.push_back(Store(kKineticCubature, kinetic.value()));
+  if (reports != nullptr) {
+    reports->push_back(
+        Report(kKineticCubature, num_vertices, kinetic.value(), SecondsSince(start)));
+  }
+  return sets;
+}
+
+}  // namespace deformplan

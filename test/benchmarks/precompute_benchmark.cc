@@ -1,0 +1,66 @@
+// The whole precompute pipeline (core/precompute.h) on a real asset at the target size:
+// /usr/share/assimp/models/3DS/fels.3ds (a rock, 768 triangles) voxelized to about 30k tets,
+// 20 modes, all modal derivatives and the extended basis; optionally both cubature sets. The
+// issue's target is < 30 s in total on the 2-core machine. Run:
+//   build/test/benchmarks/deformplan_precompute_benchmark
+// Each stage's wall and CPU seconds are counters; one iteration per configuration.
+#include <cstdio>
+#include <string>
+
+#include <benchmark/benchmark.h>
+
+#include "core/precompute.h"
+
+namespace deformplan {
+namespace {
+
+const char kRock[] = DEFORMPLAN_ASSIMP_MODELS "/3DS/fels.3ds";
+
+// range(0): voxel resolution; range(1): 1 to train the cubature sets.
+void BM_PrecomputeRock(benchmark::State& state) {
+  PrecomputeOptions options;
+  options.import.units.mode = MeshScaleOptions::Mode::kTargetDiagonal;
+  options.import.units.target_diagonal_m = 1.0;
+  options.tetrahedralize.voxel.resolution = static_cast<int>(state.range(0));
+  options.modes.num_modes = 20;
+  options.cubature = state.range(1) != 0;
+  for (auto _ : state) {
+    PrecomputeReport report;
+    const StatusOr<Body> body = PrecomputeFromFile(kRock, options, &report);
+    if (!body.ok()) {
+      state.SkipWithError(body.status().message().c_str());
+      return;
+    }
+    double wall = 0, cpu = 0;
+    for (const StageTiming& t : report.timings) {
+      state.counters[t.stage + "_s"] = t.wall_seconds;
+      state.counters[t.stage + "_cpu_s"] = t.cpu_seconds;
+      wall += t.wall_seconds;
+      cpu += t.cpu_seconds;
+    }
+    state.counters["total_s"] = wall;
+    state.counters["total_cpu_s"] = cpu;
+    state.counters["tets"] = report.num_tets;
+    state.counters["vertices"] = report.num_vertices;
+    state.counters["basis_m"] = report.extended_basis_columns;
+    std::printf("fels.3ds, diagonal 1 m, voxel resolution %d: %d tets, %d vertices, r = 20, "
+                "m = %d, cubature %s: total %.2f s wall, %.2f s CPU\n",
+                options.tetrahedralize.voxel.resolution, report.num_tets, report.num_vertices,
+                report.extended_basis_columns, options.cubature ? "on" : "off", wall, cpu);
+    for (const CubatureSetReport& set : report.cubature) {
+      std::printf("  cubature %s: %d of %d, held-out error %.3g, %.2f s\n", set.name.c_str(),
+                  set.num_selected, set.num_items, set.heldout_error, set.seconds);
+    }
+  }
+}
+BENCHMARK(BM_PrecomputeRock)
+    ->Args({36, 0})
+    ->Args({36, 1})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+
+}  // namespace
+}  // namespace deformplan
+
+BENCHMARK_MAIN();

@@ -1,0 +1,205 @@
+// Runs the built deformplan_precompute binary as a user would.
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/body_file.h"
+#include "core/tet_mesh_stats.h"
+#include "core/tetgen_tetrahedralizer.h"
+
+namespace deformplan {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char kTool[] = DEFORMPLAN_BINARY_DIR "/tools/deformplan_precompute";
+const char kLetterT[] = DEFORMPLAN_SOURCE_DIR "/scenes/meshes/letter_t.obj";
+
+struct ToolRun {
+  int exit_code = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << file.rdbuf();
+  return bytes.str();
+}
+
+// A fresh, empty folder per test, so "no output written" means "the folder is still empty".
+class PrecomputeTool : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(fs::exists(kTool)) << kTool << " is not built (target deformplan_precompute)";
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::path(::testing::TempDir()) / (std::string("precompute_tool_") + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "out");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Runs the tool with `arguments` (already shell-quoted where needed).
+  ToolRun Run(const std::string& arguments) const {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const std::string command = std::string(kTool) + " " + arguments + " >" + out.string() +
+                                " 2>" + err.string();
+    const int status = std::system(command.c_str());
+    ToolRun run;
+    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    run.out = ReadFile(out);
+    run.err = ReadFile(err);
+    return run;
+  }
+
+  std::string Out(const std::string& name) const { return (dir_ / "out" / name).string(); }
+  bool OutputFolderEmpty() const { return fs::is_empty(dir_ / "out"); }
+
+  fs::path dir_;
+};
+
+// Flags of a small, fast run (seconds) on letter_t.obj.
+std::string FastFlags() {
+  return "--voxel_resolution=10 --modes=4 --max_derivatives=4 --cubature_samples=10";
+}
+
+const fs::path kInvalid = fs::path(DEFORMPLAN_ASSIMP_MODELS) / "invalid";
+// The one file of invalid/ whose geometry is fine: its flaw is a missing material, which a
+// geometry import never reads. It is a cube without its first face (an empty "f" line).
+const fs::path kOpenCube = kInvalid / "malformed2.obj";
+
+TEST_F(PrecomputeTool, EveryInvalidModelFailsNamingTheFileAndWritesNothing) {
+  std::vector<fs::path> files = {fs::path(DEFORMPLAN_ASSIMP_MODELS) / "RAW" / "WithColor.raw"};
+  for (const auto& entry : fs::directory_iterator(kInvalid)) {
+    if (entry.path() != kOpenCube) files.push_back(entry.path());
+  }
+  ASSERT_EQ(files.size(), 15u);
+  for (const fs::path& file : files) {
+    const ToolRun run = Run("--mesh='" + file.string() + "' --out=" + Out("body.bin") +
+                            " --summary_json=" + Out("summary.json") + " --vtk=" +
+                            Out("mesh.vtk") + " " + FastFlags());
+    EXPECT_NE(run.exit_code, 0) << file;
+    EXPECT_NE(run.err.find(file.filename().string()), std::string::npos) << file << ": " << run.err;
+    EXPECT_TRUE(OutputFolderEmpty()) << file;
+  }
+}
+
+TEST_F(PrecomputeTool, AnOpenCubeFailsTetGenButNotTheRobustVoxelPath) {
+  const std::string common = "--mesh=" + kOpenCube.string() + " --out=" + Out("body.bin") +
+                             " --summary_json=" + Out("summary.json") + " " + FastFlags();
+  if (kTetGenAvailable) {  // TetGen needs a closed manifold: a clear error, no output.
+    const ToolRun tetgen = Run(common + " --tet_method=tetgen");
+    EXPECT_NE(tetgen.exit_code, 0);
+    EXPECT_NE(tetgen.err.find("tetrahedralize failed"), std::string::npos) << tetgen.err;
+    EXPECT_TRUE(OutputFolderEmpty());
+  }
+
+  const ToolRun voxel = Run(common + " --tet_method=voxel");
+  ASSERT_EQ(voxel.exit_code, 0) << voxel.err;
+  const nlohmann::json json = nlohmann::json::parse(ReadFile(Out("summary.json")));
+  EXPECT_FALSE(json["surface_closed"].get<bool>());
+  EXPECT_EQ(json["surface"]["boundary_edges"].get<int>(), 4);
+  EXPECT_TRUE(LoadBody(Out("body.bin")).ok());
+}
+
+TEST_F(PrecomputeTool, BadFlagValuesFailNamingTheFlag) {
+  const std::string common = "--mesh=" + std::string(kLetterT) + " --out=" + Out("body.bin") +
+                             " --summary_json=" + Out("summary.json") + " ";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--poisson_ratio=0.7", "--poisson_ratio=0.7"},
+      {"--modes=0", "--modes=0"},
+      {"--density=-5", "--density=-5"},
+      {"--voxel_resolution=0", "--voxel_resolution=0"},
+      {"--tet_method=marching", "--tet_method=marching"},
+      {"--cubature_tolerance=2", "--cubature_tolerance=2"},
+      {"--height=1 --scale=2", "mutually exclusive"},
+      {"--height=-1", "--height=-1"},
+      {"--height_axis=w", "--height_axis=w"},
+      {"--vtk=" + Out("mesh.txt"), "--vtk="},
+  };
+  for (const auto& [flags, expected] : cases) {
+    const ToolRun run = Run(common + flags);
+    EXPECT_NE(run.exit_code, 0) << flags;
+    EXPECT_NE(run.err.find(expected), std::string::npos) << flags << ": " << run.err;
+    EXPECT_TRUE(OutputFolderEmpty()) << flags;
+  }
+  EXPECT_NE(Run("--out=" + Out("body.bin")).err.find("--mesh is required"), std::string::npos);
+  EXPECT_NE(Run("--mesh=" + std::string(kLetterT)).err.find("--out is required"),
+            std::string::npos);
+  const ToolRun missing_folder =
+      Run("--mesh=" + std::string(kLetterT) + " --out=" + Out("no/such/folder/body.bin"));
+  EXPECT_NE(missing_folder.exit_code, 0);
+  EXPECT_NE(missing_folder.err.find("--out="), std::string::npos) << missing_folder.err;
+  EXPECT_TRUE(OutputFolderEmpty());
+}
+
+TEST_F(PrecomputeTool, LetterTWritesALoadableBodyAndTheSummaryJson) {
+  constexpr double kDensity = 640.0;
+  const ToolRun run = Run("--mesh=" + std::string(kLetterT) + " --out=" + Out("letter_t.body") +
+                          " --summary_json=" + Out("summary.json") + " --vtk=" +
+                          Out("letter_t.vtu") + " --density=640 " + FastFlags());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("mass_kg"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("frequencies_hz"), std::string::npos) << run.out;
+  EXPECT_TRUE(fs::exists(Out("letter_t.vtu")));
+
+  const StatusOr<Body> body = LoadBody(Out("letter_t.body"));
+  ASSERT_TRUE(body.ok()) << body.status().message();
+  EXPECT_EQ(body.value().modes.cols(), 4);
+  EXPECT_EQ(body.value().material.density, kDensity);
+  EXPECT_EQ(body.value().source_mesh, kLetterT);
+  ASSERT_EQ(body.value().cubature.size(), 2u);
+
+  const nlohmann::json json = nlohmann::json::parse(ReadFile(Out("summary.json")));
+  for (const char* key : {"vertices", "tets", "volume_m3", "mass_kg", "surface_closed",
+                          "frequencies_hz", "surface", "timings_s", "cubature"}) {
+    EXPECT_TRUE(json.contains(key)) << key;
+  }
+  EXPECT_EQ(json["vertices"].get<int>(), body.value().mesh.num_vertices());
+  EXPECT_EQ(json["tets"].get<int>(), body.value().mesh.num_tets());
+  EXPECT_TRUE(json["surface_closed"].get<bool>());
+  EXPECT_EQ(json["surface"]["boundary_edges"].get<int>(), 0);
+  EXPECT_EQ(json["rigid_modes"].get<int>(), 6);
+
+  const std::vector<double> hz = json["frequencies_hz"].get<std::vector<double>>();
+  ASSERT_EQ(hz.size(), 4u);  // The 6 rigid modes are excluded.
+  EXPECT_GT(hz[0], 0.0);
+  for (size_t k = 1; k < hz.size(); ++k) EXPECT_GE(hz[k], hz[k - 1]);
+  for (size_t k = 0; k < hz.size(); ++k) {
+    EXPECT_NEAR(std::pow(2 * M_PI * hz[k], 2), body.value().eigenvalues(k),
+                1e-6 * body.value().eigenvalues(k));
+  }
+
+  // Volume from the stored mesh; mass = density × volume. The kept voxels cover the closed
+  // surface, so they hold at least its enclosed volume.
+  const double volume = json["volume_m3"].get<double>();
+  EXPECT_NEAR(volume, ComputeTetMeshStats(body.value().mesh).total_volume, 1e-12);
+  EXPECT_NEAR(json["mass_kg"].get<double>(), kDensity * volume, 1e-9 * kDensity * volume);
+  ASSERT_TRUE(json["surface"].contains("signed_volume_m3"));
+  EXPECT_GE(volume, json["surface"]["signed_volume_m3"].get<double>());
+
+  for (const char* set : {"reconstruction", "kinetic"}) {
+    ASSERT_TRUE(json["cubature"].contains(set)) << set;
+    const double fraction = json["cubature"][set]["fraction"].get<double>();
+    EXPECT_GT(fraction, 0.0);
+    EXPECT_LE(fraction, 1.0);
+    EXPECT_TRUE(json["cubature"][set]["heldout_error"].is_number()) << set;
+  }
+  for (const char* stage : {"import", "tetrahedralize", "fem", "modes", "modal_derivatives",
+                            "extended_basis", "cubature", "serialize"}) {
+    EXPECT_TRUE(json["timings_s"].contains(stage)) << stage;
+  }
+}
+
+}  // namespace
+}  // namespace deformplan
