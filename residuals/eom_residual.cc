@@ -89,6 +89,20 @@ bool EomResidual::Evaluate(double const* const* parameters, double* residuals,
       d[0] -= f[axis] * eval[0].hessians[e].middleRows(axis * n, n);
   }
 
+  if (frame_.external_force != nullptr) {
+    Eigen::VectorXd q;
+    Eigen::MatrixXd d_next, d_now;
+    frame_.external_force->Evaluate(Eigen::Map<const Eigen::VectorXd>(parameters[0], n),
+                                    Eigen::Map<const Eigen::VectorXd>(parameters[1], n), &q,
+                                    want_jacobians ? &d_next : nullptr,
+                                    want_jacobians ? &d_now : nullptr);
+    g -= q;
+    if (want_jacobians) {
+      d[0] -= d_next;
+      d[1] -= d_now;
+    }
+  }
+
   Eigen::Map<Eigen::VectorXd>(residuals, n) = scale_.cwiseProduct(g);
   if (want_jacobians)
     for (int b = 0; b < num_blocks; ++b)

@@ -7,6 +7,7 @@
 #include <ceres/cost_function.h>
 #include <Eigen/Core>
 
+#include "core/generalized_force.h"
 #include "core/reduced_model.h"
 
 namespace deformplan {
@@ -17,6 +18,10 @@ struct EomFrameData {
   Eigen::VectorXd dmp_target;          // r: D(t_i; W), the controller's force on u.
   std::vector<int> contact_vertices;   // K mesh vertices carrying external forces.
   Eigen::Matrix3Xd contact_forces;     // 3 × K world-frame forces f_E,j,i, N.
+  // A force that follows from the trajectory, Q(p_{i+1}, p_i), e.g. FluidDrag for swimming
+  // (where f_E is not a free variable: leave the contact set empty); null for none. Not owned;
+  // must outlive the residual.
+  const GeneralizedForce* external_force = nullptr;
 };
 
 // Weights of the physics terms and the kinetic vertex sum.
@@ -29,10 +34,12 @@ struct EomWeights {
   Eigen::VectorXd kinetic_weights;
 };
 
-// g_i(p) = Σ_k w_k m_k (∂v_k/∂p)ᵀ A_k / h² + ∇P(p_{i+1}) − Σ_j (∂v_j/∂p)ᵀ f_j − [D(t_i); 0],
+// g_i(p) = Σ_k w_k m_k (∂v_k/∂p)ᵀ A_k / h² + ∇P(p_{i+1}) − Σ_j (∂v_j/∂p)ᵀ f_j
+//          − Q(p_{i+1}, p_i) − [D(t_i); 0],
 // all derivatives at p_{i+1}, A_k = v_k(p_{i+1}) − 2 v_k(p_i) + v_k(p_{i−1}) (the discrete
-// acceleration times h²). The residual is S g_i with S = diag(s_u I_r, s_rigid I_6):
-// eliminating q_i = (λ_EOM a_i + λ_DMP D_i) / (λ_EOM + λ_DMP) (method.md §5.1) from
+// acceleration times h²), Q the optional external_force (zero when null). The residual is
+// S g_i with S = diag(s_u I_r, s_rigid I_6): eliminating
+// q_i = (λ_EOM a_i + λ_DMP D_i) / (λ_EOM + λ_DMP) (method.md §5.1) from
 // λ_EOM |a_i − q_i|² + λ_DMP |q_i − D_i|² leaves λ_EOM λ_DMP / (λ_EOM + λ_DMP) |a_i − D_i|²
 // on the actuated u-block, so s_u = sqrt of that; the rigid block (c, w) is unactuated and
 // weighs s_rigid = sqrt(λ_EOM).

@@ -6,7 +6,11 @@
 
 #include <Eigen/Dense>
 
+#include "core/box_tet_mesh.h"
+#include "core/fluid_drag.h"
+#include "core/surface_patches.h"
 #include "test/testing/cost_function_checker.h"
+#include "test/testing/rigid_box_body.h"
 #include "test/testing/small_linear_model.h"
 
 namespace deformplan {
@@ -140,6 +144,89 @@ TEST(EomResidual, ForceAddsBackTheControlTerm) {
   const double s_u = std::sqrt(2.0 * 0.5 / 2.5);
   EXPECT_NEAR((s_u * (g.head(3) - Eigen::Vector3d(0.3, -0.2, 0.1)) - r.head(3)).norm(), 0, 1e-12);
   EXPECT_NEAR((std::sqrt(2.0) * g.tail(6) - r.tail(6)).norm(), 0, 1e-12);
+}
+
+// Swimming: fluid drag as the external force, with contact forces as well, so that both force
+// paths of the residual are checked together.
+TEST(EomResidual, WithDragJacobiansMatchFiniteDifferences) {
+  const Fixture f;
+  const auto patches = ExtractSurfacePatches(MakeBoxTetMesh({2, 1, 1}, {0.4, 0.2, 0.2}));
+  ASSERT_TRUE(patches.ok());
+  FluidDragOptions options;
+  options.fluid_velocity = Eigen::Vector3d(-0.2, 0.1, 0.3);
+  options.smoothing_velocity = 0.05;
+  const auto drag =
+      FluidDrag::Create(*f.model, patches.value().triangles,
+                        Eigen::VectorXd::Ones(patches.value().num_patches()), options, 0.05);
+  ASSERT_TRUE(drag.ok()) << drag.status().message();
+  std::mt19937 rng(13);
+  const Eigen::Matrix3Xd forces = Eigen::Matrix3Xd::Random(3, 2) * 5.0;
+  for (bool first_frame : {false, true}) {
+    EomFrameData frame = f.Frame(forces, {2, 7});
+    frame.external_force = &drag.value();
+    EomResidual residual(*f.model, f.weights, frame, first_frame);
+    for (int trial = 0; trial < 3; ++trial) {
+      std::vector<Eigen::VectorXd> blocks = {RandomVector(f.model->dof(), 0.5, &rng)};
+      for (int b = 1; b < (first_frame ? 2 : 3); ++b)
+        blocks.push_back(blocks[b - 1] + RandomVector(f.model->dof(), 0.05, &rng));
+      ExpectJacobiansMatchFiniteDifferences(residual, blocks, 1e-6);
+    }
+  }
+}
+
+// A rigid 0.2 × 0.2 × 0.05 m box of 1 kg falling face-first from rest through water: solving
+// C_EOM's residual for p_{i+1} by Newton at every step (a forward simulation with drag), its
+// speed approaches v_t = sqrt(m g / (ρ A)), A = 0.04 m² the leading face, where drag balances
+// the weight. It also keeps falling straight: no torque, no sideways drift.
+TEST(EomResidual, BoxFallingThroughWaterReachesTerminalVelocity) {
+  const double mass = 1.0, g = 9.81, h = 0.01;
+  const testing_util::RigidBoxBody box = testing_util::MakeRigidBoxBody(
+      {2, 2, 1}, {0.2, 0.2, 0.05}, mass, Eigen::Vector3d(0, 0, -g));
+  const ReducedModel& model = *box.model;
+  const FluidDragOptions options;  // Still water, ρ = 1000 kg/m³.
+  const auto drag = FluidDrag::Create(model, box.patches.triangles,
+                                      Eigen::VectorXd::Ones(box.patches.num_patches()), options, h);
+  ASSERT_TRUE(drag.ok()) << drag.status().message();
+  EomWeights weights;
+  weights.kinetic_vertices = testing_util::AllVertices(model);
+  weights.kinetic_weights = Eigen::VectorXd::Ones(model.num_vertices());
+  EomFrameData frame;
+  frame.time_step = h;
+  frame.dmp_target = Eigen::VectorXd(0);
+  frame.external_force = &drag.value();
+  const EomResidual first(model, weights, frame, /*first_frame=*/true);
+  const EomResidual step(model, weights, frame, /*first_frame=*/false);
+
+  const int c = model.layout().c();
+  std::vector<Eigen::VectorXd> p = {
+      testing_util::RigidPose(model, Eigen::Vector3d(0, 0, 5), Eigen::Vector3d::Zero())};
+  const int num_steps = 100;  // 1 s, twenty times the time scale v_t / g of the approach.
+  for (int i = 0; i < num_steps; ++i) {
+    const bool is_first = i == 0;
+    const EomResidual& residual = is_first ? first : step;
+    Eigen::VectorXd next = is_first ? p[0] : Eigen::VectorXd(2 * p[i] - p[i - 1]);
+    double correction = 1.0;
+    for (int newton = 0; newton < 20 && correction > 1e-13; ++newton) {
+      std::vector<Eigen::VectorXd> blocks = {next, p[i]};
+      if (!is_first) blocks.push_back(p[i - 1]);
+      Eigen::VectorXd r;
+      std::vector<Eigen::MatrixXd> jacobians;
+      ASSERT_TRUE(testing_util::EvaluateCost(residual, blocks, &r, &jacobians));
+      const Eigen::VectorXd delta = jacobians[0].partialPivLu().solve(r);
+      next -= delta;
+      correction = delta.norm();
+    }
+    ASSERT_LE(correction, 1e-13) << "Newton did not converge at step " << i;
+    p.push_back(next);
+  }
+  const Eigen::Vector3d velocity = (p[num_steps] - p[num_steps - 1]).segment<3>(c) / h;
+  const double terminal = std::sqrt(mass * g / (options.density * 0.2 * 0.2));
+  EXPECT_NEAR(-velocity.z(), terminal, 1e-6 * terminal);
+  EXPECT_LT(velocity.head<2>().norm(), 1e-9);
+  EXPECT_LT(p[num_steps].tail(3).norm(), 1e-9);
+  // Halfway through the first time scale it is still well below v_t (the test is not vacuous).
+  const double early = -(p[3] - p[2])[c + 2] / h;
+  EXPECT_LT(early, 0.7 * terminal);
 }
 
 }  // namespace
