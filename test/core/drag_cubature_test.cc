@@ -32,15 +32,19 @@ DragPosePairs Pairs(const testing_util::BoxSwimmer& swimmer, int num, uint64_t s
   return pairs.value();
 }
 
-// The trained cubature keeps a fraction of the patches, and on held-out steps (other seeds)
+// The trained cubature keeps a fraction of the patches, and on held-out steps (another seed)
 // its generalized drag, evaluated by FluidDrag::Evaluate on the kept patches alone, agrees
-// with the full sum within the training tolerance.
+// with the full sum within the target accuracy. Training aims 20 % below the target: the
+// greedy search stops as soon as the training error meets its tolerance, and the held-out
+// error of such a fit is measured to run slightly above the training error (at a 5 % training
+// tolerance, 4.9 % training vs 5.5 % held-out error on this body).
 TEST(DragCubature, AgreesWithTheFullSumOnHeldOutSteps) {
   const testing_util::BoxSwimmer swimmer = testing_util::MakeBoxSwimmer({12, 3, 2}, 6);
   const FluidDrag full = FullDrag(swimmer);
-  const DragPosePairs training = Pairs(swimmer, 80, 1), heldout = Pairs(swimmer, 40, 99);
+  const DragPosePairs training = Pairs(swimmer, 400, 1), heldout = Pairs(swimmer, 40, 99);
+  const double target = 0.05;
   CubatureOptions options;
-  options.tolerance = 0.05;
+  options.tolerance = 0.8 * target;
   options.method = CubatureMethod::kGreedyNnls;
   const StatusOr<DragCubature> cubature = TrainDragCubature(full, training, heldout, options);
   ASSERT_TRUE(cubature.ok()) << cubature.status().message();
@@ -58,7 +62,7 @@ TEST(DragCubature, AgreesWithTheFullSumOnHeldOutSteps) {
     squared += (q_full - q_cubature).squaredNorm() / q_full.squaredNorm();
   }
   const double heldout_error = std::sqrt(squared / heldout.num_pairs());
-  EXPECT_LE(heldout_error, options.tolerance);
+  EXPECT_LE(heldout_error, target);
   EXPECT_NEAR(heldout_error, result.heldout_error, 1e-9);
   std::cout << "patches " << full.num_patches() << ", kept " << result.indices.size() << " ("
             << 100 * result.fraction << "%), train error " << result.train_error
