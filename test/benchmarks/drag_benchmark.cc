@@ -1,9 +1,11 @@
-// Fluid drag: full sum over the surface patches vs the trained drag cubature. Setup: a soft box
-// with the swimmer's proportions (0.6 × 0.12 × 0.08 m, scenes/meshes/swimmer.obj's bounding
-// box; E = 2e4 Pa, ν = 0.45, ρ = 1000 kg/m³), 40 × 8 × 6 cubes (2 583 vertices, 2 432 surface
-// patches), r = 8 linear modes (n = 14), water at rest, h = 0.05 s. Drag cubature: greedy NNLS
-// at tolerance 5 %, trained on 100 sampled steps (SampleDragPosePairs: modal_scale 0.2,
-// modal_rate 1, rotation 1 rad, 0.3 m/s, 1 rad/s), held-out error on 50 others. The timed
+// Fluid drag: full sum over the surface patches vs the trained drag cubature. Setup: the
+// swimmer of scenes/meshes/swimmer.obj (ellipsoid, semi-axes 0.3 × 0.06 × 0.04 m) voxelized:
+// the cubes of a 60 × 12 × 8 grid over its bounding box whose centres lie inside it (see
+// test/testing/box_swimmer.h; E = 2e4 Pa, ν = 0.45, ρ = 1000 kg/m³; sizes printed in the
+// label), r = 8 linear modes (n = 14), water at rest, h = 0.05 s. Drag cubature: greedy NNLS
+// at training tolerance 3 % (for a 5 % held-out target; held-out errors run above training),
+// trained on 800 sampled steps (SampleDragPosePairs: modal_scale 0.2, modal_rate 1, rotation
+// 1 rad, 0.3 m/s, 1 rad/s), held-out error on 50 others. The timed
 // call is FluidDrag::Evaluate for one step, force only or with both n × n Jacobians.
 //
 // Run: ./build/test/benchmarks/deformplan_drag_benchmark
@@ -33,7 +35,7 @@ struct Setup {
 const Setup& GetSetup() {
   static const Setup* setup = [] {
     auto* s = new Setup;
-    s->swimmer = testing_util::MakeBoxSwimmer({40, 8, 6}, 8);
+    s->swimmer = testing_util::MakeBoxSwimmer({60, 12, 8}, 8, /*ellipsoid=*/true);
     s->full = std::make_unique<FluidDrag>(
         FluidDrag::Create(*s->swimmer.model, s->swimmer.patches.triangles,
                           Eigen::VectorXd::Ones(s->swimmer.patches.num_patches()),
@@ -42,7 +44,7 @@ const Setup& GetSetup() {
     DragPosePairOptions pairs;
     pairs.modal_scale = 0.2;
     pairs.modal_rate = 1.0;
-    pairs.num_pairs = 100;
+    pairs.num_pairs = 800;
     const DragPosePairs training =
         SampleDragPosePairs(s->swimmer.model->layout(), s->swimmer.frequencies, kTimeStep, pairs)
             .value();
@@ -52,7 +54,7 @@ const Setup& GetSetup() {
         SampleDragPosePairs(s->swimmer.model->layout(), s->swimmer.frequencies, kTimeStep, pairs)
             .value();
     CubatureOptions options;
-    options.tolerance = 0.05;
+    options.tolerance = 0.03;
     options.method = CubatureMethod::kGreedyNnls;
     const auto start = std::chrono::steady_clock::now();
     StatusOr<DragCubature> cubature = TrainDragCubature(*s->full, training, s->heldout, options);
@@ -83,6 +85,7 @@ void BM_DragEvaluate(benchmark::State& state) {
   state.SetLabel(std::string(state.range(0) == 0 ? "full" : "cubature") +
                  (jacobians ? " +jacobians" : " force") +
                  " K=" + std::to_string(setup.full->num_patches()) +
+                 " V=" + std::to_string(setup.swimmer.model->num_vertices()) +
                  " n=" + std::to_string(setup.swimmer.model->dof()));
   state.counters["patches"] = drag.num_patches();
   state.counters["kept_pct"] = 100.0 * result.fraction;
