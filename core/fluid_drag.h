@@ -12,8 +12,9 @@
 // Smoothing: m_ε(s) = s σ(s/ε) is a smooth max(0, s), σ(t) = 6t⁵ − 15t⁴ + 10t³ on [0, 1] the
 // quintic smoothstep (0 below, 1 above). So φ(s) = 0 exactly for s ≤ 0 (faces moving away
 // from the fluid feel no pressure), φ(s) = s² exactly for s ≥ ε (the closed form ρ A v²), and
-// φ is C² in between, which keeps the drag Jacobians of the P-step continuous. Compared with
-// the unsmoothed max(0, s) s, the drag differs only for 0 < s < ε and by at most ρ A ε².
+// φ is C² everywhere, joins included, so the drag Jacobians the P-step's Levenberg–Marquardt
+// uses are continuously differentiable (the unsmoothed max(0, s) s is only C¹). The drag
+// differs from the unsmoothed one only for 0 < s < ε, by less than ρ A ε².
 //
 // Gravity and buoyancy: the drag adds no buoyancy. A swimmer is neutrally buoyant (its density
 // equals the fluid's), so buoyancy cancels its weight and acts at its centre of mass; swimming
