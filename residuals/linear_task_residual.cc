@@ -72,20 +72,4 @@ std::unique_ptr<ceres::CostFunction> MakeHeightResidual(const FrameLayout& layou
                                               Eigen::VectorXd::Constant(1, height), weight);
 }
 
-std::unique_ptr<ceres::CostFunction> MakeOrientationResidual(const FrameLayout& layout,
-                                                             const Eigen::Vector3d& rotation,
-                                                             double weight) {
-  return std::make_unique<LinearTaskResidual>(BlockSelector(layout, layout.w()),
-                                              std::vector<double>{1.0}, rotation, weight);
-}
-
-std::unique_ptr<ceres::CostFunction> MakeAngularVelocityResidual(const FrameLayout& layout,
-                                                                 const Eigen::Vector3d& omega,
-                                                                 double time_step, double weight) {
-  CHECK_GT(time_step, 0.0);
-  return std::make_unique<LinearTaskResidual>(BlockSelector(layout, layout.w()),
-                                              std::vector<double>{1.0 / time_step, -1.0 / time_step},
-                                              omega, weight);
-}
-
 }  // namespace deformplan

@@ -1,5 +1,6 @@
 // Task terms that are linear in the frame configurations: centre-of-mass targets and
-// velocities, jump height, target rotation vector and angular velocity, waypoints.
+// velocities, jump height, waypoints. (Orientation and angular velocity are not linear in p:
+// see orientation_residual.h and angular_velocity_residual.h.)
 #ifndef DEFORMPLAN_RESIDUALS_LINEAR_TASK_RESIDUAL_H_
 #define DEFORMPLAN_RESIDUALS_LINEAR_TASK_RESIDUAL_H_
 
@@ -42,16 +43,6 @@ std::unique_ptr<ceres::CostFunction> MakeComVelocityResidual(const FrameLayout& 
 std::unique_ptr<ceres::CostFunction> MakeHeightResidual(const FrameLayout& layout,
                                                         const Eigen::Vector3d& up,
                                                         double height, double weight);
-// Rotation vector w_i = `rotation` (blocks: [p_i]); rotations are kept continuous along a
-// trajectory, so a target of several turns is meaningful.
-std::unique_ptr<ceres::CostFunction> MakeOrientationResidual(const FrameLayout& layout,
-                                                             const Eigen::Vector3d& rotation,
-                                                             double weight);
-// Angular velocity (w_{i+1} − w_i)/h = `omega` (blocks: [p_{i+1}, p_i]); exact for rotation
-// about a fixed axis (rolling), the usual case for this term.
-std::unique_ptr<ceres::CostFunction> MakeAngularVelocityResidual(const FrameLayout& layout,
-                                                                 const Eigen::Vector3d& omega,
-                                                                 double time_step, double weight);
 
 }  // namespace deformplan
 

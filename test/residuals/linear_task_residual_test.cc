@@ -18,22 +18,17 @@ TEST(LinearTaskResidual, JacobiansMatchFiniteDifferences) {
   const auto com = MakeComTargetResidual(kLayout, v, 2.0);
   const auto velocity = MakeComVelocityResidual(kLayout, v, 0.05, 3.0);
   const auto height = MakeHeightResidual(kLayout, Eigen::Vector3d::UnitZ(), 0.7, 1.5);
-  const auto orientation = MakeOrientationResidual(kLayout, v, 0.5);
-  const auto spin = MakeAngularVelocityResidual(kLayout, v, 0.1, 4.0);
   for (int trial = 0; trial < 3; ++trial) {
     const Eigen::VectorXd a = RandomVector(10, 2.0, &rng), b = RandomVector(10, 2.0, &rng);
     ExpectJacobiansMatchFiniteDifferences(*com, {a});
     ExpectJacobiansMatchFiniteDifferences(*velocity, {a, b});
     ExpectJacobiansMatchFiniteDifferences(*height, {a});
-    ExpectJacobiansMatchFiniteDifferences(*orientation, {a});
-    ExpectJacobiansMatchFiniteDifferences(*spin, {a, b});
   }
 }
 
 TEST(LinearTaskResidual, ValuesOnHandComputedFrames) {
   Eigen::VectorXd p0 = Eigen::VectorXd::Zero(10), p1 = Eigen::VectorXd::Zero(10);
   p1.segment(kLayout.c(), 3) = Eigen::Vector3d(1.0, 2.0, 3.0);
-  p1.segment(kLayout.w(), 3) = Eigen::Vector3d(0.0, 0.0, 0.5);
   double r[3];
   const double* next_then_current[] = {p1.data(), p0.data()};
 
@@ -48,9 +43,6 @@ TEST(LinearTaskResidual, ValuesOnHandComputedFrames) {
   // Height along z: 3 − 1.25.
   MakeHeightResidual(kLayout, Eigen::Vector3d::UnitZ(), 1.25, 1.0)->Evaluate(next_then_current, r, nullptr);
   EXPECT_DOUBLE_EQ(r[0], 1.75);
-  // Spin about z: (0.5 − 0)/0.25 − 1 = 1.
-  MakeAngularVelocityResidual(kLayout, {0, 0, 1}, 0.25, 1.0)->Evaluate(next_then_current, r, nullptr);
-  EXPECT_DOUBLE_EQ(r[2], 1.0);
 }
 
 }  // namespace
