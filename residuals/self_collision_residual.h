@@ -3,6 +3,7 @@
 #define DEFORMPLAN_RESIDUALS_SELF_COLLISION_RESIDUAL_H_
 
 #include <memory>
+#include <vector>
 
 #include <ceres/cost_function.h>
 #include <Eigen/Core>

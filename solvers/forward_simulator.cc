@@ -82,12 +82,6 @@ bool SolveNewton(const StepEquations& equations, int max_iterations, double tole
   return *residual <= tolerance;
 }
 
-// The contacts of the step at the current guess p̄: one environment point per contact vertex.
-struct ContactFrame {
-  std::vector<int> vertices;
-  std::vector<EnvironmentPoint> points;
-};
-
 // Π_t x = x − n nᵀ x.
 Eigen::Vector3d Tangential(const Eigen::Vector3d& x, const Eigen::Vector3d& n) {
   return x - n * n.dot(x);

@@ -84,8 +84,8 @@ struct ForwardSimulationResult {
 //                   + ∇P(p_{i+1}) − [q(t_i); 0] − Σ_j (∂v_j/∂p)ᵀ f_j = 0,
 // the C_EOM equations of the frame (EomResidual with the control applied in full), and contact
 // forces f_j in the friction cones of the contact vertices. Minimizing |g|² over f alone would
-// leave friction undetermined (a sliding block has g = 0 for any tangential force that is
-// zero), so the forces come from the Gauss principle instead: with H = ∂g/∂p and
+// not produce friction (for a sliding block f_t = 0 already gives g = 0 at the free-sliding
+// p_{i+1}), so the forces come from the Gauss principle instead: with H = ∂g/∂p and
 // B = (∂v_j/∂p)_j (3K × n) at the current p̄, the contact "velocities"
 //   y_j = Π_t (v_j(p_{i+1}) − v_j(p_i)) + n_j d_j(p_{i+1})   (tangential slip and normal gap)
 // are affine in f, y = A f + b with the Delassus matrix A = B H⁻¹ Bᵀ, and the per-step QCQP
@@ -93,12 +93,12 @@ struct ForwardSimulationResult {
 // has as KKT conditions y + μ|y_t| n ∈ K*, f ∈ K, f ⊥ (y + μ|y_t| n): with the De Saxcé shift
 // μ|y_t| n taken from the previous iteration, its fixed point is exact Coulomb friction (no
 // penetration d ≥ 0, sticking, or sliding with f_t = −μ f_n y_t/|y_t| and zero gap). The
-// step alternates this QCQP with Newton on g(·, f) = 0 until p_{i+1} settles. The discretization is implicit (backward) Euler: contacts are inelastic and
-// elastic vibrations are damped numerically.
+// step alternates this QCQP with Newton on g(·, f) = 0 until p_{i+1} settles. The
+// discretization is implicit (backward) Euler: contacts are inelastic and elastic vibrations
+// are damped numerically.
 //
-// Holds pointers to `model` and `environment`, which must outlive it. Not thread-safe per
-// instance (Run is const but allocates its own scratch; separate instances may run in
-// parallel).
+// Holds pointers to `model` and `environment`, which must outlive it. Run is const and keeps
+// its scratch local, so one instance may run several simulations concurrently.
 class ForwardSimulator {
  public:
   // `contact_candidates`: the vertices that may touch the environment (e.g. the surface
