@@ -125,6 +125,7 @@ TEST(ForwardSimulator, SlidingBoxDeceleratesAtMuG) {
   ASSERT_TRUE(run.ok()) << run.status().message();
   const ForwardSimulationResult& result = run.value();
   ASSERT_TRUE(result.AllConverged()) << result.BriefReport();
+  LOG(INFO) << result.BriefReport();
 
   const double decrement = mu * kGravity * kStep;  // Velocity lost per sliding step.
   const int sliding_steps = static_cast<int>(std::floor(speed / decrement));  // 25.
