@@ -55,7 +55,7 @@ struct Setup {
   int num_residual_blocks = 0;
 };
 
-const Setup& GetSetup() {
+Setup& GetSetup() {
   static Setup* setup = [] {
     auto* s = new Setup;
     auto fem = BuildFemModel(
@@ -135,7 +135,7 @@ void BM_ObjectiveWithJacobian(benchmark::State& state) {
 // timed by Ceres' own residual + Jacobian evaluation clocks; the trajectory is restored after
 // each solve so every iteration evaluates at the same point.
 void BM_SolverEvaluation(benchmark::State& state) {
-  Setup& s = const_cast<Setup&>(GetSetup());
+  Setup& s = GetSetup();
   const std::vector<Eigen::VectorXd> saved = s.frames;
   ceres::Solver::Options options;
   options.max_num_iterations = 1;
