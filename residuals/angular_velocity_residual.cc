@@ -1,9 +1,9 @@
 #include "residuals/angular_velocity_residual.h"
 
+#include <glog/logging.h>
+
 #include <array>
 #include <cmath>
-
-#include <glog/logging.h>
 
 #include "core/rotation.h"
 
@@ -22,8 +22,7 @@ Eigen::Matrix3d InverseLeftJacobian(const Eigen::Vector3d& phi) {
   const double theta = phi.norm();
   // The closed form cancels catastrophically near 0; its Taylor series is accurate to
   // round-off below 0.01 rad (the next term, θ⁶/1209600, is < 1e-18).
-  const double c = theta < 1e-2 ? 1.0 / 12.0 + theta * theta / 720.0 +
-                                      std::pow(theta, 4) / 30240.0
+  const double c = theta < 1e-2 ? 1.0 / 12.0 + theta * theta / 720.0 + std::pow(theta, 4) / 30240.0
                                 : 1.0 / (theta * theta) -
                                       (1.0 + std::cos(theta)) / (2.0 * theta * std::sin(theta));
   const Eigen::Matrix3d s = Skew(phi);

@@ -3,6 +3,7 @@
 #define DEFORMPLAN_RESIDUALS_ANGULAR_VELOCITY_RESIDUAL_H_
 
 #include <ceres/cost_function.h>
+
 #include <Eigen/Core>
 
 #include "core/reduced_model.h"
@@ -26,8 +27,8 @@ class AngularVelocityResidual final : public ceres::CostFunction {
  public:
   static constexpr double kMaxStepAngleGap = 1e-6;  // rad.
 
-  AngularVelocityResidual(const FrameLayout& layout, const Eigen::Vector3d& omega,
-                          double time_step, double weight);
+  AngularVelocityResidual(const FrameLayout& layout, const Eigen::Vector3d& omega, double time_step,
+                          double weight);
 
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;

@@ -1,15 +1,15 @@
 #include "residuals/orientation_residual.h"
 
-#include <cmath>
-
 #include <glog/logging.h>
+
+#include <cmath>
 
 #include "core/rotation.h"
 
 namespace deformplan {
 
-OrientationResidual::OrientationResidual(const FrameLayout& layout,
-                                         const Eigen::Vector3d& target, double weight)
+OrientationResidual::OrientationResidual(const FrameLayout& layout, const Eigen::Vector3d& target,
+                                         double weight)
     : layout_(layout),
       target_rotation_(RotationFromVector(target)),
       sqrt_weight_(std::sqrt(weight)) {

@@ -3,6 +3,7 @@
 #define DEFORMPLAN_RESIDUALS_ORIENTATION_RESIDUAL_H_
 
 #include <ceres/cost_function.h>
+
 #include <Eigen/Core>
 
 #include "core/reduced_model.h"

@@ -1,10 +1,10 @@
 #include "residuals/self_collision_residual.h"
 
-#include <cmath>
-#include <vector>
+#include <glog/logging.h>
 
 #include <Eigen/Geometry>
-#include <glog/logging.h>
+#include <cmath>
+#include <vector>
 
 namespace deformplan {
 
@@ -61,7 +61,8 @@ bool SelfCollisionResidual::Evaluate(double const* const* parameters, double* re
     direction = normal.normalized();
   }
   for (int k = 0; k < 4; ++k)
-    jacobian.noalias() -= (sqrt_weight_ * coefficients_[k]) * direction.transpose() * eval.jacobians[k];
+    jacobian.noalias() -=
+        (sqrt_weight_ * coefficients_[k]) * direction.transpose() * eval.jacobians[k];
   return true;
 }
 

@@ -2,11 +2,11 @@
 #ifndef DEFORMPLAN_RESIDUALS_SELF_COLLISION_RESIDUAL_H_
 #define DEFORMPLAN_RESIDUALS_SELF_COLLISION_RESIDUAL_H_
 
+#include <ceres/cost_function.h>
+
+#include <Eigen/Core>
 #include <memory>
 #include <vector>
-
-#include <ceres/cost_function.h>
-#include <Eigen/Core>
 
 #include "core/deforming_surface.h"
 #include "core/reduced_model.h"
@@ -41,7 +41,7 @@ class SelfCollisionResidual final : public ceres::CostFunction {
 
  private:
   const ReducedModel& model_;
-  std::vector<int> vertices_;  // {j, t_0, t_1, t_2}.
+  std::vector<int> vertices_;     // {j, t_0, t_1, t_2}.
   Eigen::Vector4d coefficients_;  // (1, −β_0, −β_1, −β_2): x = Σ_k coefficients_k v_k.
   double margin_;
   double sqrt_weight_;

@@ -1,5 +1,8 @@
 #include "solvers/forward_simulator.h"
 
+#include <glog/logging.h>
+
+#include <Eigen/LU>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -7,9 +10,6 @@
 #include <optional>
 #include <sstream>
 #include <utility>
-
-#include <Eigen/LU>
-#include <glog/logging.h>
 
 #include "residuals/eom_residual.h"
 #include "solvers/qcqp_problem.h"
@@ -176,8 +176,8 @@ StatusOr<ForwardSimulator> ForwardSimulator::Create(const ReducedModel& model,
   for (int v : contact_candidates)
     if (v < 0 || v >= model.num_vertices())
       return Status::Error("ForwardSimulator: contact candidate " + std::to_string(v) +
-                           " is not a vertex index in [0, " +
-                           std::to_string(model.num_vertices()) + ")");
+                           " is not a vertex index in [0, " + std::to_string(model.num_vertices()) +
+                           ")");
   return ForwardSimulator(model, environment, options, std::move(contact_candidates));
 }
 
@@ -229,9 +229,9 @@ StatusOr<ForwardSimulationResult> ForwardSimulator::Run(const Eigen::VectorXd& p
     const Eigen::VectorXd control = controller(i * options_.time_step);
     if (control.size() != model_->num_modes())
       return Status::Error("ForwardSimulator::Run: the controller returned " +
-                           std::to_string(control.size()) + " values at t = " +
-                           std::to_string(i * options_.time_step) + "; the model has r = " +
-                           std::to_string(model_->num_modes()));
+                           std::to_string(control.size()) +
+                           " values at t = " + std::to_string(i * options_.time_step) +
+                           "; the model has r = " + std::to_string(model_->num_modes()));
     const StepInput input{frames.back(), frames[frames.size() - 2], control, force_scale};
     Eigen::VectorXd next;
     result.steps.push_back(Step(input, &next));
@@ -261,8 +261,8 @@ SimulationStep ForwardSimulator::Step(const StepInput& input, Eigen::VectorXd* p
   p = 2.0 * input.current - input.previous;
   std::vector<int> contacts;
   Eigen::Matrix3Xd forces(3, 0);
-  if (!SolveNewton(equations(contacts, forces), options_.max_newton_iterations,
-                   residual_tolerance, &p, &step.newton_iterations, &step.residual)) {
+  if (!SolveNewton(equations(contacts, forces), options_.max_newton_iterations, residual_tolerance,
+                   &p, &step.newton_iterations, &step.residual)) {
     step.status = StepStatus::kNewtonFailed;
     step.seconds = SecondsSince(start);
     return step;
@@ -315,8 +315,8 @@ SimulationStep ForwardSimulator::Step(const StepInput& input, Eigen::VectorXd* p
       const Eigen::Vector3d& normal = point->normal;
       normals.col(j) = normal;
       b_matrix.middleRows(3 * j, 3) = at_guess.jacobians[j];
-      offset.segment<3>(3 * j) = Tangential(x - at_current.positions.col(j), normal) +
-                                 normal * point->signed_distance;
+      offset.segment<3>(3 * j) =
+          Tangential(x - at_current.positions.col(j), normal) + normal * point->signed_distance;
     }
     const Eigen::PartialPivLU<Eigen::MatrixXd> lu(h);
     const Eigen::MatrixXd h_inv_bt = lu.solve(b_matrix.transpose());  // n × 3K.

@@ -4,11 +4,10 @@
 #ifndef DEFORMPLAN_SOLVERS_FORWARD_SIMULATOR_H_
 #define DEFORMPLAN_SOLVERS_FORWARD_SIMULATOR_H_
 
+#include <Eigen/Core>
 #include <functional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/dmp.h"
 #include "core/environment.h"
@@ -61,18 +60,18 @@ const char* ToString(StepStatus status);
 
 struct SimulationStep {
   StepStatus status = StepStatus::kNewtonFailed;
-  int contact_iterations = 0;     // QCQP solves.
-  int newton_iterations = 0;      // Newton iterations over all solves of the step.
-  std::vector<int> contacts;      // K contact vertices of the step.
-  Eigen::Matrix3Xd forces;        // 3 × K world-frame contact forces f_E,j,i, N.
-  double residual = 0;            // |g(p_{i+1})|∞ at the end of the step.
-  double seconds = 0;             // Wall time of the step.
+  int contact_iterations = 0;  // QCQP solves.
+  int newton_iterations = 0;   // Newton iterations over all solves of the step.
+  std::vector<int> contacts;   // K contact vertices of the step.
+  Eigen::Matrix3Xd forces;     // 3 × K world-frame contact forces f_E,j,i, N.
+  double residual = 0;         // |g(p_{i+1})|∞ at the end of the step.
+  double seconds = 0;          // Wall time of the step.
 };
 
 struct ForwardSimulationResult {
-  Eigen::MatrixXd trajectory;          // n × (S + 1): p_0 … p_S, S the steps completed.
-  std::vector<SimulationStep> steps;   // S entries; a failed last step is included.
-  double seconds = 0;                  // Total wall time.
+  Eigen::MatrixXd trajectory;         // n × (S + 1): p_0 … p_S, S the steps completed.
+  std::vector<SimulationStep> steps;  // S entries; a failed last step is included.
+  double seconds = 0;                 // Total wall time.
 
   bool AllConverged() const;
   // One line: steps, statuses, contact iterations and the mean / max wall time per step.

@@ -2,16 +2,17 @@
 // Jacobians (what every LM iteration of the P-step pays), through ceres::Problem::Evaluate, at
 // 1 and 2 threads. Body: a 15-DOF RS model (r = 9, fast path) of a 4 × 4 × 4-cell box; 200
 // frames; per frame C_EOM over all vertices (kinetic sum unweighted, no cubature), the
-// orientation, angular-velocity and COM-velocity terms, plus a final COM target.
+// orientation, angular-velocity and COM-velocity terms, plus a final COM target. The same
+// evaluation is also timed inside one LM iteration of ceres::Solve (Ceres' own clocks).
+#include <benchmark/benchmark.h>
+#include <ceres/crs_matrix.h>
+#include <ceres/problem.h>
+#include <ceres/solver.h>
+#include <glog/logging.h>
+
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <benchmark/benchmark.h>
-#include <ceres/problem.h>
-#include <ceres/solver.h>
-#include <ceres/crs_matrix.h>
-#include <glog/logging.h>
 
 #include "core/box_tet_mesh.h"
 #include "core/fem.h"
@@ -24,9 +25,9 @@
 namespace deformplan {
 namespace {
 
-constexpr int kCells = 4;           // 4³ cubes: 125 vertices, 384 tets.
-constexpr int kModes = 9;           // r; n = 15.
-constexpr int kFrames = 200;        // T.
+constexpr int kCells = 4;     // 4³ cubes: 125 vertices, 384 tets.
+constexpr int kModes = 9;     // r; n = 15.
+constexpr int kFrames = 200;  // T.
 constexpr int kCubatureElements = 48;
 constexpr double kTimeStep = 0.025;
 
@@ -65,7 +66,8 @@ Setup& GetSetup() {
     const Eigen::MatrixXd fields = PolynomialFields(fem.value().mesh.rest);
     const int elements = fem.value().num_tets();
     std::vector<int> cubature;
-    for (int k = 0; k < kCubatureElements; ++k) cubature.push_back(k * elements / kCubatureElements);
+    for (int k = 0; k < kCubatureElements; ++k)
+      cubature.push_back(k * elements / kCubatureElements);
     const Eigen::VectorXd cubature_weights =
         Eigen::VectorXd::Constant(kCubatureElements, double(elements) / kCubatureElements);
     auto model = RsModel::CreateFast(fem.value(), fields.leftCols(kModes), fields, cubature,
@@ -95,9 +97,8 @@ Setup& GetSetup() {
       std::vector<double*> blocks = {s->frames[i + 1].data(), s->frames[i].data()};
       if (!first) blocks.push_back(s->frames[i - 1].data());
       problem.AddResidualBlock(new EomResidual(m, s->weights, frame, first), nullptr, blocks);
-      problem.AddResidualBlock(
-          new OrientationResidual(layout, Eigen::Vector3d::Zero(), 1.0), nullptr,
-          s->frames[i + 1].data());
+      problem.AddResidualBlock(new OrientationResidual(layout, Eigen::Vector3d::Zero(), 1.0),
+                               nullptr, s->frames[i + 1].data());
       problem.AddResidualBlock(
           new AngularVelocityResidual(layout, Eigen::Vector3d(0, 1.6, 0), kTimeStep, 1.0), nullptr,
           s->frames[i + 1].data(), s->frames[i].data());
@@ -155,7 +156,12 @@ void BM_SolverEvaluation(benchmark::State& state) {
 }
 
 BENCHMARK(BM_SolverEvaluation)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime();
-BENCHMARK(BM_ObjectiveWithJacobian)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_ObjectiveWithJacobian)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace deformplan
@@ -165,9 +171,9 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   const deformplan::Setup& s = deformplan::GetSetup();
   benchmark::AddCustomContext(
-      "setup", "RS fast path r=" + std::to_string(deformplan::kModes) + " (n=15), V=" +
-                   std::to_string(s.model->num_vertices()) + ", |T|=" +
-                   std::to_string(deformplan::kCubatureElements) + " elements, " +
+      "setup", "RS fast path r=" + std::to_string(deformplan::kModes) +
+                   " (n=15), V=" + std::to_string(s.model->num_vertices()) +
+                   ", |T|=" + std::to_string(deformplan::kCubatureElements) + " elements, " +
                    std::to_string(deformplan::kFrames) + " frames, " +
                    std::to_string(s.num_residual_blocks) +
                    " residual blocks (C_EOM over all vertices, orientation, angular velocity, "

@@ -1,9 +1,9 @@
 #include "residuals/angular_velocity_residual.h"
 
-#include <cmath>
-
 #include <glog/logging.h>
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "core/rotation.h"
 #include "test/testing/cost_function_checker.h"

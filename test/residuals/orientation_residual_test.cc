@@ -1,8 +1,8 @@
 #include "residuals/orientation_residual.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "core/rotation.h"
 #include "test/testing/cost_function_checker.h"

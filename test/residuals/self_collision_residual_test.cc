@@ -1,12 +1,12 @@
 #include "residuals/self_collision_residual.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "core/box_tet_mesh.h"
 #include "test/testing/cost_function_checker.h"

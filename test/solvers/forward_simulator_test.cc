@@ -1,10 +1,10 @@
 #include "solvers/forward_simulator.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <memory>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "core/box_tet_mesh.h"
 #include "core/linear_modal_model.h"
@@ -21,7 +21,8 @@ std::unique_ptr<LinearModalModel> MakeStiffBox() {
   const TetMesh mesh = MakeBoxTetMesh({1, 1, 1}, {0.3, 0.2, 0.2});
   std::mt19937 rng(13);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  const Eigen::MatrixXd basis = Eigen::MatrixXd::NullaryExpr(24, 2, [&] { return 0.1 * unit(rng); });
+  const Eigen::MatrixXd basis =
+      Eigen::MatrixXd::NullaryExpr(24, 2, [&] { return 0.1 * unit(rng); });
   auto model = LinearModalModel::Create(mesh.rest, Eigen::VectorXd::Ones(8), basis,
                                         Eigen::Vector2d(1e6, 3e6), LinearModalModelOptions());
   CHECK(model.ok()) << model.status().message();
@@ -35,8 +36,8 @@ double SagBound(const LinearModalModel& model) {
   const Eigen::Vector2d stiffness(1e6, 3e6);
   double bound = 0;
   for (int k = 0; k < model.num_modes(); ++k) {
-    const Eigen::Matrix3Xd mode = Eigen::Map<const Eigen::Matrix3Xd>(
-        model.basis().col(k).data(), 3, model.num_vertices());
+    const Eigen::Matrix3Xd mode =
+        Eigen::Map<const Eigen::Matrix3Xd>(model.basis().col(k).data(), 3, model.num_vertices());
     const double largest = mode.colwise().norm().maxCoeff();
     bound += 2.0 * model.total_mass() * kGravity * largest * largest / stiffness[k];
   }
@@ -133,8 +134,8 @@ TEST(ForwardSimulator, SlidingBoxDeceleratesAtMuG) {
   // μ h |a_z| (and 1e-6 m/s² of solver tolerance) per step.
   double velocity_bound = 0, expected_x = 0, position_bound = 0;
   for (int i = 0; i < sliding_steps; ++i) {
-    const Eigen::Vector3d before = i == 0 ? Eigen::Vector3d(-speed * kStep, 0, 0.1)
-                                          : Com(result, *model, i - 1);
+    const Eigen::Vector3d before =
+        i == 0 ? Eigen::Vector3d(-speed * kStep, 0, 0.1) : Com(result, *model, i - 1);
     const Eigen::Vector3d a =
         (Com(result, *model, i + 1) - 2.0 * Com(result, *model, i) + before) / (kStep * kStep);
     EXPECT_LT(std::abs(a.z()), 1e-3 * kGravity) << "step " << i;  // Stays on the ground.
@@ -150,7 +151,8 @@ TEST(ForwardSimulator, SlidingBoxDeceleratesAtMuG) {
   // where sliding ended, up to its elastic sag.
   const double sag = SagBound(*model);
   for (int i = sliding_steps + 1; i <= steps; ++i)
-    EXPECT_NEAR(Com(result, *model, i).x(), expected_x, position_bound + 2.0 * sag) << "frame " << i;
+    EXPECT_NEAR(Com(result, *model, i).x(), expected_x, position_bound + 2.0 * sag)
+        << "frame " << i;
   // Sideways, only the asymmetric random modes act, moving points by at most the sag.
   EXPECT_NEAR(Com(result, *model, steps).y(), 0.0, 2.0 * sag);
 }
@@ -166,7 +168,8 @@ TEST(ForwardSimulator, ZeroDmpKeepsARestingBoxAtRest) {
   DmpInitOptions init;
   init.beta_scale = 0.0;  // β = 0: D(t) = 0.
   const Eigen::VectorXd p_0 = Pose(*model, {0.3, 0.1, 0.1});
-  const auto replay = simulator.Run(p_0, p_0, MakeDmpController(dmp, dmp.InitialParameters(init)), 30);
+  const auto replay =
+      simulator.Run(p_0, p_0, MakeDmpController(dmp, dmp.InitialParameters(init)), 30);
   ASSERT_TRUE(replay.ok()) << replay.status().message();
   ASSERT_TRUE(replay.value().AllConverged()) << replay.value().BriefReport();
   const double sag = SagBound(*model);
