@@ -51,6 +51,10 @@ TEST(SelfCollisionResidual, JacobianMatchesFiniteDifferences) {
   const SelfCollisionResidual residual(*model, 0, {2, 5, 11}, {0.5, 0.3, 0.2}, 1.0, 3.0);
   for (int trial = 0; trial < 4; ++trial) {
     const Eigen::VectorXd p = testing_util::RandomVector(model->dof(), 0.5, &rng);
+    const double* blocks[] = {p.data()};
+    double r = 0;
+    ASSERT_TRUE(residual.Evaluate(blocks, &r, nullptr));
+    ASSERT_GT(r, 0.0) << "the hinge must be active for the check to mean anything";
     ExpectJacobiansMatchFiniteDifferences(residual, {p});
   }
 }
