@@ -6,8 +6,10 @@
 
 #include "residuals/contact_env_residual.h"
 #include "residuals/contact_shuffle_residual.h"
+#include "residuals/angular_velocity_residual.h"
 #include "residuals/linear_task_residual.h"
 #include "residuals/obstacle_collision_residual.h"
+#include "residuals/orientation_residual.h"
 
 namespace deformplan {
 namespace {
@@ -35,6 +37,7 @@ EomFrameData MakeEomFrameData(const PlanProblem& plan, const PlanState& state, i
   EomFrameData frame;
   frame.time_step = plan.time_step;
   frame.dmp_target = dmp_target;
+  frame.external_force = plan.external_force;
   frame.contact_forces.resize(3, 0);
   if (state.forces.empty()) return frame;
   for (int c : state.contacts[i]) frame.contact_vertices.push_back(plan.contact_candidates[c]);
@@ -161,13 +164,14 @@ void PlanObjective::AddTaskTerms() {
   if (task.orientation)
     for (int i = std::max(1, task.orientation->frames.first); i <= task.orientation->frames.last; ++i)
       Add(PlanTerm::kOrientation,
-          MakeOrientationResidual(layout, task.orientation->target, task.orientation->weight),
+          std::make_unique<OrientationResidual>(layout, task.orientation->target,
+                                                task.orientation->weight),
           {i});
   if (task.angular_velocity)
     for (int i = task.angular_velocity->frames.first; i <= task.angular_velocity->frames.last; ++i)
       Add(PlanTerm::kAngularVelocity,
-          MakeAngularVelocityResidual(layout, task.angular_velocity->angular_velocity,
-                                      plan_.time_step, task.angular_velocity->weight),
+          std::make_unique<AngularVelocityResidual>(layout, task.angular_velocity->angular_velocity,
+                                                    plan_.time_step, task.angular_velocity->weight),
           {i, i - 1});
   if (task.waypoints)
     for (const Waypoint& waypoint : task.waypoints->points)

@@ -12,6 +12,7 @@
 #include "core/contact_set.h"
 #include "core/dmp.h"
 #include "core/environment.h"
+#include "core/generalized_force.h"
 #include "core/reduced_model.h"
 #include "core/scene.h"
 #include "residuals/eom_residual.h"
@@ -35,6 +36,8 @@ struct PlanProblem {
   TaskSettings task;
   DmpShape dmp;                               // num_outputs = r; t_end = T h if non-periodic.
   std::optional<Eigen::Vector3d> planar_normal;  // Restrict motion to this vertical plane.
+  // Swimming: the fluid drag on p_{i+1} (not owned); contact forces are then not used.
+  const GeneralizedForce* external_force = nullptr;
 
   int dof() const { return model->dof(); }
   double t_end() const { return num_frames * time_step; }

@@ -128,6 +128,19 @@ StatusOr<std::unique_ptr<ScenePlan>> BuildScenePlan(const Scene& scene, const Bo
   plan.dmp.num_outputs = m.num_modes();
   plan.dmp.t_end = plan.t_end();
   plan.planar_normal = scene.planar_normal;
+  if (world.fluid) {
+    StatusOr<SurfacePatches> patches = ExtractSurfacePatches(body.mesh);
+    if (!patches.ok()) return patches.status();
+    FluidDragOptions drag;
+    drag.density = world.fluid->density;
+    drag.fluid_velocity = world.fluid->velocity;
+    StatusOr<FluidDrag> fluid =
+        FluidDrag::Create(m, patches.value().triangles,
+                          Eigen::VectorXd::Ones(patches.value().num_patches()), drag, plan.time_step);
+    if (!fluid.ok()) return fluid.status();
+    result->drag = std::make_unique<FluidDrag>(std::move(fluid).value());
+    plan.external_force = result->drag.get();
+  }
   std::string why;
   if (!plan.IsValid(&why)) return Status::Error(why);
   return result;

@@ -8,6 +8,7 @@
 
 #include "core/body.h"
 #include "core/fem.h"
+#include "core/fluid_drag.h"
 #include "core/reduced_model.h"
 #include "core/scene.h"
 #include "core/scene_environment.h"
@@ -28,6 +29,7 @@ struct ScenePlan {
   FemModel fem;
   std::unique_ptr<ReducedModel> model;
   std::unique_ptr<Environment> environment;  // Null for a fluid scene without ground.
+  std::unique_ptr<FluidDrag> drag;           // Fluid scenes: drag on every surface patch.
   PlanProblem plan;
 
   ScenePlan() = default;
