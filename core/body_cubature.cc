@@ -1,12 +1,12 @@
 #include "core/body_cubature.h"
 
+#include <glog/logging.h>
+
 #include <chrono>
 #include <cmath>
 #include <memory>
 #include <sstream>
 #include <utility>
-
-#include <glog/logging.h>
 
 #include "core/kinetic_cubature.h"
 #include "core/rs_cubature.h"
@@ -94,11 +94,10 @@ StatusOr<std::vector<StoredCubature>> TrainBodyCubature(const FemModel& fem,
   // σ of the softest mode such that its largest vertex moves pose_amplitude × diagonal.
   const Eigen::Matrix3Xd& rest = fem.mesh.rest;
   const double diagonal = (rest.rowwise().maxCoeff() - rest.rowwise().minCoeff()).norm();
-  const double peak =
-      Eigen::Map<const Eigen::Matrix3Xd>(modes.col(0).data(), 3, num_vertices)
-          .colwise()
-          .norm()
-          .maxCoeff();
+  const double peak = Eigen::Map<const Eigen::Matrix3Xd>(modes.col(0).data(), 3, num_vertices)
+                          .colwise()
+                          .norm()
+                          .maxCoeff();
   CHECK_GT(peak, 0.0);
   const double modal_scale = options.pose_amplitude * diagonal / peak;
   const Eigen::VectorXd frequencies = eigenvalues.cwiseSqrt();
@@ -108,8 +107,8 @@ StatusOr<std::vector<StoredCubature>> TrainBodyCubature(const FemModel& fem,
   auto start = std::chrono::steady_clock::now();
   StatusOr<std::unique_ptr<RsFastPath>> full = RsFastPath::Create(fem, modes, subspace, {}, {});
   if (!full.ok()) return Status::Error("reconstruction cubature: " + full.status().message());
-  StatusOr<Eigen::MatrixXd> train_poses = SampleModalCoordinates(
-      frequencies, modal_scale, options.training_samples, options.seed);
+  StatusOr<Eigen::MatrixXd> train_poses =
+      SampleModalCoordinates(frequencies, modal_scale, options.training_samples, options.seed);
   StatusOr<Eigen::MatrixXd> heldout_poses = SampleModalCoordinates(
       frequencies, modal_scale, options.heldout_samples, options.seed + kHeldoutSeedOffset);
   CHECK(train_poses.ok() && heldout_poses.ok());  // Inputs validated above.
@@ -146,8 +145,7 @@ StatusOr<std::vector<StoredCubature>> TrainBodyCubature(const FemModel& fem,
       SampleKineticFrames(frequencies, sampling);
   CHECK(train_frames.ok() && heldout_frames.ok());
   const KineticCubatureSamples train_vertices(*model.value(), std::move(train_frames).value());
-  const KineticCubatureSamples heldout_vertices(*model.value(),
-                                                std::move(heldout_frames).value());
+  const KineticCubatureSamples heldout_vertices(*model.value(), std::move(heldout_frames).value());
   StatusOr<CubatureResult> kinetic =
       TrainCubature(train_vertices, &heldout_vertices, options.trainer);
   if (!kinetic.ok()) return Status::Error("kinetic cubature: " + kinetic.status().message());

@@ -9,11 +9,10 @@
 #ifndef DEFORMPLAN_CORE_BODY_CUBATURE_H_
 #define DEFORMPLAN_CORE_BODY_CUBATURE_H_
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/body.h"
 #include "core/cubature.h"

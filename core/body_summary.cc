@@ -1,10 +1,9 @@
 #include "core/body_summary.h"
 
 #include <iomanip>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace deformplan {
 namespace {
@@ -89,8 +88,10 @@ std::string PrecomputeSummaryJson(const PrecomputeReport& report) {
   json["tet_method"] = TetMethodName(report.tet_method);
   json["surface"] = SurfaceJson(report.surface);
   const TetMeshStats& t = report.tet_stats;
-  json["tet_mesh"] = {{"min_volume_m3", t.min_volume}, {"max_volume_m3", t.max_volume},
-                      {"min_quality", t.min_quality},  {"max_quality", t.max_quality},
+  json["tet_mesh"] = {{"min_volume_m3", t.min_volume},
+                      {"max_volume_m3", t.max_volume},
+                      {"min_quality", t.min_quality},
+                      {"max_quality", t.max_quality},
                       {"components", t.num_components}};
   if (report.tet_method == TetMethod::kVoxel) {
     const VoxelTetrahedralizerReport& v = report.voxel;

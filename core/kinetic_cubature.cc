@@ -1,10 +1,10 @@
 #include "core/kinetic_cubature.h"
 
+#include <glog/logging.h>
+
 #include <random>
 #include <sstream>
 #include <utility>
-
-#include <glog/logging.h>
 
 namespace deformplan {
 
@@ -59,8 +59,8 @@ StatusOr<std::vector<Eigen::MatrixXd>> SampleKineticFrames(const Eigen::VectorXd
   // Three independent modal draws: the poses and the two steps to their neighbours.
   std::vector<Eigen::MatrixXd> modal;
   for (uint64_t draw = 0; draw < 3; ++draw) {
-    StatusOr<Eigen::MatrixXd> u = SampleModalCoordinates(frequencies, sampling.modal_scale,
-                                                         samples, sampling.seed + draw);
+    StatusOr<Eigen::MatrixXd> u =
+        SampleModalCoordinates(frequencies, sampling.modal_scale, samples, sampling.seed + draw);
     if (!u.ok()) return u.status();
     modal.push_back(std::move(u).value());
   }

@@ -5,11 +5,10 @@
 #ifndef DEFORMPLAN_CORE_KINETIC_CUBATURE_H_
 #define DEFORMPLAN_CORE_KINETIC_CUBATURE_H_
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/cubature.h"
 #include "core/reduced_model.h"
@@ -35,10 +34,10 @@ class KineticCubatureSamples final : public CubatureSamples {
 
 // How training frames are drawn, as consecutive frames of a trajectory would be.
 struct KineticFrameSampling {
-  int num_samples = 40;       // S frame triples; ≥ 1.
-  double modal_scale = 1.0;   // u ~ SampleModalCoordinates(frequencies, modal_scale); > 0.
-  double translation = 1.0;   // c uniform in [−translation, translation]³, m; ≥ 0.
-  double rotation = 1.0;      // w uniform in [−rotation, rotation]³, rad; ≥ 0.
+  int num_samples = 40;      // S frame triples; ≥ 1.
+  double modal_scale = 1.0;  // u ~ SampleModalCoordinates(frequencies, modal_scale); > 0.
+  double translation = 1.0;  // c uniform in [−translation, translation]³, m; ≥ 0.
+  double rotation = 1.0;     // w uniform in [−rotation, rotation]³, rad; ≥ 0.
   // Neighbours p_{i±1} = p_i ± δ with independent δ: step × (a fresh modal sample for u, a
   // fresh uniform draw for c and w). In (0, 1].
   double step = 0.1;

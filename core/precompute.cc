@@ -1,8 +1,8 @@
 #include "core/precompute.h"
 
-#include <utility>
-
 #include <glog/logging.h>
+
+#include <utility>
 
 namespace deformplan {
 namespace {
@@ -66,8 +66,8 @@ StatusOr<Body> Run(const SurfaceMesh& surface, const PrecomputeOptions& options,
 
     LOG(INFO) << "precompute: extended basis";
     timer = StageTimer("extended_basis");
-    StatusOr<Eigen::MatrixXd> basis = BuildExtendedBasis(
-        fem.value(), modes.value(), derivatives.value(), options.extended_basis);
+    StatusOr<Eigen::MatrixXd> basis =
+        BuildExtendedBasis(fem.value(), modes.value(), derivatives.value(), options.extended_basis);
     if (!basis.ok()) return StageError("extended_basis", basis.status());
     body.extended_basis = std::move(basis).value();
     Finish(timer, report);

@@ -4,10 +4,9 @@
 #ifndef DEFORMPLAN_CORE_PRECOMPUTE_H_
 #define DEFORMPLAN_CORE_PRECOMPUTE_H_
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/body.h"
 #include "core/body_cubature.h"
@@ -41,8 +40,8 @@ struct PrecomputeOptions {
 
 // What each stage produced, for the tool's summary and JSON (core/body_summary.h).
 struct PrecomputeReport {
-  std::string source;              // Mesh path, or "" for PrecomputeFromSurface.
-  MeshTopology surface;            // Of the imported surface, meters.
+  std::string source;    // Mesh path, or "" for PrecomputeFromSurface.
+  MeshTopology surface;  // Of the imported surface, meters.
   TetMethod tet_method = TetMethod::kVoxel;
   VoxelTetrahedralizerReport voxel;  // Filled by the voxel path only.
   SurfaceEmbeddingReport embedding;

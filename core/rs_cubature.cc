@@ -1,8 +1,8 @@
 #include "core/rs_cubature.h"
 
-#include <utility>
-
 #include <glog/logging.h>
+
+#include <utility>
 
 namespace deformplan {
 

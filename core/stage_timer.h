@@ -12,7 +12,8 @@ struct StageTiming {
   std::string stage;
   double wall_seconds = 0.0;
   // Process CPU time (all threads) during the stage: above wall_seconds when the stage ran
-  // in parallel, below it when the machine was busy with other work.
+  // in parallel, below it when the machine was busy with other work or the work ran in a child
+  // process (the mesh importer's CPU time is not counted).
   double cpu_seconds = 0.0;
 };
 

@@ -6,6 +6,9 @@
 // cubature training → save. Progress lines go to stderr (glog), the summary to stdout. On any
 // error (bad flag value, unreadable mesh, failed stage) the message goes to stderr, the exit
 // code is non-zero, and no output file is written: all outputs are written at the very end.
+#include <gflags/gflags.h>
+#include <glog/logging.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -17,9 +20,6 @@
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <gflags/gflags.h>
-#include <glog/logging.h>
 
 #include "core/atomic_file.h"
 #include "core/body_file.h"
@@ -171,8 +171,7 @@ StatusOr<PrecomputeOptions> OptionsFromFlags() {
       {"cubature", [](O* o) { o->cubature = FLAGS_cubature; }},
       {"cubature_tolerance",
        [](O* o) { o->cubature_training.trainer.tolerance = FLAGS_cubature_tolerance; }},
-      {"cubature_method",
-       [&](O* o) { o->cubature_training.trainer.method = *cubature_method; }},
+      {"cubature_method", [&](O* o) { o->cubature_training.trainer.method = *cubature_method; }},
       {"cubature_samples",
        [](O* o) { o->cubature_training.training_samples = FLAGS_cubature_samples; }},
   };

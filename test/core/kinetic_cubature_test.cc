@@ -108,7 +108,8 @@ TEST(KineticCubature, ContributionsSumToTheGradientOfTheAccelerationEnergy) {
       plus(k, 2) += kStep;
       minus(k, 2) -= kStep;
       const double numeric = (energy(plus) - energy(minus)) / (2 * kStep);
-      EXPECT_NEAR(sum(k), numeric, 1e-6 * (1.0 + std::abs(numeric))) << "sample " << s << " p_" << k;
+      EXPECT_NEAR(sum(k), numeric, 1e-6 * (1.0 + std::abs(numeric)))
+          << "sample " << s << " p_" << k;
     }
   }
 }

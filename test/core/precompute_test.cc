@@ -1,9 +1,9 @@
 #include "core/precompute.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "test/core/procedural_surfaces.h"
 
@@ -29,8 +29,8 @@ TEST(Precompute, BoxVolumeAndMassMatchTheClosedFormWithinTheVoxelBound) {
   const Eigen::Vector3d lo(0.02, -0.1, 0.05), size(0.8, 0.5, 0.3);
   const PrecomputeOptions options = SmallOptions();
   PrecomputeReport report;
-  const StatusOr<Body> body = PrecomputeFromSurface(MakeBoxSurface(lo, lo + size), options,
-                                                    &report);
+  const StatusOr<Body> body =
+      PrecomputeFromSurface(MakeBoxSurface(lo, lo + size), options, &report);
   ASSERT_TRUE(body.ok()) << body.status().message();
 
   // The kept cells cover the box and add at most the shell within one cell diagonal √3 h.
@@ -89,8 +89,8 @@ TEST(Precompute, BodyHoldsTheBasesAndBothCubatureSets) {
   }
   std::vector<std::string> stages;
   for (const StageTiming& t : report.timings) stages.push_back(t.stage);
-  EXPECT_EQ(stages, (std::vector<std::string>{"tetrahedralize", "fem", "modes",
-                                              "modal_derivatives", "extended_basis", "cubature"}));
+  EXPECT_EQ(stages, (std::vector<std::string>{"tetrahedralize", "fem", "modes", "modal_derivatives",
+                                              "extended_basis", "cubature"}));
 }
 
 TEST(Precompute, OptionalStagesCanBeTurnedOff) {

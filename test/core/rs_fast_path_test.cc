@@ -1,11 +1,11 @@
 #include "core/rs_fast_path.h"
 
+#include <gtest/gtest.h>
+
 #include <iostream>
 #include <memory>
 #include <numeric>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "core/box_tet_mesh.h"
 #include "core/cubature.h"
@@ -83,9 +83,8 @@ TEST(RsFastPath, TrainedElementCubatureReproducesTheFullSumOnHeldOutPoses) {
     full->EvaluateShape(Eigen::VectorXd::Zero(kModes), vertices, Derivatives::kNone, &rest);
     reduced->EvaluateShape(u, vertices, Derivatives::kNone, &approximate);
     const double deformation = (exact.positions - rest.positions).colwise().norm().maxCoeff();
-    worst = std::max(worst,
-                     (approximate.positions - exact.positions).colwise().norm().maxCoeff() /
-                         deformation);
+    worst = std::max(
+        worst, (approximate.positions - exact.positions).colwise().norm().maxCoeff() / deformation);
   }
   std::cout << "RS reconstruction cubature: " << result.indices.size() << " of " << fem.num_tets()
             << " elements (" << 100.0 * result.fraction << " %), held-out sum error "

@@ -1,16 +1,15 @@
 // Runs the built deformplan_precompute binary as a user would.
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "core/body_file.h"
 #include "core/tet_mesh_stats.h"
@@ -52,8 +51,8 @@ class PrecomputeTool : public ::testing::Test {
   // Runs the tool with `arguments` (already shell-quoted where needed).
   ToolRun Run(const std::string& arguments) const {
     const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string command = std::string(kTool) + " " + arguments + " >" + out.string() +
-                                " 2>" + err.string();
+    const std::string command =
+        std::string(kTool) + " " + arguments + " >" + out.string() + " 2>" + err.string();
     const int status = std::system(command.c_str());
     ToolRun run;
     run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -86,8 +85,8 @@ TEST_F(PrecomputeTool, EveryInvalidModelFailsNamingTheFileAndWritesNothing) {
   ASSERT_EQ(files.size(), 15u);
   for (const fs::path& file : files) {
     const ToolRun run = Run("--mesh='" + file.string() + "' --out=" + Out("body.bin") +
-                            " --summary_json=" + Out("summary.json") + " --vtk=" +
-                            Out("mesh.vtk") + " " + FastFlags());
+                            " --summary_json=" + Out("summary.json") + " --vtk=" + Out("mesh.vtk") +
+                            " " + FastFlags());
     EXPECT_NE(run.exit_code, 0) << file;
     EXPECT_NE(run.err.find(file.filename().string()), std::string::npos) << file << ": " << run.err;
     EXPECT_TRUE(OutputFolderEmpty()) << file;
@@ -146,8 +145,8 @@ TEST_F(PrecomputeTool, BadFlagValuesFailNamingTheFlag) {
 TEST_F(PrecomputeTool, LetterTWritesALoadableBodyAndTheSummaryJson) {
   constexpr double kDensity = 640.0;
   const ToolRun run = Run("--mesh=" + std::string(kLetterT) + " --out=" + Out("letter_t.body") +
-                          " --summary_json=" + Out("summary.json") + " --vtk=" +
-                          Out("letter_t.vtu") + " --density=640 " + FastFlags());
+                          " --summary_json=" + Out("summary.json") +
+                          " --vtk=" + Out("letter_t.vtu") + " --density=640 " + FastFlags());
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("mass_kg"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("frequencies_hz"), std::string::npos) << run.out;
