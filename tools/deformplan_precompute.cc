@@ -49,7 +49,9 @@ DEFINE_double(height, 0.0,
 DEFINE_string(height_axis, "z", "Axis --height is measured along: x, y or z.");
 DEFINE_double(scale, 1.0, "Uniform factor from file units to meters. Excludes --height.");
 DEFINE_bool(modal_derivatives, true, "Extend the Euclidean basis with modal derivatives.");
-DEFINE_int32(max_derivatives, -1,
+// 20, not all r(r+1)/2: the reconstruction's cost and its cubature training data grow with
+// m = r + derivatives (training holds 8·m·S·E bytes: 2.4 GB for r = 20, all 210, 33k tets).
+DEFINE_int32(max_derivatives, 20,
              "Modal derivative columns kept, lowest lambda_i lambda_j first (-1 = all r(r+1)/2).");
 DEFINE_bool(cubature, true, "Train the reconstruction and kinetic cubature sets.");
 DEFINE_double(cubature_tolerance, deformplan::CubatureOptions().tolerance,
