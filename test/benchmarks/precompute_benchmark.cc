@@ -6,6 +6,10 @@
 // greedy trainer stops at its 1000-element cap after ~400 s). Run:
 //   build/test/benchmarks/deformplan_precompute_benchmark
 // Each stage's wall and CPU seconds are counters; one iteration per configuration.
+// Measured (2 shared cores, load average ~2, 32 712 tets): no cubature, m = 230: 7.3 s wall,
+// 7.3 s CPU (modal derivatives 3.4 s, modes 2.1 s, extended basis 1.0 s, FEM 0.8 s); with
+// both cubature sets on m = 40: 11.6 s wall, 11.5 s CPU (cubature 5.7 s). Under a load of ~6
+// the first took 12.4 s wall for 8.0 s CPU.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
