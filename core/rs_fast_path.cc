@@ -1,5 +1,7 @@
 #include "core/rs_fast_path.h"
 
+#include <atomic>
+
 #include <cmath>
 #include <sstream>
 #include <utility>
@@ -140,8 +142,24 @@ void RsFastPath::EvaluateSubspaceCoordinates(const Eigen::VectorXd& u, Derivativ
 
 void RsFastPath::EvaluateShape(const Eigen::VectorXd& u, const std::vector<int>& vertices,
                                Derivatives derivatives, BodyShape* shape) const {
-  SubspaceJet jet;
-  EvaluateSubspaceCoordinates(u, derivatives, &jet);
+  // The residuals of one frame ask for a few vertices each at the same u, one after another;
+  // the subspace jet dominates their cost and does not depend on the vertex, so each thread
+  // keeps its last jet (keyed by this object's id, u and the derivative level).
+  struct JetMemo {
+    uint64_t owner = 0;
+    Eigen::VectorXd u;
+    Derivatives level = Derivatives::kNone;
+    SubspaceJet jet;
+  };
+  thread_local JetMemo memo;
+  if (memo.owner != id_ || static_cast<int>(memo.level) < static_cast<int>(derivatives) ||
+      memo.u.size() != u.size() || memo.u != u) {
+    EvaluateSubspaceCoordinates(u, derivatives, &memo.jet);
+    memo.owner = id_;
+    memo.u = u;
+    memo.level = derivatives;
+  }
+  const SubspaceJet& jet = memo.jet;
   const int r = num_modes_;
   const bool first = derivatives != Derivatives::kNone;
   const bool second = derivatives == Derivatives::kFirstAndSecond;
@@ -157,6 +175,11 @@ void RsFastPath::EvaluateShape(const Eigen::VectorXd& u, const std::vector<int>&
     if (first) shape->jacobians[a] = basis_rows * jet.first;
     if (second) UnpackVertexHessian(basis_rows * jet.second, r, &shape->hessians[a]);
   }
+}
+
+uint64_t RsFastPath::NextId() {
+  static std::atomic<uint64_t> next{1};
+  return next++;
 }
 
 }  // namespace deformplan

@@ -60,7 +60,10 @@ class RsFastPath final : public RsReconstruction {
   void ElementContributions(const Eigen::VectorXd& u, Eigen::MatrixXd* contributions) const;
 
  private:
-  RsFastPath() = default;
+  RsFastPath() : id_(NextId()) {}
+  static uint64_t NextId();  // Unique per instance, for the per-thread jet memo.
+
+  uint64_t id_;
 
   int num_modes_ = 0;
   Eigen::Matrix3Xd rest_;            // 3 × V, centre of mass at the origin.
