@@ -4,6 +4,8 @@
 
 #include <glog/logging.h>
 
+#include "residuals/vertex_signed_distance.h"
+
 namespace deformplan {
 
 ContactEnvResidual::ContactEnvResidual(const ReducedModel& model, const Environment& environment,
@@ -22,15 +24,14 @@ bool ContactEnvResidual::Evaluate(double const* const* parameters, double* resid
                                   double** jacobians) const {
   const int n = model_.dof();
   const bool want_jacobian = jacobians != nullptr && jacobians[0] != nullptr;
-  VertexEvaluation eval;
-  model_.EvaluateVertices(Eigen::Map<const Eigen::VectorXd>(parameters[0], n), {vertex_},
-                          want_jacobian ? Derivatives::kFirst : Derivatives::kNone, &eval);
-  const std::optional<EnvironmentPoint> nearest = environment_.Query(eval.positions.col(0));
-  if (!nearest) return false;  // An empty environment has no distance to penalize.
-  residuals[0] = scale_ * nearest->signed_distance;
-  if (want_jacobian)
-    Eigen::Map<Eigen::RowVectorXd>(jacobians[0], n) =
-        scale_ * nearest->normal.transpose() * eval.jacobians[0];
+  double distance = 0;
+  Eigen::RowVectorXd gradient;
+  // An empty environment has no distance to penalize.
+  if (!VertexSignedDistance(model_, environment_, parameters[0], vertex_, &distance,
+                            want_jacobian ? &gradient : nullptr))
+    return false;
+  residuals[0] = scale_ * distance;
+  if (want_jacobian) Eigen::Map<Eigen::RowVectorXd>(jacobians[0], n) = scale_ * gradient;
   return true;
 }
 

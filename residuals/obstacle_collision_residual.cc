@@ -4,6 +4,8 @@
 
 #include <glog/logging.h>
 
+#include "residuals/vertex_signed_distance.h"
+
 namespace deformplan {
 
 ObstacleCollisionResidual::ObstacleCollisionResidual(const ReducedModel& model,
@@ -24,18 +26,17 @@ bool ObstacleCollisionResidual::Evaluate(double const* const* parameters, double
                                          double** jacobians) const {
   const int n = model_.dof();
   const bool want_jacobian = jacobians != nullptr && jacobians[0] != nullptr;
-  VertexEvaluation eval;
-  model_.EvaluateVertices(Eigen::Map<const Eigen::VectorXd>(parameters[0], n), {vertex_},
-                          want_jacobian ? Derivatives::kFirst : Derivatives::kNone, &eval);
+  double distance = 0;
+  Eigen::RowVectorXd gradient;
   // Only points within the margin matter; the BVH culls everything farther.
-  const std::optional<EnvironmentPoint> nearest =
-      environment_.Query(eval.positions.col(0), margin_);
-  const double gap = nearest ? margin_ - nearest->signed_distance : 0.0;
+  const bool near = VertexSignedDistance(model_, environment_, parameters[0], vertex_, &distance,
+                                         want_jacobian ? &gradient : nullptr, margin_);
+  const double gap = near ? margin_ - distance : 0.0;
   residuals[0] = gap > 0 ? sqrt_weight_ * gap : 0.0;
   if (want_jacobian) {
     Eigen::Map<Eigen::RowVectorXd> jacobian(jacobians[0], n);
     if (gap > 0)
-      jacobian = -sqrt_weight_ * nearest->normal.transpose() * eval.jacobians[0];
+      jacobian = -sqrt_weight_ * gradient;
     else
       jacobian.setZero();
   }
