@@ -1,7 +1,6 @@
 #include "core/binary_io.h"
 
 #include <cerrno>
-#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -84,26 +83,6 @@ uint64_t Fnv1a64(const char* data, size_t size) {
     hash *= 0x100000001b3ull;
   }
   return hash;
-}
-
-Status WriteFileAtomically(const std::string& path, const std::string& bytes) {
-  const std::string temporary = path + ".partial";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) return Status::Error(path + ": cannot open for writing: " + std::strerror(errno));
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.close();
-    if (!out) {
-      std::remove(temporary.c_str());
-      return Status::Error(path + ": write failed: " + std::strerror(errno));
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    const std::string reason = std::strerror(errno);
-    std::remove(temporary.c_str());
-    return Status::Error(path + ": cannot rename the finished file into place: " + reason);
-  }
-  return Status::Ok();
 }
 
 StatusOr<std::string> ReadWholeFile(const std::string& path) {

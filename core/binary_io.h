@@ -56,9 +56,6 @@ class BinaryReader {
 // FNV-1a 64-bit hash: detects corruption and truncation of a file's payload.
 uint64_t Fnv1a64(const char* data, size_t size);
 
-// Writes `bytes` to `path` through a temporary file in the same folder and a rename, so a
-// failure never leaves a half-written file under `path`.
-Status WriteFileAtomically(const std::string& path, const std::string& bytes);
 // Reads a whole file; the error names the file.
 StatusOr<std::string> ReadWholeFile(const std::string& path);
 

@@ -2,6 +2,7 @@
 
 #include <cstring>
 
+#include "core/atomic_file.h"
 #include "core/binary_io.h"
 
 namespace deformplan {
@@ -178,7 +179,7 @@ StatusOr<Body> DeserializeBody(const std::string& bytes, const std::string& name
 }
 
 Status SaveBody(const Body& body, const std::string& path) {
-  return WriteFileAtomically(path, SerializeBody(body));
+  return WriteFilesAtomically({{path, SerializeBody(body)}});
 }
 
 StatusOr<Body> LoadBody(const std::string& path) {

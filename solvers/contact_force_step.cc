@@ -31,9 +31,7 @@ StatusOr<QcqpProblem> ContactForceStep::BuildFrame(const Trajectory& frames,
   const EomResidual equations(model, plan.eom, MakeEomFrameData(plan, PlanState(), i, dmp_target),
                               first);
   Eigen::VectorXd r0(n);
-  const double* blocks[] = {frames.col(i + 1).data(), frames.col(i).data(),
-                            frames.col(first ? i : i - 1).data()};
-  CHECK(equations.Evaluate(blocks, r0.data(), nullptr));
+  CHECK(equations.Evaluate(EquationBlocks(frames, i).data(), r0.data(), nullptr));
 
   std::vector<int> vertices;
   for (int c : contacts) vertices.push_back(plan.contact_candidates[c]);

@@ -51,9 +51,7 @@ Status ControllerStep::Step(int outer_iteration, const Trajectory& frames,
     const EomResidual equations(*plan_.model, plan_.eom,
                                 MakeEomFrameData(plan_, state, i, Eigen::VectorXd::Zero(r)),
                                 i == 0);
-    const double* blocks[] = {frames.col(i + 1).data(), frames.col(i).data(),
-                              frames.col(i == 0 ? 0 : i - 1).data()};
-    const Eigen::VectorXd a = equations.Force(blocks).head(r);
+    const Eigen::VectorXd a = equations.Force(EquationBlocks(frames, i).data()).head(r);
     controls_.col(i) = (le * a + ld * targets_.col(i)) / (le + ld);
   }
   // W-step: fit D(t; W) to the controls.

@@ -75,9 +75,7 @@ PlanMetrics ComputePlanMetrics(const PlanProblem& plan, const Trajectory& frames
   for (int i = 0; i < plan.num_frames; ++i) {
     const EomResidual equations(model, plan.eom, MakeEomFrameData(plan, state, i, Eigen::VectorXd::Zero(r)),
                                 i == 0);
-    const double* blocks[] = {frames.col(i + 1).data(), frames.col(i).data(),
-                              frames.col(i == 0 ? 0 : i - 1).data()};
-    const Eigen::VectorXd g = equations.Force(blocks);
+    const Eigen::VectorXd g = equations.Force(EquationBlocks(frames, i).data());
     sum += (g.segment<3>(r) / force_scale).squaredNorm() +
            (g.segment<3>(r + 3) / torque_scale).squaredNorm();
   }

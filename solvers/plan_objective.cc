@@ -47,6 +47,10 @@ EomFrameData MakeEomFrameData(const PlanProblem& plan, const PlanState& state, i
   return frame;
 }
 
+std::array<const double*, 3> EquationBlocks(const Trajectory& frames, int i) {
+  return {frames.col(i + 1).data(), frames.col(i).data(), frames.col(i == 0 ? 0 : i - 1).data()};
+}
+
 const char* ToString(PlanTerm term) {
   switch (term) {
     case PlanTerm::kEom: return "eom";

@@ -3,6 +3,7 @@
 #ifndef DEFORMPLAN_SOLVERS_PLAN_OBJECTIVE_H_
 #define DEFORMPLAN_SOLVERS_PLAN_OBJECTIVE_H_
 
+#include <array>
 #include <map>
 #include <memory>
 #include <string>
@@ -29,6 +30,10 @@ struct PlanState {
 // `dmp_target`.
 EomFrameData MakeEomFrameData(const PlanProblem& plan, const PlanState& state, int frame,
                               const Eigen::VectorXd& dmp_target);
+
+// The parameter blocks of frame i's equations, [p_{i+1}, p_i, p_{i−1}] (the first frame
+// repeats p_0 in the unused last slot), for evaluating an EomResidual outside a problem.
+std::array<const double*, 3> EquationBlocks(const Trajectory& frames, int frame);
 
 // The objective's terms, as named in logs and summaries.
 enum class PlanTerm {

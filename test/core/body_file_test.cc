@@ -1,7 +1,7 @@
 #include "core/body_file.h"
 
 #include <cstdio>
-#include <fstream>
+#include <filesystem>
 
 #include <gtest/gtest.h>
 
@@ -70,11 +70,19 @@ TEST(BodyFile, RejectsWrongTruncatedCorruptAndOldFiles) {
 }
 
 TEST(BodyFile, SaveIsAtomicAndLoadNamesMissingFiles) {
-  const std::string path = testing::TempDir() + "/body_file_test.body";
+  const std::filesystem::path folder =
+      std::filesystem::path(testing::TempDir()) / "body_file_test";
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directories(folder);
+  const std::string path = (folder / "x.body").string();
   ASSERT_TRUE(SaveBody(MakeTestBody(), path).ok());
   EXPECT_TRUE(LoadBody(path).ok());
-  std::ifstream partial(path + ".partial");
-  EXPECT_FALSE(partial.good()) << "temporary file left behind";
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    EXPECT_EQ(entry.path().string(), path) << "temporary file left behind";
+    ++files;
+  }
+  EXPECT_EQ(files, 1);
   std::remove(path.c_str());
   const StatusOr<Body> missing = LoadBody(path);
   ASSERT_FALSE(missing.ok());
