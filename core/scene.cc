@@ -178,6 +178,16 @@ class SceneBuilder {
         Fail("task.height", x, "needs a non-zero gravity to define 'up'");
       }
     }
+    if (t.contains("clearance")) {
+      const Json& x = t["clearance"];
+      task->clearance = ClearanceTerm{x["value"].get<double>(),
+                                      Frame("task.clearance.frame", x["frame"], n),
+                                      x["weight"].get<double>()};
+      const Json& environment = doc_["environment"];
+      if (!environment["ground"]["enabled"].get<bool>() && environment["obstacles"].empty()) {
+        Fail("task.clearance", x, "needs a ground or obstacles to keep clear of");
+      }
+    }
     if (t.contains("orientation")) {
       const Json& x = t["orientation"];
       task->orientation = OrientationTerm{Vec3(x["target"]), Range("task.orientation", x, n, 0),
@@ -323,6 +333,11 @@ std::string SceneToJson(const Scene& s) {
     task["height"] = {{"value", t.height->height},
                       {"frame", t.height->frame},
                       {"weight", t.height->weight}};
+  }
+  if (t.clearance) {
+    task["clearance"] = {{"value", t.clearance->clearance},
+                         {"frame", t.clearance->frame},
+                         {"weight", t.clearance->weight}};
   }
   if (t.orientation) {
     task["orientation"] = RangeJson(

@@ -87,6 +87,14 @@ struct HeightTerm {  // weight · (ĝ_up · c_frame − height)², ĝ_up = −gr
   int frame = 0;
   double weight = 1.0;
 };
+// weight · Σ_{j∈candidates} max(0, clearance − d(v_j(p_frame)))², d the signed distance to the
+// world: the whole body airborne at one frame (a jump's apex), not just its centre of mass
+// raised (which a soft body can do by stretching with its base on the ground).
+struct ClearanceTerm {
+  double clearance = 0.0;  // m, > 0.
+  int frame = 0;
+  double weight = 1.0;
+};
 struct OrientationTerm {  // weight · Σ_{i∈frames} |R(w_i) − R(target)|²_F.
   Eigen::Vector3d target = Eigen::Vector3d::Zero();  // Rotation vector, rad; 0 = upright.
   FrameRange frames;
@@ -111,6 +119,7 @@ struct TaskSettings {
   std::optional<ComTargetTerm> com_target;
   std::optional<ComVelocityTerm> com_velocity;
   std::optional<HeightTerm> height;
+  std::optional<ClearanceTerm> clearance;
   std::optional<OrientationTerm> orientation;
   std::optional<AngularVelocityTerm> angular_velocity;
   std::optional<WaypointsTerm> waypoints;

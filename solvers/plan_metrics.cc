@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/rotation.h"
 
@@ -25,6 +26,16 @@ std::map<std::string, TaskError> TaskErrors(const PlanProblem& plan, const Traje
     const Eigen::Vector3d up = plan.gravity.norm() > 0 ? Eigen::Vector3d(-plan.gravity.normalized())
                                                        : Eigen::Vector3d::UnitZ();
     errors["height"] = {std::abs(up.dot(Com(plan, frames, task.height->frame)) - task.height->height), "m"};
+  }
+  if (task.clearance && plan.environment != nullptr) {
+    // How far the closest candidate falls short of the clearance (0 when airborne).
+    VertexEvaluation eval;
+    plan.model->EvaluateVertices(frames.col(task.clearance->frame), plan.contact_candidates,
+                                 Derivatives::kNone, &eval);
+    double lowest = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < eval.positions.cols(); ++k)
+      lowest = std::min(lowest, plan.environment->SignedDistance(eval.positions.col(k)));
+    errors["clearance"] = {std::max(0.0, task.clearance->clearance - lowest), "m"};
   }
   if (task.com_velocity) {
     double sum = 0;

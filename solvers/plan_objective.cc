@@ -51,6 +51,12 @@ std::array<const double*, 3> EquationBlocks(const Trajectory& frames, int i) {
   return {frames.col(i + 1).data(), frames.col(i).data(), frames.col(i == 0 ? 0 : i - 1).data()};
 }
 
+const std::array<PlanTerm, 11> kAllPlanTerms = {
+    PlanTerm::kEom,         PlanTerm::kEnv,         PlanTerm::kShuffle,
+    PlanTerm::kCollision,   PlanTerm::kComTarget,   PlanTerm::kComVelocity,
+    PlanTerm::kHeight,      PlanTerm::kClearance,   PlanTerm::kOrientation,
+    PlanTerm::kAngularVelocity, PlanTerm::kWaypoints};
+
 const char* ToString(PlanTerm term) {
   switch (term) {
     case PlanTerm::kEom: return "eom";
@@ -60,6 +66,7 @@ const char* ToString(PlanTerm term) {
     case PlanTerm::kComTarget: return "com_target";
     case PlanTerm::kComVelocity: return "com_velocity";
     case PlanTerm::kHeight: return "height";
+    case PlanTerm::kClearance: return "clearance";
     case PlanTerm::kOrientation: return "orientation";
     case PlanTerm::kAngularVelocity: return "angular_velocity";
     case PlanTerm::kWaypoints: return "waypoints";
@@ -165,6 +172,14 @@ void PlanObjective::AddTaskTerms() {
     Add(PlanTerm::kHeight,
         MakeHeightResidual(layout, Up(plan_.gravity), task.height->height, task.height->weight),
         {task.height->frame});
+  if (task.clearance && plan_.environment != nullptr)
+    // The collision hinge with the clearance as its margin, on every candidate of one frame.
+    for (int vertex : plan_.contact_candidates)
+      Add(PlanTerm::kClearance,
+          std::make_unique<ObstacleCollisionResidual>(*plan_.model, *plan_.environment, vertex,
+                                                      task.clearance->clearance,
+                                                      task.clearance->weight),
+          {task.clearance->frame});
   if (task.orientation)
     for (int i = std::max(1, task.orientation->frames.first); i <= task.orientation->frames.last; ++i)
       Add(PlanTerm::kOrientation,

@@ -44,11 +44,14 @@ enum class PlanTerm {
   kComTarget,        // Task terms follow.
   kComVelocity,
   kHeight,
+  kClearance,
   kOrientation,
   kAngularVelocity,
   kWaypoints,
 };
 const char* ToString(PlanTerm term);
+// Every PlanTerm, in declaration order (log columns, summaries).
+extern const std::array<PlanTerm, 11> kAllPlanTerms;
 
 // Owns a ceres::Problem whose parameter blocks are the columns of *frames (p_0 constant).
 class PlanObjective {

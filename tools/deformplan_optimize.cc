@@ -113,17 +113,13 @@ std::string TrajectoryCsv(const PlanProblem& plan, const Trajectory& frames) {
 std::string LogCsv(const std::vector<OuterIterationLog>& log) {
   std::ostringstream csv;
   csv.precision(10);
-  const PlanTerm terms[] = {PlanTerm::kEom, PlanTerm::kEnv, PlanTerm::kShuffle,
-                            PlanTerm::kCollision, PlanTerm::kComTarget, PlanTerm::kComVelocity,
-                            PlanTerm::kHeight, PlanTerm::kOrientation, PlanTerm::kAngularVelocity,
-                            PlanTerm::kWaypoints};
   csv << "iteration,total";
-  for (PlanTerm term : terms) csv << "," << ToString(term);
+  for (PlanTerm term : kAllPlanTerms) csv << "," << ToString(term);
   csv << ",dmp_cost,contacts,contacts_added,contacts_removed,candidates,tau,qcqp_failures,"
          "seconds_controller,seconds_forces,seconds_trajectory,seconds_total,event\n";
   for (const OuterIterationLog& e : log) {
     csv << e.iteration << "," << e.total_cost;
-    for (PlanTerm term : terms) {
+    for (PlanTerm term : kAllPlanTerms) {
       const auto it = e.terms.find(term);
       csv << "," << (it == e.terms.end() ? 0.0 : it->second);
     }

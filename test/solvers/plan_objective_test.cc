@@ -1,0 +1,65 @@
+#include "solvers/plan_objective.h"
+
+#include <algorithm>
+
+#include <gtest/gtest.h>
+
+#include "solvers/plan_metrics.h"
+#include "test/testing/tiny_ground_scene.h"
+
+namespace deformplan {
+namespace {
+
+// The tiny box lifted by `lift` at frame `frame`, resting elsewhere.
+Trajectory LiftedAt(const testing_util::TinyScene& scene, int frame, double lift) {
+  Trajectory frames = scene.StaticStart();
+  frames(scene.model->layout().c() + 2, frame) += lift;
+  return frames;
+}
+
+PlanState EmptyState(const PlanProblem& plan) {
+  PlanState state;
+  state.dmp_targets = Eigen::MatrixXd::Zero(plan.model->num_modes(), plan.num_frames);
+  return state;
+}
+
+TEST(PlanObjective, ClearanceCostsTheShortfallOfEveryCandidate) {
+  testing_util::TinyScene scene;
+  ClearanceTerm clearance;
+  clearance.clearance = 0.05;
+  clearance.frame = 6;
+  clearance.weight = 3.0;
+  scene.plan.task.com_target.reset();
+  scene.plan.task.clearance = clearance;
+  for (const double lift : {0.0, 0.02, 0.049, 0.051, 0.2}) {
+    Trajectory frames = LiftedAt(scene, clearance.frame, lift);
+    // Independently: each vertex's height above the ground z = 0 in the lifted frame.
+    const Eigen::VectorXd z = scene.model->centred_rest().row(2).transpose().array() +
+                              frames(scene.model->layout().c() + 2, clearance.frame);
+    double expected = 0, shortfall = 0;
+    for (int j = 0; j < z.size(); ++j) {
+      const double gap = std::max(0.0, clearance.clearance - z[j]);
+      expected += clearance.weight * gap * gap;
+      shortfall = std::max(shortfall, gap);
+    }
+    PlanObjective objective(scene.plan, EmptyState(scene.plan), &frames);
+    const std::map<PlanTerm, double> costs = objective.TermCosts();
+    ASSERT_EQ(costs.count(PlanTerm::kClearance), 1u);
+    EXPECT_NEAR(costs.at(PlanTerm::kClearance), expected, 1e-12 * (1 + expected)) << "lift " << lift;
+
+    const std::map<std::string, TaskError> errors =
+        ComputePlanMetrics(scene.plan, frames, EmptyState(scene.plan)).task_errors;
+    EXPECT_NEAR(errors.at("clearance").value, shortfall, 1e-12) << "lift " << lift;
+    EXPECT_NEAR(errors.at("clearance").value, std::max(0.0, clearance.clearance - lift), 1e-12)
+        << "the lowest vertex rests at z = 0 before the lift";
+  }
+}
+
+TEST(PlanObjective, ListsEveryTermOnce) {
+  for (size_t a = 0; a < kAllPlanTerms.size(); ++a)
+    for (size_t b = a + 1; b < kAllPlanTerms.size(); ++b)
+      EXPECT_STRNE(ToString(kAllPlanTerms[a]), ToString(kAllPlanTerms[b]));
+}
+
+}  // namespace
+}  // namespace deformplan
