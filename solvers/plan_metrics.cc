@@ -4,11 +4,17 @@
 #include <cmath>
 #include <limits>
 
+#include <glog/logging.h>
+
 #include "core/rotation.h"
 
 namespace deformplan {
 namespace {
 
+Eigen::Vector3d Up(const PlanProblem& plan) {
+  return plan.gravity.norm() > 0 ? Eigen::Vector3d(-plan.gravity.normalized())
+                                 : Eigen::Vector3d::UnitZ();
+}
 Eigen::Vector3d Com(const PlanProblem& plan, const Trajectory& frames, int i) {
   return frames.col(i).segment<3>(plan.model->layout().c());
 }
@@ -22,21 +28,13 @@ std::map<std::string, TaskError> TaskErrors(const PlanProblem& plan, const Traje
   const double h = plan.time_step;
   if (task.com_target)
     errors["com_target"] = {(Com(plan, frames, task.com_target->frame) - task.com_target->point).norm(), "m"};
-  if (task.height) {
-    const Eigen::Vector3d up = plan.gravity.norm() > 0 ? Eigen::Vector3d(-plan.gravity.normalized())
-                                                       : Eigen::Vector3d::UnitZ();
-    errors["height"] = {std::abs(up.dot(Com(plan, frames, task.height->frame)) - task.height->height), "m"};
-  }
-  if (task.clearance && plan.environment != nullptr) {
+  if (task.height)
+    errors["height"] = {std::abs(Up(plan).dot(Com(plan, frames, task.height->frame)) - task.height->height), "m"};
+  if (task.clearance && plan.environment != nullptr)
     // How far the closest candidate falls short of the clearance (0 when airborne).
-    VertexEvaluation eval;
-    plan.model->EvaluateVertices(frames.col(task.clearance->frame), plan.contact_candidates,
-                                 Derivatives::kNone, &eval);
-    double lowest = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < eval.positions.cols(); ++k)
-      lowest = std::min(lowest, plan.environment->SignedDistance(eval.positions.col(k)));
-    errors["clearance"] = {std::max(0.0, task.clearance->clearance - lowest), "m"};
-  }
+    errors["clearance"] = {
+        std::max(0.0, task.clearance->clearance - WorldClearance(plan, frames.col(task.clearance->frame))),
+        "m"};
   if (task.com_velocity) {
     double sum = 0;
     const FrameRange& range = task.com_velocity->frames;
@@ -71,6 +69,16 @@ std::map<std::string, TaskError> TaskErrors(const PlanProblem& plan, const Traje
 }
 
 }  // namespace
+
+double WorldClearance(const PlanProblem& plan, const Eigen::VectorXd& p) {
+  CHECK(plan.environment != nullptr);
+  VertexEvaluation eval;
+  plan.model->EvaluateVertices(p, plan.contact_candidates, Derivatives::kNone, &eval);
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < eval.positions.cols(); ++k)
+    lowest = std::min(lowest, plan.environment->SignedDistance(eval.positions.col(k)));
+  return lowest;
+}
 
 PlanMetrics ComputePlanMetrics(const PlanProblem& plan, const Trajectory& frames,
                                const PlanState& state) {
@@ -111,6 +119,17 @@ PlanMetrics ComputePlanMetrics(const PlanProblem& plan, const Trajectory& frames
     }
   }
   metrics.task_errors = TaskErrors(plan, frames);
+
+  const Eigen::VectorXd heights = Up(plan).transpose() * frames.middleRows<3>(model.layout().c());
+  metrics.com_rise = heights.maxCoeff() - heights[0];
+  if (plan.environment != nullptr) {
+    int run = 0;
+    for (int i = 0; i < frames.cols(); ++i) {
+      metrics.clearance.push_back(WorldClearance(plan, frames.col(i)));
+      run = metrics.clearance.back() > plan.contact_set.distance_threshold ? run + 1 : 0;
+      metrics.longest_flight = std::max(metrics.longest_flight, run);
+    }
+  }
   return metrics;
 }
 

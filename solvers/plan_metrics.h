@@ -4,6 +4,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 #include "solvers/plan_objective.h"
 
@@ -25,7 +26,18 @@ struct PlanMetrics {
   // Largest friction-cone violation over frames and contacts, max(−f_n, |f_t| − μ f_n), N.
   double max_cone_violation = 0;
   std::map<std::string, TaskError> task_errors;  // One per task term present.
+  // Largest rise of the centre of mass above its start along "up" (−gravity, or +z), m.
+  double com_rise = 0;
+  // With an environment: per frame i = 0..T, WorldClearance of p_i (T + 1 entries), and the
+  // longest run of consecutive frames whose clearance exceeds the contact distance ε1 (the
+  // body airborne); empty and 0 without one.
+  std::vector<double> clearance;
+  int longest_flight = 0;
 };
+
+// The smallest signed distance from a contact candidate of configuration p to the world, m
+// (negative: penetrating). Needs plan.environment.
+double WorldClearance(const PlanProblem& plan, const Eigen::VectorXd& p);
 
 PlanMetrics ComputePlanMetrics(const PlanProblem& plan, const Trajectory& frames,
                                const PlanState& state);

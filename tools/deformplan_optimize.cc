@@ -95,16 +95,20 @@ HybridOptions OptionsFromScene(const SolverSettings& solver) {
   return options;
 }
 
-std::string TrajectoryCsv(const PlanProblem& plan, const Trajectory& frames) {
+// One row per frame: p_i, then (with an environment) its clearance from the world.
+std::string TrajectoryCsv(const PlanProblem& plan, const Trajectory& frames,
+                          const PlanMetrics& metrics) {
   std::ostringstream csv;
   csv.precision(17);
   const int r = plan.model->num_modes();
+  const bool clearance = !metrics.clearance.empty();
   csv << "frame,t";
   for (int k = 0; k < r; ++k) csv << ",u" << k;
-  csv << ",c_x,c_y,c_z,w_x,w_y,w_z\n";
+  csv << ",c_x,c_y,c_z,w_x,w_y,w_z" << (clearance ? ",clearance" : "") << "\n";
   for (int i = 0; i < frames.cols(); ++i) {
     csv << i << "," << i * plan.time_step;
     for (int k = 0; k < frames.rows(); ++k) csv << "," << frames(k, i);
+    if (clearance) csv << "," << metrics.clearance[i];
     csv << "\n";
   }
   return csv.str();
@@ -170,6 +174,8 @@ std::string SummaryJson(const ScenePlan& scene_plan, const Body& body, const Hyb
   json["task_error"] = task;
   json["rigid_residual_ratio"] = metrics.rigid_residual_ratio;
   json["max_cone_violation"] = metrics.max_cone_violation;
+  json["com_rise"] = metrics.com_rise;
+  if (plan.environment != nullptr) json["longest_flight_frames"] = metrics.longest_flight;
   json["tau"] = result.tau;
   return json.dump(2) + "\n";
 }
@@ -244,7 +250,7 @@ int Run() {
     return Fail(FLAGS_out + ": cannot create the output folder");
   const std::string summary = SummaryJson(*scene_plan.value(), body.value(), result.value(), metrics);
   const Status written = WriteFilesAtomically({
-      {FLAGS_out + "/trajectory.csv", TrajectoryCsv(plan, result.value().frames)},
+      {FLAGS_out + "/trajectory.csv", TrajectoryCsv(plan, result.value().frames, metrics)},
       {FLAGS_out + "/controller.json", ControllerJson(plan, result.value())},
       {FLAGS_out + "/log.csv", LogCsv(result.value().log)},
       {FLAGS_out + "/summary.json", summary},
