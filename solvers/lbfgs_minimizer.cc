@@ -5,6 +5,7 @@
 
 #include <ceres/gradient_problem.h>
 #include <ceres/gradient_problem_solver.h>
+#include <ceres/iteration_callback.h>
 #include <glog/logging.h>
 
 namespace deformplan {
@@ -21,6 +22,28 @@ class BorrowedFunction final : public ceres::FirstOrderFunction {
 
  private:
   const ceres::FirstOrderFunction& function_;
+};
+
+// Forwards Ceres' per-iteration summaries, with the iterate, to an LbfgsObserver.
+class ObserverCallback final : public ceres::IterationCallback {
+ public:
+  ObserverCallback(const LbfgsObserver& observer, const Eigen::VectorXd& x)
+      : observer_(observer), x_(x) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
+    LbfgsIteration iteration;
+    iteration.iteration = summary.iteration;
+    iteration.cost = summary.cost;
+    iteration.gradient_max_norm = summary.gradient_max_norm;
+    iteration.step_size = summary.step_size;
+    iteration.line_search_evaluations = summary.line_search_function_evaluations;
+    iteration.seconds = summary.iteration_time_in_seconds;
+    observer_(iteration, x_);
+    return ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  const LbfgsObserver& observer_;
+  const Eigen::VectorXd& x_;
 };
 
 bool IsNonNegative(double value) { return value >= 0.0 && std::isfinite(value); }
@@ -47,7 +70,8 @@ bool LbfgsOptions::IsValid(std::string* why) const {
 }
 
 StatusOr<MinimizerSummary> MinimizeLbfgs(const ceres::FirstOrderFunction& function,
-                                         const LbfgsOptions& options, Eigen::VectorXd* x) {
+                                         const LbfgsOptions& options, Eigen::VectorXd* x,
+                                         const LbfgsObserver& observer) {
   CHECK(x != nullptr);
   std::string why;
   if (!options.IsValid(&why)) return Status::Error("MinimizeLbfgs: " + why);
@@ -70,6 +94,11 @@ StatusOr<MinimizerSummary> MinimizeLbfgs(const ceres::FirstOrderFunction& functi
   ceres_options.minimizer_progress_to_stdout = options.log_progress;
   ceres_options.logging_type =
       options.log_progress ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
+  ObserverCallback callback(observer, *x);
+  if (observer) {
+    ceres_options.update_state_every_iteration = true;
+    ceres_options.callbacks.push_back(&callback);
+  }
   CHECK(ceres_options.IsValid(&why)) << "LbfgsOptions translate to invalid Ceres options: " << why;
 
   ceres::GradientProblem problem(new BorrowedFunction(function));

@@ -3,6 +3,7 @@
 #ifndef DEFORMPLAN_SOLVERS_LBFGS_MINIMIZER_H_
 #define DEFORMPLAN_SOLVERS_LBFGS_MINIMIZER_H_
 
+#include <functional>
 #include <string>
 
 #include <Eigen/Core>
@@ -25,11 +26,25 @@ struct LbfgsOptions {
   bool IsValid(std::string* why) const;
 };
 
+// One iteration as an observer of MinimizeLbfgs sees it (Ceres' IterationSummary fields).
+struct LbfgsIteration {
+  int iteration = 0;           // 0 is the initial point.
+  double cost = 0;             // f at the iterate.
+  double gradient_max_norm = 0;
+  double step_size = 0;        // Accepted line-search step (0 at iteration 0).
+  int line_search_evaluations = 0;  // Function evaluations of this iteration's line search.
+  double seconds = 0;          // Time spent in this iteration, s.
+};
+// Called after every iteration with the iterate x.
+using LbfgsObserver = std::function<void(const LbfgsIteration&, const Eigen::VectorXd& x)>;
+
 // Minimizes `function` from *x (updated in place to the best point found). Fails, without
 // touching *x, on invalid options or when x has the wrong size; every numerical outcome,
-// including a failed line search, is a status in the summary.
+// including a failed line search, is a status in the summary. `observer`, if set, sees every
+// iteration (then *x holds the iterate during the solve).
 StatusOr<MinimizerSummary> MinimizeLbfgs(const ceres::FirstOrderFunction& function,
-                                         const LbfgsOptions& options, Eigen::VectorXd* x);
+                                         const LbfgsOptions& options, Eigen::VectorXd* x,
+                                         const LbfgsObserver& observer = nullptr);
 
 }  // namespace deformplan
 
