@@ -14,19 +14,6 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// Candidate positions paired with each frame's forces: v_j(p_{i+1}) (3 × |candidates|).
-std::vector<Eigen::Matrix3Xd> CandidatePositions(const PlanProblem& plan,
-                                                 const Trajectory& frames) {
-  std::vector<Eigen::Matrix3Xd> positions(plan.num_frames);
-  for (int i = 0; i < plan.num_frames; ++i) {
-    VertexEvaluation eval;
-    plan.model->EvaluateVertices(frames.col(i + 1), plan.contact_candidates, Derivatives::kNone,
-                                 &eval);
-    positions[i] = eval.positions;
-  }
-  return positions;
-}
-
 // Convergence: the cost fell by less than the tolerance over the patience window.
 bool ShouldStop(const std::vector<OuterIterationLog>& log, const HybridOptions& options) {
   if (static_cast<int>(log.size()) <= options.patience) return false;

@@ -38,4 +38,16 @@ bool PlanProblem::IsValid(std::string* why) const {
   return false;
 }
 
+std::vector<Eigen::Matrix3Xd> CandidatePositions(const PlanProblem& plan,
+                                                 const Trajectory& frames) {
+  std::vector<Eigen::Matrix3Xd> positions(plan.num_frames);
+  for (int i = 0; i < plan.num_frames; ++i) {
+    VertexEvaluation eval;
+    plan.model->EvaluateVertices(frames.col(i + 1), plan.contact_candidates, Derivatives::kNone,
+                                 &eval);
+    positions[i] = eval.positions;
+  }
+  return positions;
+}
+
 }  // namespace deformplan

@@ -52,6 +52,10 @@ using Trajectory = Eigen::MatrixXd;
 // candidate j in frame i's equations (acting at v_j(p_{i+1})), zero off the contact set.
 using ContactForces = std::vector<Eigen::Matrix3Xd>;
 
+// The candidates' positions paired with each frame's forces, v_j(p_{i+1}) (T entries of
+// 3 × |contact_candidates|), as ContactSet::Update takes them.
+std::vector<Eigen::Matrix3Xd> CandidatePositions(const PlanProblem& plan, const Trajectory& frames);
+
 }  // namespace deformplan
 
 #endif  // DEFORMPLAN_SOLVERS_PLAN_PROBLEM_H_

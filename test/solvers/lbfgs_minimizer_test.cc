@@ -1,6 +1,7 @@
 #include "solvers/lbfgs_minimizer.h"
 
 #include <string>
+#include <vector>
 
 #include <ceres/autodiff_first_order_function.h>
 #include <gtest/gtest.h>
@@ -71,6 +72,26 @@ TEST(LbfgsMinimizer, StopsAtTheIterationLimit) {
   EXPECT_EQ(summary.value().iterations, 3);
   EXPECT_LT(summary.value().final_cost, summary.value().initial_cost);
   EXPECT_GT(summary.value().final_cost, 1e-3);
+}
+
+// The observer sees iteration 0 (the start) and then every iteration with its iterate, whose
+// cost is the one reported.
+TEST(LbfgsMinimizer, ObserverSeesEveryIterateWithItsCost) {
+  const RosenbrockFunction<2> function(new ExtendedRosenbrock<2>);
+  Eigen::VectorXd x = ClassicStart(2);
+  LbfgsOptions options;
+  options.max_iterations = 5;
+  std::vector<int> seen;
+  const StatusOr<MinimizerSummary> summary = MinimizeLbfgs(
+      function, options, &x, [&](const LbfgsIteration& step, const Eigen::VectorXd& at) {
+        seen.push_back(step.iteration);
+        double cost = 0;
+        ASSERT_TRUE(function.Evaluate(at.data(), &cost, nullptr));
+        EXPECT_DOUBLE_EQ(cost, step.cost) << "iteration " << step.iteration;
+        if (step.iteration > 0) EXPECT_GT(step.line_search_evaluations, 0);
+      });
+  ASSERT_TRUE(summary.ok());
+  EXPECT_EQ(seen, (std::vector<int>{0, 1, 2, 3, 4, 5}));
 }
 
 // |x|², but undefined (Evaluate fails) everywhere except at x_0 = (1, −2): every trial step of
