@@ -137,6 +137,7 @@ double JointPlanFunction::DmpCost(const double* x) const {
 }
 
 bool JointPlanFunction::Evaluate(const double* x, double* cost, double* gradient) const {
+  ++num_evaluations_;
   const int n = plan_.dof(), t = plan_.num_frames;
   Trajectory frames = Frames(x);
   const PlanState state = State(x);

@@ -5,6 +5,7 @@
 #ifndef DEFORMPLAN_SOLVERS_JOINT_PLAN_FUNCTION_H_
 #define DEFORMPLAN_SOLVERS_JOINT_PLAN_FUNCTION_H_
 
+#include <atomic>
 #include <map>
 #include <vector>
 
@@ -50,6 +51,8 @@ class JointPlanFunction final : public ceres::FirstOrderFunction {
   int NumParameters() const override { return num_parameters_; }
 
   const Dmp& dmp() const { return dmp_; }
+  // Calls of Evaluate so far (value-only and value-and-gradient alike).
+  int num_evaluations() const { return num_evaluations_.load(); }
   const JointContacts& contacts() const { return contacts_; }
 
   // x from its parts (frames n × (T + 1), column 0 ignored; θ shaped like the members; W).
@@ -77,6 +80,7 @@ class JointPlanFunction final : public ceres::FirstOrderFunction {
   std::vector<int> theta_offsets_;  // T: offset of frame i's first θ in x.
   int w_offset_ = 0;
   int num_parameters_ = 0;
+  mutable std::atomic<int> num_evaluations_{0};
 };
 
 }  // namespace deformplan

@@ -88,7 +88,9 @@ TEST(LbfgsMinimizer, ObserverSeesEveryIterateWithItsCost) {
         double cost = 0;
         ASSERT_TRUE(function.Evaluate(at.data(), &cost, nullptr));
         EXPECT_DOUBLE_EQ(cost, step.cost) << "iteration " << step.iteration;
-        if (step.iteration > 0) EXPECT_GT(step.line_search_evaluations, 0);
+        if (step.iteration > 0) {
+          EXPECT_GT(step.line_search_evaluations, 0);
+        }
       });
   ASSERT_TRUE(summary.ok());
   EXPECT_EQ(seen, (std::vector<int>{0, 1, 2, 3, 4, 5}));
