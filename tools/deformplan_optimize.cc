@@ -1,7 +1,13 @@
 // deformplan_optimize: spacetime optimization of a scene (method.md §5). Loads the scene,
-// precomputes its body (or loads --body), runs the hybrid optimizer with progress on the
-// terminal, and writes the trajectory, the controller, the per-iteration log and a summary
-// into --out.
+// precomputes its body (or loads --body), runs the hybrid optimizer (or, with --solver=lbfgs,
+// the L-BFGS baseline over all variables jointly) with progress on the terminal, and writes
+// the trajectory, the controller, the per-iteration log and a summary into --out.
+//
+// log.csv has one row per outer iteration (hybrid) or per L-BFGS iteration (lbfgs). For lbfgs
+// the columns of the hybrid's phases do not apply and are left empty: candidates,
+// qcqp_failures, seconds_controller, seconds_forces, seconds_trajectory; seconds_total is the
+// iteration's time inside L-BFGS, and contacts_added / contacts_removed are set on the first
+// iteration after a contact-set update (which restarts L-BFGS).
 #include <sys/stat.h>
 
 #include <cmath>
@@ -20,6 +26,7 @@
 #include "core/scene.h"
 #include "core/scene_schema.h"
 #include "solvers/hybrid_optimizer.h"
+#include "solvers/lbfgs_baseline.h"
 #include "solvers/plan_metrics.h"
 #include "solvers/scene_plan.h"
 
@@ -28,7 +35,7 @@ DEFINE_string(out, "", "Output folder (created if missing).");
 DEFINE_string(body, "", "Precomputed body file (deformplan_precompute); default: precompute "
                         "the scene's body now.");
 DEFINE_bool(helpscene, false, "Print every scene key with its type, default, range and doc.");
-DEFINE_string(solver, "", "Override solver.method: hybrid (lbfgs is not available yet).");
+DEFINE_string(solver, "", "Override solver.method: hybrid or lbfgs (the L-BFGS baseline).");
 DEFINE_int32(outer_iterations, 0, "Override solver.outer_iterations (> 0).");
 DEFINE_int32(lm_iterations, 0, "Override solver.lm_iterations (> 0).");
 DEFINE_int32(threads, -1, "Override solver.threads (0 = all cores).");
@@ -36,6 +43,9 @@ DEFINE_string(model, "rs", "Reduced model: rs (rotation-strain) or linear (linea
 DEFINE_double(relative_tolerance, 1e-4,
               "Stop when the cost falls by less than this fraction over --patience iterations.");
 DEFINE_int32(patience, 5, "Outer iterations over which --relative_tolerance is measured.");
+DEFINE_int32(lbfgs_iterations, 1000, "--solver=lbfgs: L-BFGS iterations in all (> 0).");
+DEFINE_int32(lbfgs_run, 25, "--solver=lbfgs: L-BFGS iterations between contact-set updates, "
+                            "each of which restarts L-BFGS (> 0).");
 
 namespace deformplan {
 namespace {
@@ -95,6 +105,66 @@ HybridOptions OptionsFromScene(const SolverSettings& solver) {
   return options;
 }
 
+LbfgsBaselineOptions LbfgsOptionsFromScene(const SolverSettings& solver) {
+  LbfgsBaselineOptions options;
+  options.max_iterations = FLAGS_lbfgs_iterations;
+  options.lbfgs.max_iterations = FLAGS_lbfgs_run;
+  options.lbfgs.function_tolerance = solver.function_tolerance;
+  options.lbfgs.gradient_tolerance = solver.gradient_tolerance;
+  options.num_threads = solver.threads > 0 ? solver.threads : 2;
+  if (FLAGS_threads >= 0) options.num_threads = FLAGS_threads > 0 ? FLAGS_threads : 2;
+  return options;
+}
+
+// What either optimizer hands to the output files.
+struct RunOutput {
+  std::string solver;  // "hybrid" or "lbfgs".
+  std::string status;
+  bool failed = false;
+  std::string message;
+  Trajectory frames;
+  PlanState state;
+  Eigen::VectorXd dmp_parameters;
+  double tau = 0;
+  std::vector<OuterIterationLog> log;
+  double wall_seconds = 0;
+  nlohmann::ordered_json details;  // Solver-specific summary entries.
+};
+
+RunOutput FromHybrid(HybridResult result) {
+  RunOutput out;
+  out.solver = "hybrid";
+  out.status = ToString(result.status);
+  out.failed = result.status == HybridStatus::kFailed;
+  out.message = std::move(result.message);
+  out.frames = std::move(result.frames);
+  out.state = std::move(result.state);
+  out.dmp_parameters = std::move(result.dmp_parameters);
+  out.tau = result.tau;
+  out.log = std::move(result.log);
+  out.wall_seconds = result.wall_seconds;
+  return out;
+}
+
+RunOutput FromLbfgs(LbfgsBaselineResult result) {
+  RunOutput out;
+  out.solver = "lbfgs";
+  out.status = ToString(result.status);
+  out.failed = result.status == LbfgsBaselineStatus::kFailed;
+  out.message = std::move(result.message);
+  out.frames = std::move(result.frames);
+  out.state = std::move(result.state);
+  out.dmp_parameters = std::move(result.dmp_parameters);
+  out.tau = result.tau;
+  out.log = std::move(result.log);
+  out.wall_seconds = result.wall_seconds;
+  out.details["initial_cost"] = result.initial_cost;
+  out.details["evaluations"] = result.evaluations;
+  out.details["restarts"] = result.restarts;
+  out.details["gradient_max_norm"] = result.gradient_max_norm;
+  return out;
+}
+
 std::string TrajectoryCsv(const PlanProblem& plan, const Trajectory& frames) {
   std::ostringstream csv;
   csv.precision(17);
@@ -110,7 +180,8 @@ std::string TrajectoryCsv(const PlanProblem& plan, const Trajectory& frames) {
   return csv.str();
 }
 
-std::string LogCsv(const std::vector<OuterIterationLog>& log) {
+// `phases`: the hybrid's per-phase columns apply (false for lbfgs: left empty).
+std::string LogCsv(const std::vector<OuterIterationLog>& log, bool phases) {
   std::ostringstream csv;
   csv.precision(10);
   const PlanTerm terms[] = {PlanTerm::kEom, PlanTerm::kEnv, PlanTerm::kShuffle,
@@ -128,14 +199,20 @@ std::string LogCsv(const std::vector<OuterIterationLog>& log) {
       csv << "," << (it == e.terms.end() ? 0.0 : it->second);
     }
     csv << "," << e.dmp_cost << "," << e.contacts << "," << e.contacts_added << ","
-        << e.contacts_removed << "," << e.candidates << "," << e.tau << "," << e.qcqp_failures
-        << "," << e.seconds_controller << "," << e.seconds_forces << ","
-        << e.seconds_trajectory << "," << e.seconds_total << ",\"" << e.event << "\"\n";
+        << e.contacts_removed << ",";
+    if (phases) csv << e.candidates;
+    csv << "," << e.tau << ",";
+    if (phases)
+      csv << e.qcqp_failures << "," << e.seconds_controller << "," << e.seconds_forces << ","
+          << e.seconds_trajectory;
+    else
+      csv << ",,,";
+    csv << "," << e.seconds_total << ",\"" << e.event << "\"\n";
   }
   return csv.str();
 }
 
-std::string ControllerJson(const PlanProblem& plan, const HybridResult& result) {
+std::string ControllerJson(const PlanProblem& plan, const RunOutput& result) {
   const Dmp dmp(plan.dmp);
   nlohmann::ordered_json json;
   json["kind"] = dmp.periodic() ? "periodic" : "non_periodic";
@@ -149,13 +226,14 @@ std::string ControllerJson(const PlanProblem& plan, const HybridResult& result) 
   return json.dump(2) + "\n";
 }
 
-std::string SummaryJson(const ScenePlan& scene_plan, const Body& body, const HybridResult& result,
+std::string SummaryJson(const ScenePlan& scene_plan, const Body& body, const RunOutput& result,
                         const PlanMetrics& metrics) {
   const PlanProblem& plan = scene_plan.plan;
   nlohmann::ordered_json json;
-  json["status"] = ToString(result.status);
+  json["solver"] = result.solver;
+  json["status"] = result.status;
   if (!result.message.empty()) json["message"] = result.message;
-  json["outer_iterations"] = result.log.size();
+  json[result.solver == "lbfgs" ? "lbfgs_iterations" : "outer_iterations"] = result.log.size();
   json["wall_seconds"] = result.wall_seconds;
   json["frames"] = plan.num_frames;
   json["time_step"] = plan.time_step;
@@ -175,6 +253,7 @@ std::string SummaryJson(const ScenePlan& scene_plan, const Body& body, const Hyb
   json["rigid_residual_ratio"] = metrics.rigid_residual_ratio;
   json["max_cone_violation"] = metrics.max_cone_violation;
   json["tau"] = result.tau;
+  if (!result.details.empty()) json[result.solver] = result.details;
   return json.dump(2) + "\n";
 }
 
@@ -210,11 +289,11 @@ int Run() {
   } else if (!FLAGS_solver.empty()) {
     return Fail("--solver=" + FLAGS_solver + " is not one of: hybrid, lbfgs");
   }
-  if (method == SolverMethod::kLbfgs)
-    return Fail("the L-BFGS baseline (--solver=lbfgs) is not implemented in this version");
+  const bool lbfgs = method == SolverMethod::kLbfgs;
   const HybridOptions options = OptionsFromScene(scene.value().solver);
+  const LbfgsBaselineOptions lbfgs_options = LbfgsOptionsFromScene(scene.value().solver);
   std::string why;
-  if (!options.IsValid(&why)) return Fail(why);
+  if (!(lbfgs ? lbfgs_options.IsValid(&why) : options.IsValid(&why))) return Fail(why);
 
   std::printf("deformplan_optimize: scene %s\n", FLAGS_scene.c_str());
   StatusOr<Body> body = ObtainBody(scene.value());
@@ -237,27 +316,36 @@ int Run() {
 
   const Trajectory start = plan.initial.replicate(1, plan.num_frames + 1);
   double elapsed = 0;
-  StatusOr<HybridResult> result = RunHybridOptimizer(
-      plan, options, start, [&](const OuterIterationLog& entry) {
-        PrintProgress(entry, options.outer_iterations, &elapsed);
-      });
-  if (!result.ok()) return Fail(result.status().message());
-  const PlanMetrics metrics = ComputePlanMetrics(plan, result.value().frames, result.value().state);
+  const int total_iterations = lbfgs ? lbfgs_options.max_iterations : options.outer_iterations;
+  const auto progress = [&](const OuterIterationLog& entry) {
+    PrintProgress(entry, total_iterations, &elapsed);
+  };
+  RunOutput result;
+  if (lbfgs) {
+    StatusOr<LbfgsBaselineResult> run = RunLbfgsBaseline(plan, lbfgs_options, start, progress);
+    if (!run.ok()) return Fail(run.status().message());
+    result = FromLbfgs(std::move(run).value());
+  } else {
+    StatusOr<HybridResult> run = RunHybridOptimizer(plan, options, start, progress);
+    if (!run.ok()) return Fail(run.status().message());
+    result = FromHybrid(std::move(run).value());
+  }
+  const PlanMetrics metrics = ComputePlanMetrics(plan, result.frames, result.state);
 
   if (mkdir(FLAGS_out.c_str(), 0755) != 0 && errno != EEXIST)
     return Fail(FLAGS_out + ": cannot create the output folder");
-  const std::string summary = SummaryJson(*scene_plan.value(), body.value(), result.value(), metrics);
+  const std::string summary = SummaryJson(*scene_plan.value(), body.value(), result, metrics);
   const Status written = WriteFilesAtomically({
-      {FLAGS_out + "/trajectory.csv", TrajectoryCsv(plan, result.value().frames)},
-      {FLAGS_out + "/controller.json", ControllerJson(plan, result.value())},
-      {FLAGS_out + "/log.csv", LogCsv(result.value().log)},
+      {FLAGS_out + "/trajectory.csv", TrajectoryCsv(plan, result.frames)},
+      {FLAGS_out + "/controller.json", ControllerJson(plan, result)},
+      {FLAGS_out + "/log.csv", LogCsv(result.log, /*phases=*/!lbfgs)},
       {FLAGS_out + "/summary.json", summary},
   });
   if (!written.ok()) return Fail(written.message());
-  std::printf("%s: %s after %zu outer iterations, %.1f s\n%s", FLAGS_out.c_str(),
-              ToString(result.value().status), result.value().log.size(),
-              result.value().wall_seconds, summary.c_str());
-  return result.value().status == HybridStatus::kFailed ? 2 : 0;
+  std::printf("%s: %s (%s) after %zu iterations, %.1f s\n%s", FLAGS_out.c_str(),
+              result.status.c_str(), result.solver.c_str(), result.log.size(),
+              result.wall_seconds, summary.c_str());
+  return result.failed ? 2 : 0;
 }
 
 }  // namespace
