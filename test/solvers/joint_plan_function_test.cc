@@ -45,22 +45,21 @@ Eigen::VectorXd RandomPoint(const PlanProblem& plan, const JointPlanFunction& fu
       theta[i].col(k) = Eigen::Vector3d(1.5 + 0.5 * uniform(rng), uniform(rng), uniform(rng));
   }
   DmpInitOptions init;
-  init.beta_scale = 1.0;
+  init.beta_scale = 50.0;  // D of the order of the weight F_ref, so that ∂C/∂W stands out of FD noise.
   init.seed = seed;
   return function.Pack(frames, theta, function.dmp().InitialParameters(init));
 }
 
-// Central differences of the cost (the value path only) against the analytic gradient; every
-// entry within 1e-6 of the largest gradient entry.
-void ExpectGradientMatchesCentralDifferences(const JointPlanFunction& function,
+// Central differences of the cost (the value path only) against the analytic gradient, per
+// variable group (P, θ, W: their gradients differ by orders of magnitude): every entry within
+// 1e-6 of its group's largest entry.
+void ExpectGradientMatchesCentralDifferences(const PlanProblem& plan,
+                                             const JointPlanFunction& function,
                                              const Eigen::VectorXd& x) {
   Eigen::VectorXd analytic(x.size());
   double cost = 0;
   ASSERT_TRUE(function.Evaluate(x.data(), &cost, analytic.data()));
-  const double scale = analytic.cwiseAbs().maxCoeff();
-  ASSERT_GT(scale, 0.0);
-  int worst = 0;
-  double worst_error = 0;
+  Eigen::VectorXd numeric(x.size());
   for (int k = 0; k < x.size(); ++k) {
     const double step = 1e-6 * std::max(1.0, std::abs(x[k]));
     Eigen::VectorXd plus = x, minus = x;
@@ -69,14 +68,26 @@ void ExpectGradientMatchesCentralDifferences(const JointPlanFunction& function,
     double cost_plus = 0, cost_minus = 0;
     ASSERT_TRUE(function.Evaluate(plus.data(), &cost_plus, nullptr));
     ASSERT_TRUE(function.Evaluate(minus.data(), &cost_minus, nullptr));
-    const double error = std::abs((cost_plus - cost_minus) / (2 * step) - analytic[k]);
-    if (error > worst_error) {
-      worst_error = error;
-      worst = k;
-    }
+    numeric[k] = (cost_plus - cost_minus) / (2 * step);
   }
-  EXPECT_LT(worst_error, 1e-6 * scale) << "entry " << worst << " of " << x.size()
-                                       << ", largest gradient entry " << scale;
+  const int frames_end = plan.num_frames * plan.dof();
+  const int w_begin = function.NumParameters() - function.dmp().num_parameters();
+  const struct {
+    const char* name;
+    int begin, end;
+  } groups[] = {{"P", 0, frames_end}, {"theta", frames_end, w_begin},
+                {"W", w_begin, static_cast<int>(x.size())}};
+  for (const auto& group : groups) {
+    const int size = group.end - group.begin;
+    ASSERT_GT(size, 0) << group.name;
+    const Eigen::VectorXd a = analytic.segment(group.begin, size);
+    const double scale = a.cwiseAbs().maxCoeff();
+    ASSERT_GT(scale, 0.0) << group.name;
+    Eigen::Index worst = 0;
+    const double error = (a - numeric.segment(group.begin, size)).cwiseAbs().maxCoeff(&worst);
+    EXPECT_LT(error, 1e-6 * scale) << group.name << " entry " << worst << " of " << size
+                                   << ", largest entry " << scale;
+  }
 }
 
 TEST(JointPlanFunction, CostIsThePlanObjectiveOfTheUnpackedState) {
@@ -114,14 +125,14 @@ TEST(JointPlanFunction, PackAndUnpackAreInverse) {
 TEST(JointPlanFunction, GradientMatchesCentralDifferences) {
   TinyContactPlan scene;
   const JointPlanFunction function(scene.plan, BottomContacts(scene.plan));
-  ExpectGradientMatchesCentralDifferences(function, RandomPoint(scene.plan, function, 4));
+  ExpectGradientMatchesCentralDifferences(scene.plan, function, RandomPoint(scene.plan, function, 4));
 }
 
 TEST(JointPlanFunction, PeriodicControllerGradientMatchesCentralDifferences) {
   TinyContactPlan scene;
   scene.plan.dmp.kind = DmpKind::kPeriodic;
   const JointPlanFunction function(scene.plan, BottomContacts(scene.plan));
-  ExpectGradientMatchesCentralDifferences(function, RandomPoint(scene.plan, function, 5));
+  ExpectGradientMatchesCentralDifferences(scene.plan, function, RandomPoint(scene.plan, function, 5));
 }
 
 // Planar mode: the out-of-plane coordinates (c_y, w_x, w_z for the normal y) get no gradient.
