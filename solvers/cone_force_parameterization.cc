@@ -1,9 +1,9 @@
 #include "solvers/cone_force_parameterization.h"
 
-#include <cmath>
+#include <glog/logging.h>
 
 #include <Eigen/Geometry>
-#include <glog/logging.h>
+#include <cmath>
 
 namespace deformplan {
 
@@ -39,7 +39,8 @@ Eigen::Vector3d ConeForceGradient(const ContactFrame& frame, const Eigen::Vector
   const Eigen::Matrix2d dphi = (Eigen::Matrix2d::Identity() - b * b.transpose() / rho2) / rho;
   const Eigen::Vector2d tangential = frame.tangents.transpose() * force_gradient;
   Eigen::Vector3d gradient;
-  gradient[0] = 2.0 * a * (frame.normal + frame.friction * frame.tangents * (b / rho)).dot(force_gradient);
+  gradient[0] =
+      2.0 * a * (frame.normal + frame.friction * frame.tangents * (b / rho)).dot(force_gradient);
   gradient.tail<2>() = a * a * frame.friction * dphi * tangential;
   return gradient;
 }

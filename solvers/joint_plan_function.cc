@@ -33,8 +33,8 @@ Eigen::Vector3d ContactTermsForceGradient(const PlanProblem& plan, const Eigen::
   if (plan.weights.shuffle > 0) {
     const Eigen::Vector3d slip = next - now;
     const Eigen::Vector3d tangential = slip - nearest->normal.dot(slip) * nearest->normal;
-    coefficient += plan.weights.shuffle * tangential.squaredNorm() /
-                   (plan.time_step * plan.time_step);
+    coefficient +=
+        plan.weights.shuffle * tangential.squaredNorm() / (plan.time_step * plan.time_step);
   }
   return 2.0 * coefficient * f;
 }
@@ -89,8 +89,8 @@ Trajectory JointPlanFunction::Frames(const double* x) const {
 ForceParameters JointPlanFunction::Theta(const double* x) const {
   ForceParameters theta(plan_.num_frames);
   for (int i = 0; i < plan_.num_frames; ++i)
-    theta[i] = Eigen::Map<const Eigen::Matrix3Xd>(x + theta_offsets_[i], 3,
-                                                  contacts_.members[i].size());
+    theta[i] =
+        Eigen::Map<const Eigen::Matrix3Xd>(x + theta_offsets_[i], 3, contacts_.members[i].size());
   return theta;
 }
 

@@ -5,12 +5,12 @@
 #ifndef DEFORMPLAN_SOLVERS_JOINT_PLAN_FUNCTION_H_
 #define DEFORMPLAN_SOLVERS_JOINT_PLAN_FUNCTION_H_
 
+#include <ceres/first_order_function.h>
+
+#include <Eigen/Core>
 #include <atomic>
 #include <map>
 #include <vector>
-
-#include <Eigen/Core>
-#include <ceres/first_order_function.h>
 
 #include "core/dmp.h"
 #include "solvers/cone_force_parameterization.h"

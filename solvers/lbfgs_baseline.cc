@@ -1,10 +1,10 @@
 #include "solvers/lbfgs_baseline.h"
 
+#include <glog/logging.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-
-#include <glog/logging.h>
 
 #include "core/contact_set.h"
 #include "solvers/joint_plan_function.h"
@@ -35,14 +35,12 @@ ContactVariables FollowContactSet(const PlanProblem& plan, const ContactSet& set
   next.theta.resize(t);
   for (int i = 0; i < t; ++i) {
     const std::vector<int>& members = set.env_members(i);
-    const std::vector<int>* before = previous.contacts.members.empty()
-                                         ? nullptr
-                                         : &previous.contacts.members[i];
+    const std::vector<int>* before =
+        previous.contacts.members.empty() ? nullptr : &previous.contacts.members[i];
     next.contacts.members[i] = members;
     next.theta[i].resize(3, members.size());
-    const Eigen::Vector3d start =
-        NormalForceParameters(initial_support * plan.eom.force_scale /
-                              std::max<size_t>(members.size(), 1));
+    const Eigen::Vector3d start = NormalForceParameters(initial_support * plan.eom.force_scale /
+                                                        std::max<size_t>(members.size(), 1));
     for (size_t k = 0; k < members.size(); ++k) {
       if (before != nullptr) {
         const auto it = std::lower_bound(before->begin(), before->end(), members[k]);
@@ -56,7 +54,8 @@ ContactVariables FollowContactSet(const PlanProblem& plan, const ContactSet& set
       VertexEvaluation eval;
       plan.model->EvaluateVertices(frames.col(i + 1), {plan.contact_candidates[members[k]]},
                                    Derivatives::kNone, &eval);
-      const std::optional<EnvironmentPoint> nearest = plan.environment->Query(eval.positions.col(0));
+      const std::optional<EnvironmentPoint> nearest =
+          plan.environment->Query(eval.positions.col(0));
       CHECK(nearest.has_value()) << "a contact entered the set of an empty environment";
       next.contacts.frames[i].push_back(MakeContactFrame(nearest->normal, plan.friction));
       next.theta[i].col(k) = start;
@@ -91,10 +90,14 @@ bool LbfgsBaselineOptions::IsValid(std::string* why) const {
 
 const char* ToString(LbfgsBaselineStatus status) {
   switch (status) {
-    case LbfgsBaselineStatus::kConverged: return "converged";
-    case LbfgsBaselineStatus::kMaxIterations: return "max_iterations";
-    case LbfgsBaselineStatus::kLineSearchFailure: return "line_search_failure";
-    case LbfgsBaselineStatus::kFailed: return "failed";
+    case LbfgsBaselineStatus::kConverged:
+      return "converged";
+    case LbfgsBaselineStatus::kMaxIterations:
+      return "max_iterations";
+    case LbfgsBaselineStatus::kLineSearchFailure:
+      return "line_search_failure";
+    case LbfgsBaselineStatus::kFailed:
+      return "failed";
   }
   LOG(FATAL) << "unknown LbfgsBaselineStatus " << static_cast<int>(status);
   return "";
@@ -193,8 +196,8 @@ StatusOr<LbfgsBaselineResult> RunLbfgsBaseline(
     }
     if (iterations >= options.max_iterations) break;
     if (changed)
-      variables = FollowContactSet(plan, contact_set, result.frames, variables,
-                                   options.initial_support);
+      variables =
+          FollowContactSet(plan, contact_set, result.frames, variables, options.initial_support);
     ++result.restarts;
   }
   // The state reported matches the final frames (the contact set of the last evaluation).

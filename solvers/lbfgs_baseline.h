@@ -5,11 +5,10 @@
 #ifndef DEFORMPLAN_SOLVERS_LBFGS_BASELINE_H_
 #define DEFORMPLAN_SOLVERS_LBFGS_BASELINE_H_
 
+#include <Eigen/Core>
 #include <functional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/dmp.h"
 #include "core/status.h"
@@ -62,8 +61,8 @@ struct LbfgsBaselineResult {
   double initial_cost = 0;         // C at the start.
   double gradient_max_norm = 0;    // max |∂C/∂x_k| at the last iterate (small at a minimum).
   std::vector<OuterIterationLog> log;
-  int evaluations = 0;  // Objective evaluations, line searches included.
-  int restarts = 0;     // L-BFGS runs after the first.
+  int evaluations = 0;      // Objective evaluations, line searches included.
+  int restarts = 0;         // L-BFGS runs after the first.
   double wall_seconds = 0;  // Including the per-iteration term breakdown of the log.
 };
 

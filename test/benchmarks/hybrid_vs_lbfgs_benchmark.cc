@@ -3,11 +3,11 @@
 // is timed once (Iterations(1)); the counters give the cost reached, the solver iterations
 // (hybrid: outer iterations; L-BFGS: iterations over all restarts) and, for L-BFGS, the
 // objective evaluations. The machine's load average is printed with the context.
-#include <cstdio>
-#include <string>
-
 #include <benchmark/benchmark.h>
 #include <glog/logging.h>
+
+#include <cstdio>
+#include <string>
 
 #include "solvers/hybrid_optimizer.h"
 #include "solvers/lbfgs_baseline.h"
@@ -95,11 +95,13 @@ int main(int argc, char** argv) {
   FLAGS_logtostderr = true;
   google::InitGoogleLogging(argv[0]);
   benchmark::AddCustomContext(
-      "scene", "box 0.4x0.2x0.2 m, 12 vertices, linear modal r=3 (n=9), T=12 frames x 50 ms, "
-               "ground contact (mu 0.8), com target +5 cm at the last frame; static start");
+      "scene",
+      "box 0.4x0.2x0.2 m, 12 vertices, linear modal r=3 (n=9), T=12 frames x 50 ms, "
+      "ground contact (mu 0.8), com target +5 cm at the last frame; static start");
   benchmark::AddCustomContext(
-      "solvers", "hybrid: LM 10 its/outer, 1 thread, QCQP f-step, DMP fit; lbfgs: joint over "
-                 "P, cone-parameterized f, W; Ceres L-BFGS rank 20, Wolfe; 1 thread");
+      "solvers",
+      "hybrid: LM 10 its/outer, 1 thread, QCQP f-step, DMP fit; lbfgs: joint over "
+      "P, cone-parameterized f, W; Ceres L-BFGS rank 20, Wolfe; 1 thread");
   benchmark::AddCustomContext("load_average_at_start", deformplan::LoadAverage());
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();

@@ -1,8 +1,8 @@
 #include "solvers/cone_force_parameterization.h"
 
-#include <random>
-
 #include <gtest/gtest.h>
+
+#include <random>
 
 namespace deformplan {
 namespace {
@@ -55,8 +55,7 @@ TEST(ConeForceGradient, MatchesCentralDifferences) {
     const ContactFrame frame = MakeContactFrame(n, 0.6);
     for (int trial = 0; trial < 20; ++trial) {
       const Eigen::Vector3d theta(uniform(rng), uniform(rng), uniform(rng));
-      const Eigen::Vector3d analytic =
-          ConeForceGradient(frame, theta, c + ConeForce(frame, theta));
+      const Eigen::Vector3d analytic = ConeForceGradient(frame, theta, c + ConeForce(frame, theta));
       const double step = 1e-6;
       for (int k = 0; k < 3; ++k) {
         Eigen::Vector3d plus = theta, minus = theta;

@@ -1,9 +1,9 @@
 #include "solvers/joint_plan_function.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "solvers/plan_metrics.h"
 #include "test/testing/tiny_contact_plan.h"
@@ -36,8 +36,8 @@ Eigen::VectorXd RandomPoint(const PlanProblem& plan, const JointPlanFunction& fu
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> uniform(-1, 1);
   Trajectory frames = plan.initial.replicate(1, plan.num_frames + 1);
-  frames.rightCols(plan.num_frames) +=
-      Eigen::MatrixXd::NullaryExpr(plan.dof(), plan.num_frames, [&] { return 0.02 * uniform(rng); });
+  frames.rightCols(plan.num_frames) += Eigen::MatrixXd::NullaryExpr(
+      plan.dof(), plan.num_frames, [&] { return 0.02 * uniform(rng); });
   ForceParameters theta(plan.num_frames);
   for (int i = 0; i < plan.num_frames; ++i) {
     theta[i].resize(3, function.contacts().members[i].size());
@@ -45,7 +45,8 @@ Eigen::VectorXd RandomPoint(const PlanProblem& plan, const JointPlanFunction& fu
       theta[i].col(k) = Eigen::Vector3d(1.5 + 0.5 * uniform(rng), uniform(rng), uniform(rng));
   }
   DmpInitOptions init;
-  init.beta_scale = 50.0;  // D of the order of the weight F_ref, so that ∂C/∂W stands out of FD noise.
+  init.beta_scale =
+      50.0;  // D of the order of the weight F_ref, so that ∂C/∂W stands out of FD noise.
   init.seed = seed;
   return function.Pack(frames, theta, function.dmp().InitialParameters(init));
 }
@@ -75,7 +76,8 @@ void ExpectGradientMatchesCentralDifferences(const PlanProblem& plan,
   const struct {
     const char* name;
     int begin, end;
-  } groups[] = {{"P", 0, frames_end}, {"theta", frames_end, w_begin},
+  } groups[] = {{"P", 0, frames_end},
+                {"theta", frames_end, w_begin},
                 {"W", w_begin, static_cast<int>(x.size())}};
   for (const auto& group : groups) {
     const int size = group.end - group.begin;
@@ -85,8 +87,8 @@ void ExpectGradientMatchesCentralDifferences(const PlanProblem& plan,
     ASSERT_GT(scale, 0.0) << group.name;
     Eigen::Index worst = 0;
     const double error = (a - numeric.segment(group.begin, size)).cwiseAbs().maxCoeff(&worst);
-    EXPECT_LT(error, 1e-6 * scale) << group.name << " entry " << worst << " of " << size
-                                   << ", largest entry " << scale;
+    EXPECT_LT(error, 1e-6 * scale)
+        << group.name << " entry " << worst << " of " << size << ", largest entry " << scale;
   }
 }
 
@@ -125,14 +127,16 @@ TEST(JointPlanFunction, PackAndUnpackAreInverse) {
 TEST(JointPlanFunction, GradientMatchesCentralDifferences) {
   TinyContactPlan scene;
   const JointPlanFunction function(scene.plan, BottomContacts(scene.plan));
-  ExpectGradientMatchesCentralDifferences(scene.plan, function, RandomPoint(scene.plan, function, 4));
+  ExpectGradientMatchesCentralDifferences(scene.plan, function,
+                                          RandomPoint(scene.plan, function, 4));
 }
 
 TEST(JointPlanFunction, PeriodicControllerGradientMatchesCentralDifferences) {
   TinyContactPlan scene;
   scene.plan.dmp.kind = DmpKind::kPeriodic;
   const JointPlanFunction function(scene.plan, BottomContacts(scene.plan));
-  ExpectGradientMatchesCentralDifferences(scene.plan, function, RandomPoint(scene.plan, function, 5));
+  ExpectGradientMatchesCentralDifferences(scene.plan, function,
+                                          RandomPoint(scene.plan, function, 5));
 }
 
 // Planar mode: the out-of-plane coordinates (c_y, w_x, w_z for the normal y) get no gradient.

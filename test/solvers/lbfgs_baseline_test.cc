@@ -1,8 +1,8 @@
 #include "solvers/lbfgs_baseline.h"
 
-#include <iostream>
-
 #include <gtest/gtest.h>
+
+#include <iostream>
 
 #include "solvers/plan_metrics.h"
 #include "test/testing/tiny_contact_plan.h"
@@ -24,11 +24,11 @@ TEST(LbfgsBaseline, LowersTheJointCostAndKeepsForcesInTheirCones) {
   ASSERT_FALSE(r.log.empty());
   std::cout << "status " << ToString(r.status) << " initial cost " << r.initial_cost
             << " final cost " << r.log.back().total_cost << " after " << r.log.size()
-            << " iterations, " << r.evaluations << " evaluations, " << r.restarts
-            << " restarts\n";
+            << " iterations, " << r.evaluations << " evaluations, " << r.restarts << " restarts\n";
   for (size_t k = 0; k < r.log.size(); k += 50) {
     std::cout << "iteration " << k << " cost " << r.log[k].total_cost;
-    for (const auto& [term, cost] : r.log[k].terms) std::cout << " " << ToString(term) << " " << cost;
+    for (const auto& [term, cost] : r.log[k].terms)
+      std::cout << " " << ToString(term) << " " << cost;
     std::cout << " contacts " << r.log[k].contacts << " " << r.log[k].event << "\n";
   }
   for (size_t k = 1; k < r.log.size(); ++k) {
