@@ -5,13 +5,15 @@
 #include <gtest/gtest.h>
 
 #include "solvers/plan_metrics.h"
-#include "test/testing/tiny_ground_scene.h"
+#include "test/testing/tiny_contact_plan.h"
 
 namespace deformplan {
 namespace {
 
+using testing_util::TinyContactPlan;
+
 TEST(HybridOptimizer, LowersTheCostAndLeansOnNoHandOfGod) {
-  testing_util::TinyScene scene;
+  TinyContactPlan scene;
   HybridOptions options;
   options.outer_iterations = 15;
   options.relative_tolerance = 0;  // Run all iterations: the test inspects every one.

@@ -2,13 +2,13 @@
 
 #include <gtest/gtest.h>
 
-#include "test/testing/tiny_ground_scene.h"
+#include "test/testing/tiny_contact_plan.h"
 
 namespace deformplan {
 namespace {
 
 TEST(PlanMetrics, FlightIsTheLongestRunOfFramesClearOfTheWorld) {
-  testing_util::TinyScene scene;
+  testing_util::TinyContactPlan scene;
   Trajectory frames = scene.StaticStart();
   const int z = scene.model->layout().c() + 2;
   const double threshold = scene.plan.contact_set.distance_threshold;

@@ -5,13 +5,13 @@
 #include <gtest/gtest.h>
 
 #include "solvers/plan_metrics.h"
-#include "test/testing/tiny_ground_scene.h"
+#include "test/testing/tiny_contact_plan.h"
 
 namespace deformplan {
 namespace {
 
 // The tiny box lifted by `lift` at frame `frame`, resting elsewhere.
-Trajectory LiftedAt(const testing_util::TinyScene& scene, int frame, double lift) {
+Trajectory LiftedAt(const testing_util::TinyContactPlan& scene, int frame, double lift) {
   Trajectory frames = scene.StaticStart();
   frames(scene.model->layout().c() + 2, frame) += lift;
   return frames;
@@ -24,7 +24,7 @@ PlanState EmptyState(const PlanProblem& plan) {
 }
 
 TEST(PlanObjective, ClearanceCostsTheShortfallOfEveryCandidate) {
-  testing_util::TinyScene scene;
+  testing_util::TinyContactPlan scene;
   ClearanceTerm clearance;
   clearance.clearance = 0.05;
   clearance.frame = 6;

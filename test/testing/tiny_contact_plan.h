@@ -1,7 +1,8 @@
-// A tiny ground scene for solver tests: the 12-vertex small linear model resting on the
-// ground, every vertex a contact candidate, with a centre-of-mass target.
-#ifndef DEFORMPLAN_TEST_TESTING_TINY_GROUND_SCENE_H_
-#define DEFORMPLAN_TEST_TESTING_TINY_GROUND_SCENE_H_
+// The tiny contact planning problem the solver tests and the hybrid-vs-L-BFGS benchmark share:
+// a 12-vertex box (0.4 × 0.2 × 0.2 m, small linear modal model) resting on the ground, asked
+// to move its centre of mass 5 cm along x within 12 frames of 50 ms.
+#ifndef DEFORMPLAN_TEST_TESTING_TINY_CONTACT_PLAN_H_
+#define DEFORMPLAN_TEST_TESTING_TINY_CONTACT_PLAN_H_
 
 #include <memory>
 #include <utility>
@@ -13,14 +14,12 @@
 namespace deformplan {
 namespace testing_util {
 
-// A 12-vertex box (0.4 × 0.2 × 0.2 m) resting on the ground, asked to move its centre of mass
-// 5 cm along x within 12 frames of 50 ms.
-struct TinyScene {
+struct TinyContactPlan {
   std::unique_ptr<LinearModalModel> model = MakeSmallLinearModel();
   Environment ground = std::move(Environment::Create(GroundPlane(), {}).value());
   PlanProblem plan;
 
-  TinyScene() {
+  TinyContactPlan() {
     plan.model = model.get();
     plan.environment = &ground;
     plan.contact_candidates = AllVertices(*model);
@@ -51,12 +50,11 @@ struct TinyScene {
     plan.task.com_target = target;
   }
 
-  Trajectory StaticStart() const {
-    return plan.initial.replicate(1, plan.num_frames + 1);
-  }
+  // Every frame at the initial pose.
+  Trajectory StaticStart() const { return plan.initial.replicate(1, plan.num_frames + 1); }
 };
 
 }  // namespace testing_util
 }  // namespace deformplan
 
-#endif  // DEFORMPLAN_TEST_TESTING_TINY_GROUND_SCENE_H_
+#endif  // DEFORMPLAN_TEST_TESTING_TINY_CONTACT_PLAN_H_
