@@ -8,7 +8,6 @@
 #include <sstream>
 #include <utility>
 
-#include "core/kinetic_cubature.h"
 #include "core/rs_cubature.h"
 #include "core/rs_fast_path.h"
 #include "core/rs_model.h"
@@ -75,6 +74,32 @@ bool BodyCubatureOptions::IsValid(std::string* why) const {
   return error.str().empty();
 }
 
+double TrainingModalScale(const Eigen::Matrix3Xd& rest, const Eigen::MatrixXd& modes,
+                          double pose_amplitude) {
+  CHECK_EQ(modes.rows(), 3 * rest.cols());
+  CHECK_GT(modes.cols(), 0);
+  const double diagonal = (rest.rowwise().maxCoeff() - rest.rowwise().minCoeff()).norm();
+  const double peak = Eigen::Map<const Eigen::Matrix3Xd>(modes.col(0).data(), 3, rest.cols())
+                          .colwise()
+                          .norm()
+                          .maxCoeff();
+  CHECK_GT(peak, 0.0);
+  return pose_amplitude * diagonal / peak;
+}
+
+KineticFrameSampling BodyKineticFrameSampling(const Eigen::Matrix3Xd& rest,
+                                              const Eigen::MatrixXd& modes,
+                                              const BodyCubatureOptions& options, bool heldout) {
+  KineticFrameSampling sampling;
+  sampling.num_samples = heldout ? options.heldout_samples : options.training_samples;
+  sampling.modal_scale = TrainingModalScale(rest, modes, options.pose_amplitude);
+  sampling.translation = (rest.rowwise().maxCoeff() - rest.rowwise().minCoeff()).norm();
+  sampling.rotation = M_PI;
+  sampling.step = options.frame_step;
+  sampling.seed = heldout ? options.seed + kHeldoutSeedOffset : options.seed;
+  return sampling;
+}
+
 StatusOr<std::vector<StoredCubature>> TrainBodyCubature(const FemModel& fem,
                                                         const Eigen::MatrixXd& modes,
                                                         const Eigen::VectorXd& eigenvalues,
@@ -91,15 +116,8 @@ StatusOr<std::vector<StoredCubature>> TrainBodyCubature(const FemModel& fem,
   CHECK_GT(eigenvalues.minCoeff(), 0.0);
   if (reports != nullptr) reports->clear();
 
-  // σ of the softest mode such that its largest vertex moves pose_amplitude × diagonal.
-  const Eigen::Matrix3Xd& rest = fem.mesh.rest;
-  const double diagonal = (rest.rowwise().maxCoeff() - rest.rowwise().minCoeff()).norm();
-  const double peak = Eigen::Map<const Eigen::Matrix3Xd>(modes.col(0).data(), 3, num_vertices)
-                          .colwise()
-                          .norm()
-                          .maxCoeff();
-  CHECK_GT(peak, 0.0);
-  const double modal_scale = options.pose_amplitude * diagonal / peak;
+  const double modal_scale =
+      TrainingModalScale(fem.mesh.rest, modes, options.pose_amplitude);
   const Eigen::VectorXd frequencies = eigenvalues.cwiseSqrt();
   std::vector<StoredCubature> sets;
 
@@ -131,18 +149,10 @@ StatusOr<std::vector<StoredCubature>> TrainBodyCubature(const FemModel& fem,
       RsModel::CreateFast(fem, modes, subspace, reconstruction.value().indices,
                           reconstruction.value().weights, RsModelOptions());
   if (!model.ok()) return Status::Error("kinetic cubature: " + model.status().message());
-  KineticFrameSampling sampling;
-  sampling.num_samples = options.training_samples;
-  sampling.modal_scale = modal_scale;
-  sampling.translation = diagonal;
-  sampling.rotation = M_PI;
-  sampling.step = options.frame_step;
-  sampling.seed = options.seed;
-  StatusOr<std::vector<Eigen::MatrixXd>> train_frames = SampleKineticFrames(frequencies, sampling);
-  sampling.num_samples = options.heldout_samples;
-  sampling.seed = options.seed + kHeldoutSeedOffset;
-  StatusOr<std::vector<Eigen::MatrixXd>> heldout_frames =
-      SampleKineticFrames(frequencies, sampling);
+  StatusOr<std::vector<Eigen::MatrixXd>> train_frames = SampleKineticFrames(
+      frequencies, BodyKineticFrameSampling(fem.mesh.rest, modes, options, /*heldout=*/false));
+  StatusOr<std::vector<Eigen::MatrixXd>> heldout_frames = SampleKineticFrames(
+      frequencies, BodyKineticFrameSampling(fem.mesh.rest, modes, options, /*heldout=*/true));
   CHECK(train_frames.ok() && heldout_frames.ok());
   const KineticCubatureSamples train_vertices(*model.value(), std::move(train_frames).value());
   const KineticCubatureSamples heldout_vertices(*model.value(), std::move(heldout_frames).value());

@@ -17,6 +17,7 @@
 #include "core/body.h"
 #include "core/cubature.h"
 #include "core/fem.h"
+#include "core/kinetic_cubature.h"
 #include "core/status.h"
 
 namespace deformplan {
@@ -56,6 +57,17 @@ struct CubatureSetReport {
   CubatureMethod method = CubatureMethod::kGreedyNnls;
   double seconds = 0.0;  // Wall time of sampling and training.
 };
+
+// σ of the softest mode's training amplitude: its largest vertex moves pose_amplitude × the
+// bounding-box diagonal of `rest` (3 × V). `modes`: 3V × r, column 0 the softest.
+double TrainingModalScale(const Eigen::Matrix3Xd& rest, const Eigen::MatrixXd& modes,
+                          double pose_amplitude);
+
+// The "kinetic" frame sampling TrainBodyCubature uses: its training draws, or (heldout) its
+// held-out draws. `options` must be valid.
+KineticFrameSampling BodyKineticFrameSampling(const Eigen::Matrix3Xd& rest,
+                                              const Eigen::MatrixXd& modes,
+                                              const BodyCubatureOptions& options, bool heldout);
 
 // Trains "reconstruction" then "kinetic" for a body with the 3V × r mass-orthonormal `modes`
 // (eigenvalues: r, ascending, positive) and the 3V × m Euclidean `subspace` of the fast path.
