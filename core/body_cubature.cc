@@ -156,8 +156,11 @@ StatusOr<std::vector<StoredCubature>> TrainBodyCubature(const FemModel& fem,
   CHECK(train_frames.ok() && heldout_frames.ok());
   const KineticCubatureSamples train_vertices(*model.value(), std::move(train_frames).value());
   const KineticCubatureSamples heldout_vertices(*model.value(), std::move(heldout_frames).value());
+  CubatureOptions kinetic_trainer = options.trainer;
+  if (options.balance_kinetic_blocks)
+    kinetic_trainer.balance_blocks = FrameRowBlocks(static_cast<int>(modes.cols()));
   StatusOr<CubatureResult> kinetic =
-      TrainCubature(train_vertices, &heldout_vertices, options.trainer);
+      TrainCubature(train_vertices, &heldout_vertices, kinetic_trainer);
   if (!kinetic.ok()) return Status::Error("kinetic cubature: " + kinetic.status().message());
   sets.push_back(Store(kKineticCubature, kinetic.value()));
   if (reports != nullptr) {

@@ -40,6 +40,10 @@ struct BodyCubatureOptions {
   // "kinetic" frames: p_{i±1} = p_i ± this fraction of a fresh pose (u), of the diagonal (c)
   // and of π (w); the rotations w themselves are uniform in [−π, π]³. In (0, 1].
   double frame_step = 0.1;
+  // "kinetic": train on the u, c and w rows balanced (CubatureOptions::balance_blocks). Off,
+  // the translation rows (Σ_j m_j A_j, the largest) dominate and a set of a dozen vertices
+  // fits them while missing the deformation rows (test/benchmarks/cubature_sizes_benchmark.cc).
+  bool balance_kinetic_blocks = true;
   uint64_t seed = 1;  // Held-out draws use seed + 1000.
 
   bool IsValid(std::string* why) const;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <random>
 #include <sstream>
@@ -285,6 +286,52 @@ void DenseCubatureSamples::Contributions(int sample, Eigen::MatrixXd* contributi
   *contributions = samples_[sample];
 }
 
+RowScaledSamples::RowScaledSamples(const CubatureSamples& samples, Eigen::VectorXd row_scales)
+    : samples_(samples), row_scales_(std::move(row_scales)) {
+  CHECK_EQ(row_scales_.size(), samples_.dimension()) << "RowScaledSamples: one scale per row";
+}
+
+void RowScaledSamples::Contributions(int sample, Eigen::MatrixXd* contributions) const {
+  samples_.Contributions(sample, contributions);
+  *contributions = row_scales_.asDiagonal() * *contributions;
+}
+
+StatusOr<Eigen::VectorXd> BalancedRowScales(const CubatureSamples& samples,
+                                            const std::vector<RowBlock>& blocks) {
+  const int d = samples.dimension(), s_count = samples.num_samples();
+  for (const RowBlock& block : blocks)
+    if (block.begin < 0 || block.size < 1 || block.begin + block.size > d)
+      return Status::Error("BalancedRowScales: block [" + std::to_string(block.begin) + ", " +
+                           std::to_string(block.begin + block.size) + ") outside the " +
+                           std::to_string(d) + " rows");
+  Eigen::MatrixXd sums(d, s_count);  // Column s: the full sum b_s.
+  tbb::parallel_for(0, s_count, [&](int s) {
+    Eigen::MatrixXd g;
+    samples.Contributions(s, &g);
+    sums.col(s) = g.rowwise().sum();
+  });
+  Eigen::VectorXd scales = Eigen::VectorXd::Ones(d);
+  for (const RowBlock& block : blocks) {
+    const double rms =
+        std::sqrt(sums.middleRows(block.begin, block.size).squaredNorm() / s_count);
+    if (!(rms > 0) || !std::isfinite(rms))
+      return Status::Error("BalancedRowScales: rows [" + std::to_string(block.begin) + ", " +
+                           std::to_string(block.begin + block.size) +
+                           ") have a zero or non-finite full sum in every sample");
+    scales.segment(block.begin, block.size).setConstant(1.0 / rms);
+  }
+  return scales;
+}
+
+std::vector<RowBlock> FrameRowBlocks(int r) {
+  CHECK_GE(r, 0);
+  std::vector<RowBlock> blocks;
+  if (r > 0) blocks.push_back({0, r});
+  blocks.push_back({r, 3});
+  blocks.push_back({r + 3, 3});
+  return blocks;
+}
+
 const char* CubatureMethodName(CubatureMethod method) {
   switch (method) {
     case CubatureMethod::kReweightedLasso:
@@ -342,7 +389,18 @@ StatusOr<CubatureResult> TrainCubature(const CubatureSamples& training,
         "TrainCubature: held-out samples have K = " + std::to_string(heldout->num_items()) +
         ", d = " + std::to_string(heldout->dimension()) + ", training has K = " +
         std::to_string(training.num_items()) + ", d = " + std::to_string(training.dimension()));
-  StatusOr<NormalizedProblem> problem = BuildProblem(training);
+  // Balanced blocks: both sets scaled by the training set's scales.
+  std::unique_ptr<RowScaledSamples> scaled_training, scaled_heldout;
+  if (!options.balance_blocks.empty()) {
+    StatusOr<Eigen::VectorXd> scales = BalancedRowScales(training, options.balance_blocks);
+    if (!scales.ok()) return Status::Error("TrainCubature: " + scales.status().message());
+    scaled_training = std::make_unique<RowScaledSamples>(training, scales.value());
+    if (heldout != nullptr)
+      scaled_heldout = std::make_unique<RowScaledSamples>(*heldout, std::move(scales).value());
+  }
+  const CubatureSamples& fitted = scaled_training ? *scaled_training : training;
+  const CubatureSamples* measured = scaled_training ? scaled_heldout.get() : heldout;
+  StatusOr<NormalizedProblem> problem = BuildProblem(fitted);
   if (!problem.ok()) return problem.status();
 
   Support support;
@@ -386,8 +444,8 @@ StatusOr<CubatureResult> TrainCubature(const CubatureSamples& training,
   result.reached_tolerance = support.error <= options.tolerance;
   result.method = used;
   result.heldout_error = std::numeric_limits<double>::quiet_NaN();
-  if (heldout != nullptr) {
-    StatusOr<double> error = CubatureRelativeError(*heldout, result.indices, result.weights);
+  if (measured != nullptr) {
+    StatusOr<double> error = CubatureRelativeError(*measured, result.indices, result.weights);
     if (!error.ok()) return error.status();
     result.heldout_error = error.value();
   }

@@ -41,6 +41,41 @@ class DenseCubatureSamples : public CubatureSamples {
   std::vector<Eigen::MatrixXd> samples_;
 };
 
+// Another sample set with row i of every contribution multiplied by row_scales(i) (d), so
+// that training on it weights the rows' errors. `samples` must outlive this object.
+class RowScaledSamples final : public CubatureSamples {
+ public:
+  RowScaledSamples(const CubatureSamples& samples, Eigen::VectorXd row_scales);
+  int num_items() const override { return samples_.num_items(); }
+  int num_samples() const override { return samples_.num_samples(); }
+  int dimension() const override { return samples_.dimension(); }
+  void Contributions(int sample, Eigen::MatrixXd* contributions) const override;
+
+ private:
+  const CubatureSamples& samples_;
+  Eigen::VectorXd row_scales_;
+};
+
+// A block of rows [begin, begin + size) of the contributions, e.g. the u, c or w rows of a
+// generalized force p = [u; c; w].
+struct RowBlock {
+  int begin = 0;
+  int size = 0;
+};
+
+// Row scales giving every block the same weight: the rows of block b get 1 / RMS_s |b_s|_b,
+// the RMS over the samples of that block of the full sum b_s = Σ_k g_k(s). Without them the
+// largest block (e.g. the translation rows of a kinetic or drag force, which sum masses or
+// areas over the whole body) dominates the relative error the trainer fits, and a set that
+// matches it can miss the other rows entirely. Rows outside every block keep scale 1. Errors
+// on a block outside [0, d) and on a block whose full sums are all zero.
+StatusOr<Eigen::VectorXd> BalancedRowScales(const CubatureSamples& samples,
+                                            const std::vector<RowBlock>& blocks);
+
+// The u, c and w rows of a generalized force on p = [u; c; w] (FrameLayout of
+// core/reduced_model.h) with r modes; no u block when r = 0.
+std::vector<RowBlock> FrameRowBlocks(int r);
+
 // How the sparse support is searched for.
 enum class CubatureMethod {
   // Iteratively reweighted non-negative Lasso along a decreasing λ path, NNLS refit on each
@@ -83,6 +118,10 @@ struct CubatureOptions {
   int greedy_candidates = 0;
   // Seeds the greedy candidate draws.
   uint64_t seed = 1;
+  // Empty: fit the relative error of the whole vector Σ_k g_k. Else train (and measure the
+  // held-out error) on the rows scaled by BalancedRowScales of the training samples, so each
+  // block counts equally; e.g. FrameRowBlocks(r) for a generalized force on p = [u; c; w].
+  std::vector<RowBlock> balance_blocks;
 
   bool IsValid(std::string* why) const;
 };

@@ -110,7 +110,8 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// range(0): voxel resolution along the longest side; range(1): training frame triples.
+// range(0): voxel resolution along the longest side; range(1): training frame triples;
+// range(2): 1 to balance the u, c, w rows in training (BodyCubatureOptions default), 0 not.
 void BM_SpiderKinetic(benchmark::State& state) {
   PrecomputeOptions options;
   options.import.units.mode = MeshScaleOptions::Mode::kTargetHeight;
@@ -121,6 +122,7 @@ void BM_SpiderKinetic(benchmark::State& state) {
   options.cubature_training.trainer.tolerance = kTolerance;
   options.cubature_training.training_samples = static_cast<int>(state.range(1));
   options.cubature_training.heldout_samples = 20;
+  options.cubature_training.balance_kinetic_blocks = state.range(2) == 1;
   for (auto _ : state) {
     PrecomputeReport report;
     const auto start = std::chrono::steady_clock::now();
@@ -154,14 +156,16 @@ void BM_SpiderKinetic(benchmark::State& state) {
     state.counters["recon_err"] = reconstruction.heldout_error;
     state.SetLabel("spider.obj voxel V=" + std::to_string(report.num_vertices) +
                    " E=" + std::to_string(report.num_tets) + " r=12 n=18 train=" +
-                   std::to_string(state.range(1)) + " heldout=20 tol=0.03");
+                   std::to_string(state.range(1)) + " heldout=20 tol=0.03" +
+                   (state.range(2) == 1 ? " balanced" : " unbalanced"));
   }
 }
 BENCHMARK(BM_SpiderKinetic)
-    ->ArgNames({"res", "train"})
-    ->Args({40, 40})
-    ->Args({64, 40})
-    ->Args({64, 160})
+    ->ArgNames({"res", "train", "balanced"})
+    ->Args({40, 40, 0})
+    ->Args({40, 40, 1})
+    ->Args({64, 40, 1})
+    ->Args({64, 160, 1})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 

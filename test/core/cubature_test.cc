@@ -370,3 +370,86 @@ TEST(SampleModalCoordinates, RejectsBadInput) {
 
 }  // namespace
 }  // namespace deformplan
+
+namespace deformplan {
+namespace {
+
+// Row 0 is the same large value for every item (any one item, weighted K, sums it exactly);
+// row 1 is small and random, so only many items fit it. Row k's relative error of a set:
+Eigen::MatrixXd RowRelativeErrors(const DenseCubatureSamples& samples, const CubatureResult& r) {
+  Eigen::MatrixXd errors(2, 1);
+  for (int row = 0; row < 2; ++row) {
+    std::vector<Eigen::MatrixXd> block;
+    for (int s = 0; s < samples.num_samples(); ++s) {
+      Eigen::MatrixXd g;
+      samples.Contributions(s, &g);
+      block.push_back(g.row(row));
+    }
+    errors(row) = CubatureRelativeError(DenseCubatureSamples(block), r.indices, r.weights).value();
+  }
+  return errors;
+}
+
+DenseCubatureSamples LargeAndSmallRows(int items, int samples, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  std::vector<Eigen::MatrixXd> all;
+  for (int s = 0; s < samples; ++s) {
+    Eigen::MatrixXd g(2, items);
+    for (int k = 0; k < items; ++k) g.col(k) << 1e3, 1e-3 * uniform(rng);
+    all.push_back(g);
+  }
+  return DenseCubatureSamples(all);
+}
+
+TEST(Cubature, BalancedBlocksFitASmallBlockTheWholeVectorErrorHides) {
+  const DenseCubatureSamples training = LargeAndSmallRows(200, 10, 1);
+  const DenseCubatureSamples heldout = LargeAndSmallRows(200, 10, 2);
+  CubatureOptions options;
+  options.method = CubatureMethod::kGreedyNnls;
+  options.tolerance = 1e-2;
+  const CubatureResult plain = TrainCubature(training, &heldout, options).value();
+  options.balance_blocks = {{0, 1}, {1, 1}};
+  const CubatureResult balanced = TrainCubature(training, &heldout, options).value();
+  const Eigen::MatrixXd plain_errors = RowRelativeErrors(training, plain);
+  const Eigen::MatrixXd balanced_errors = RowRelativeErrors(training, balanced);
+  EXPECT_LE(plain.train_error, options.tolerance);
+  EXPECT_GT(plain_errors(1), 0.1);  // The small row is missed...
+  EXPECT_LE(balanced.train_error, options.tolerance);
+  // ...unless balanced. The scaled rows have full sums of equal size (≈ 1 per sample), so
+  // neither row error exceeds the combined one by more than √2.
+  EXPECT_LE(balanced_errors.maxCoeff(), std::sqrt(2.0) * options.tolerance);
+  EXPECT_GT(balanced.indices.size(), plain.indices.size());
+}
+
+TEST(Cubature, BalancedRowScalesEqualiseTheBlocksAndRejectBadBlocks) {
+  const DenseCubatureSamples samples = LargeAndSmallRows(50, 4, 3);
+  const Eigen::VectorXd scales = BalancedRowScales(samples, {{0, 1}, {1, 1}}).value();
+  const RowScaledSamples scaled(samples, scales);
+  Eigen::Vector2d rms = Eigen::Vector2d::Zero();
+  for (int s = 0; s < scaled.num_samples(); ++s) {
+    Eigen::MatrixXd g;
+    scaled.Contributions(s, &g);
+    rms += g.rowwise().sum().cwiseAbs2();
+  }
+  rms = (rms / scaled.num_samples()).cwiseSqrt();
+  EXPECT_NEAR(rms(0), 1.0, 1e-12);
+  EXPECT_NEAR(rms(1), 1.0, 1e-12);
+  EXPECT_THAT(BalancedRowScales(samples, {{1, 2}}).status().message(), HasSubstr("outside"));
+  const DenseCubatureSamples zero({Eigen::MatrixXd::Zero(2, 3)});
+  EXPECT_THAT(BalancedRowScales(zero, {{0, 1}}).status().message(), HasSubstr("zero"));
+}
+
+TEST(Cubature, FrameRowBlocksAreTheUCWRows) {
+  const std::vector<RowBlock> blocks = FrameRowBlocks(4);
+  ASSERT_EQ(blocks.size(), 3u);
+  EXPECT_EQ(blocks[0].begin, 0);
+  EXPECT_EQ(blocks[0].size, 4);
+  EXPECT_EQ(blocks[1].begin, 4);
+  EXPECT_EQ(blocks[2].begin, 7);
+  EXPECT_EQ(blocks[2].size, 3);
+  EXPECT_EQ(FrameRowBlocks(0).size(), 2u);
+}
+
+}  // namespace
+}  // namespace deformplan
