@@ -5,6 +5,7 @@
 #include <glog/logging.h>
 
 #include "core/contact_set.h"
+#include "core/frame_rotations.h"
 #include "solvers/contact_force_step.h"
 
 namespace deformplan {
@@ -137,6 +138,8 @@ StatusOr<HybridResult> RunHybridOptimizer(
       }
       entry.terms = objective.TermCosts();
     }
+    // Between P-steps only: frames rolled near a full turn get back a well-conditioned w.
+    ReanchorFrameRotations(plan.model->layout(), 1, &result.frames);
     entry.seconds_trajectory = SecondsSince(phase);
     for (const auto& [term, cost] : entry.terms) entry.total_cost += cost;
 
@@ -161,6 +164,8 @@ StatusOr<HybridResult> RunHybridOptimizer(
     }
     result.status = HybridStatus::kMaxIterations;
   }
+  // The user's trajectory is continuous in w (core/frame_rotations.h).
+  UnwrapFrameRotations(plan.model->layout(), &result.frames);
   result.dmp_parameters = controller.parameters();
   result.tau = controller.tau();
   result.wall_seconds = SecondsSince(start);
