@@ -159,7 +159,7 @@ TEST(Scene, EveryKindOfBadSceneNamesTheKeyAndValue) {
 }
 
 TEST(Scene, LoadsTheShippedScenesAndNamesAMissingFile) {
-  for (const char* name : {"letter_t_jump.json", "swimmer.json"}) {
+  for (const char* name : {"letter_t_jump.json", "swimmer.json", "fish_swim.json"}) {
     StatusOr<Scene> scene = LoadScene(kScenes + "/" + name);
     EXPECT_TRUE(scene.ok()) << name << ": " << scene.status().message();
   }
