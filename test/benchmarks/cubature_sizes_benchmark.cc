@@ -8,7 +8,9 @@
 // r linear modes, 20 modal derivatives in the fast path's basis, the "reconstruction" element
 // set) and are evaluated by the RS model on that set (RsModel::CreateFast), as the optimizer
 // evaluates them. Trainer: greedy NNLS scoring 1000 random candidates per step (the body
-// default), training tolerance 3% (held-out errors run slightly above training ones).
+// default), training tolerance 2.5% or 3% for the drag set, 2% or 3% for the spider's two
+// sets (reconstruction and kinetic share it; the fish's reconstruction set uses 3%) (held-out errors run slightly above training ones; with balanced blocks the
+// trained error is about the RMS of the three block errors, so the u block's can exceed it).
 //
 // Spider: /usr/share/assimp/models/OBJ/spider.obj (assimp's test data, read in place, not
 // copied: 18 open parts), scaled to 0.2 m along y (its up axis), voxelized (the legs are one
@@ -49,7 +51,6 @@ namespace {
 
 const char kSpider[] = DEFORMPLAN_ASSIMP_MODELS "/OBJ/spider.obj";
 constexpr double kTimeStep = 0.05;
-constexpr double kTolerance = 0.03;
 
 // Rows [begin, begin + size) of another sample set: the error of one block of the force.
 class RowBlockSamples final : public CubatureSamples {
@@ -111,7 +112,8 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
 }
 
 // range(0): voxel resolution along the longest side; range(1): training frame triples;
-// range(2): 1 to balance the u, c, w rows in training (BodyCubatureOptions default), 0 not.
+// range(2): 1 to balance the u, c, w rows in training (BodyCubatureOptions default), 0 not;
+// range(3): training tolerance in ‰.
 void BM_SpiderKinetic(benchmark::State& state) {
   PrecomputeOptions options;
   options.import.units.mode = MeshScaleOptions::Mode::kTargetHeight;
@@ -119,7 +121,7 @@ void BM_SpiderKinetic(benchmark::State& state) {
   options.import.units.height_axis = 1;
   options.tetrahedralize.voxel.resolution = static_cast<int>(state.range(0));
   options.modes.num_modes = 12;
-  options.cubature_training.trainer.tolerance = kTolerance;
+  options.cubature_training.trainer.tolerance = 1e-3 * static_cast<double>(state.range(3));
   options.cubature_training.training_samples = static_cast<int>(state.range(1));
   options.cubature_training.heldout_samples = 20;
   options.cubature_training.balance_kinetic_blocks = state.range(2) == 1;
@@ -156,21 +158,25 @@ void BM_SpiderKinetic(benchmark::State& state) {
     state.counters["recon_err"] = reconstruction.heldout_error;
     state.SetLabel("spider.obj voxel V=" + std::to_string(report.num_vertices) +
                    " E=" + std::to_string(report.num_tets) + " r=12 n=18 train=" +
-                   std::to_string(state.range(1)) + " heldout=20 tol=0.03" +
+                   std::to_string(state.range(1)) + " heldout=20 tol=" +
+                   std::to_string(state.range(3)) + "permille" +
                    (state.range(2) == 1 ? " balanced" : " unbalanced"));
   }
 }
 BENCHMARK(BM_SpiderKinetic)
-    ->ArgNames({"res", "train", "balanced"})
-    ->Args({40, 40, 0})
-    ->Args({40, 40, 1})
-    ->Args({64, 40, 1})
-    ->Args({64, 160, 1})
+    ->ArgNames({"res", "train", "balanced", "tol"})
+    ->Args({40, 40, 0, 30})
+    ->Args({40, 40, 1, 30})
+    ->Args({40, 160, 1, 20})
+    ->Args({64, 40, 1, 30})
+    ->Args({64, 160, 1, 30})
+    ->Args({64, 160, 1, 20})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 
 // range(0), range(1): fish rings and segments (the surface has 2·rings·segments triangles);
-// range(2): training steps; range(3): 0 greedy NNLS, 1 best of greedy and reweighted Lasso.
+// range(2): training steps; range(3): 0 greedy NNLS, 1 best of greedy and reweighted Lasso;
+// range(4): training tolerance in ‰.
 void BM_FishDrag(benchmark::State& state) {
   FishSurfaceOptions shape;
   shape.rings = static_cast<int>(state.range(0));
@@ -183,8 +189,9 @@ void BM_FishDrag(benchmark::State& state) {
   options.material.poisson_ratio = 0.45;
   options.material.density = 1000;
   options.modes.num_modes = 8;
-  options.cubature_training.trainer.tolerance = kTolerance;
+  options.cubature_training.trainer.tolerance = 0.03;  // The fish's reconstruction set.
   CubatureOptions trainer = options.cubature_training.trainer;
+  trainer.tolerance = 1e-3 * static_cast<double>(state.range(4));
   if (state.range(3) == 1) trainer.method = CubatureMethod::kBestOfBoth;
   for (auto _ : state) {
     PrecomputeReport report;
@@ -234,16 +241,18 @@ void BM_FishDrag(benchmark::State& state) {
     state.SetLabel(std::string("fish ") + TetMethodName(options.tetrahedralize.method) +
                    " surface_tris=" + std::to_string(fish.num_triangles()) +
                    " r=8 n=14 train=" + std::to_string(state.range(2)) +
-                   " heldout=50 tol=0.03 " + CubatureMethodName(result.method));
+                   " heldout=50 tol=" + std::to_string(state.range(4)) + "permille " +
+                   CubatureMethodName(result.method));
   }
 }
 BENCHMARK(BM_FishDrag)
-    ->ArgNames({"rings", "segments", "train", "lasso"})
-    ->Args({24, 12, 400, 0})
-    ->Args({48, 24, 400, 0})
-    ->Args({96, 48, 400, 0})
-    ->Args({48, 24, 800, 0})
-    ->Args({48, 24, 400, 1})
+    ->ArgNames({"rings", "segments", "train", "lasso", "tol"})
+    ->Args({24, 12, 400, 0, 30})
+    ->Args({48, 24, 400, 0, 30})
+    ->Args({96, 48, 400, 0, 30})
+    ->Args({96, 48, 400, 0, 25})
+    ->Args({48, 24, 800, 0, 30})
+    ->Args({48, 24, 400, 1, 30})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 
