@@ -24,15 +24,17 @@
 namespace deformplan {
 
 struct FishSurfaceOptions {
-  double length = 0.6;          // Nose to fin edge along x, m; > 0.
-  double body_height = 0.14;    // Largest body extent along z, m; > 0.
-  double body_width = 0.07;     // Largest body extent along y, m; > 0.
-  double tail_start = 0.78;     // s_t: fraction of the length where the tail begins; (0, 1).
-  double peduncle_ratio = 0.2;  // p: tail-root size over the largest body size; (0, 1).
-  double fin_height = 0.16;     // Fin extent along z at its trailing edge, m; > 0.
+  double length = 0.6;  // Nose to fin edge along x, m; > 0.
+  // Largest body extents, m; > 0 (max e(t) = 1 to 0.1% for the default p, so they are met
+  // to that accuracy; the fin may be taller than the body).
+  double body_height = 0.14;     // Along z.
+  double body_width = 0.07;      // Along y.
+  double tail_start = 0.78;      // s_t: fraction of the length where the tail begins; (0, 1).
+  double peduncle_ratio = 0.2;   // p: tail-root size over the largest body size; (0, 1).
+  double fin_height = 0.16;      // Fin extent along z at its trailing edge, m; > 0.
   double fin_thickness = 0.006;  // Fin extent along y at its trailing edge, m; > 0.
-  int rings = 48;               // Cross-sections between nose apex and fin centre; ≥ 2.
-  int segments = 24;            // Vertices per cross-section; ≥ 3.
+  int rings = 48;                // Cross-sections between nose apex and fin centre; ≥ 2.
+  int segments = 24;             // Vertices per cross-section; ≥ 3.
 
   bool IsValid(std::string* why) const;
 };

@@ -31,8 +31,7 @@ DEFINE_double(fin_height, deformplan::FishSurfaceOptions().fin_height,
 DEFINE_double(fin_thickness, deformplan::FishSurfaceOptions().fin_thickness,
               "Tail fin thickness along y at its trailing edge, m.");
 DEFINE_int32(rings, deformplan::FishSurfaceOptions().rings, "Cross-sections along the body.");
-DEFINE_int32(segments, deformplan::FishSurfaceOptions().segments,
-             "Vertices per cross-section.");
+DEFINE_int32(segments, deformplan::FishSurfaceOptions().segments, "Vertices per cross-section.");
 
 namespace deformplan {
 namespace {
@@ -67,7 +66,8 @@ int Run() {
          << options.body_width << " m, fin " << options.fin_height << " m.\n"
          << "Closed, manifold, outward-oriented (" << options.rings << " rings x "
          << options.segments << " segments).";
-  if (Status status = WriteFilesAtomically({{FLAGS_out, SurfaceMeshToObj(fish.value(), header.str())}});
+  if (Status status =
+          WriteFilesAtomically({{FLAGS_out, SurfaceMeshToObj(fish.value(), header.str())}});
       !status.ok())
     return Fail(status.message());
   std::cout << MeshTopologySummary(ComputeMeshTopology(fish.value())) << "\nwrote " << FLAGS_out

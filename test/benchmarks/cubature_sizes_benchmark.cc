@@ -9,8 +9,9 @@
 // set) and are evaluated by the RS model on that set (RsModel::CreateFast), as the optimizer
 // evaluates them. Trainer: greedy NNLS scoring 1000 random candidates per step (the body
 // default), training tolerance 2.5% or 3% for the drag set, 2% or 3% for the spider's two
-// sets (reconstruction and kinetic share it; the fish's reconstruction set uses 3%) (held-out errors run slightly above training ones; with balanced blocks the
-// trained error is about the RMS of the three block errors, so the u block's can exceed it).
+// sets (reconstruction and kinetic share it; the fish's reconstruction set uses 3%) (held-out
+// errors run slightly above training ones; with balanced blocks the trained error is about the RMS
+// of the three block errors, so the u block's can exceed it).
 //
 // Spider: /usr/share/assimp/models/OBJ/spider.obj (assimp's test data, read in place, not
 // copied: 18 open parts), scaled to 0.2 m along y (its up axis), voxelized (the legs are one
@@ -140,11 +141,11 @@ void BM_SpiderKinetic(benchmark::State& state) {
         FastModel(fem.value(), body.value(), RsModelOptions().gravity);
     const StoredCubature& kinetic = FindSet(body.value(), kKineticCubature);
     const KineticCubatureSamples heldout(
-        *model, SampleKineticFrames(body.value().eigenvalues.cwiseSqrt(),
-                                    BodyKineticFrameSampling(fem.value().mesh.rest,
-                                                             body.value().modes,
-                                                             options.cubature_training, true))
-                    .value());
+        *model,
+        SampleKineticFrames(body.value().eigenvalues.cwiseSqrt(),
+                            BodyKineticFrameSampling(fem.value().mesh.rest, body.value().modes,
+                                                     options.cubature_training, true))
+            .value());
     const int kept = static_cast<int>(kinetic.indices.size());
     state.counters["vertices"] = report.num_vertices;
     state.counters["tets"] = report.num_tets;
@@ -157,9 +158,9 @@ void BM_SpiderKinetic(benchmark::State& state) {
     state.counters["recon_kept"] = static_cast<double>(reconstruction.indices.size());
     state.counters["recon_err"] = reconstruction.heldout_error;
     state.SetLabel("spider.obj voxel V=" + std::to_string(report.num_vertices) +
-                   " E=" + std::to_string(report.num_tets) + " r=12 n=18 train=" +
-                   std::to_string(state.range(1)) + " heldout=20 tol=" +
-                   std::to_string(state.range(3)) + "permille" +
+                   " E=" + std::to_string(report.num_tets) +
+                   " r=12 n=18 train=" + std::to_string(state.range(1)) +
+                   " heldout=20 tol=" + std::to_string(state.range(3)) + "permille" +
                    (state.range(2) == 1 ? " balanced" : " unbalanced"));
   }
 }
@@ -236,8 +237,8 @@ void BM_FishDrag(benchmark::State& state) {
     state.counters["pct_patches"] = 100.0 * result.fraction;
     state.counters["train_err"] = result.train_error;
     state.counters["heldout_err"] = result.heldout_error;
-    BlockErrors(DragCubatureSamples(full, heldout), model->layout(), result.indices,
-                result.weights, &state);
+    BlockErrors(DragCubatureSamples(full, heldout), model->layout(), result.indices, result.weights,
+                &state);
     state.SetLabel(std::string("fish ") + TetMethodName(options.tetrahedralize.method) +
                    " surface_tris=" + std::to_string(fish.num_triangles()) +
                    " r=8 n=14 train=" + std::to_string(state.range(2)) +

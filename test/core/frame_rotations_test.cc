@@ -31,8 +31,8 @@ Eigen::Vector3d AngularJacobianSingularValues(const Eigen::Vector3d& w) {
 }
 
 TEST(FrameRotations, ExpMapJacobianLosesRankAtFullTurnsAsItsClosedFormSays) {
-  for (const double theta : {0.5, M_PI, 2 * M_PI - 1e-3, 2 * M_PI, 2 * M_PI + 0.3,
-                             4 * M_PI - 1e-2, 6 * M_PI}) {
+  for (const double theta :
+       {0.5, M_PI, 2 * M_PI - 1e-3, 2 * M_PI, 2 * M_PI + 0.3, 4 * M_PI - 1e-2, 6 * M_PI}) {
     const Eigen::Vector3d sigma = AngularJacobianSingularValues(theta * kAxis);
     // Closed form: 1 along ŵ, 2|sin(θ/2)|/θ ≤ 1 twice across it.
     const double across = 2.0 * std::abs(std::sin(0.5 * theta)) / theta;
