@@ -11,7 +11,8 @@
 // (vertex positions, orientation) or through relative rotations R_i R_{i−1}ᵀ (angular
 // velocity), which equivalent vectors share.
 //
-// When: between outer iterations (ReanchorFrameRotations after each P-step), never inside a
+// When: between outer iterations (the hybrid optimizer calls ReanchorFrameRotations at the
+// start of each, so on the initial guess and after every P-step), never inside a
 // solve, where the minimizer's state (trust region, previous step) refers to the current w.
 // Re-anchored frames are independent per frame, so consecutive w may differ by about 2π; a
 // trajectory handed to the user (and to anything that differences w across frames) is made

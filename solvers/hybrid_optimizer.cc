@@ -100,6 +100,9 @@ StatusOr<HybridResult> RunHybridOptimizer(
     OuterIterationLog entry;
     entry.iteration = k;
     const auto iteration_start = std::chrono::steady_clock::now();
+    // Outside the P-step's solve only: frames rolled near a full turn (initial guess or last
+    // P-step) get back a well-conditioned w (core/frame_rotations.h).
+    ReanchorFrameRotations(plan.model->layout(), 1, &result.frames);
 
     // Q and W.
     auto phase = std::chrono::steady_clock::now();
@@ -138,8 +141,6 @@ StatusOr<HybridResult> RunHybridOptimizer(
       }
       entry.terms = objective.TermCosts();
     }
-    // Between P-steps only: frames rolled near a full turn get back a well-conditioned w.
-    ReanchorFrameRotations(plan.model->layout(), 1, &result.frames);
     entry.seconds_trajectory = SecondsSince(phase);
     for (const auto& [term, cost] : entry.terms) entry.total_cost += cost;
 
