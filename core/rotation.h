@@ -39,8 +39,8 @@ Eigen::Vector3d NearestEquivalentRotationVector(const Eigen::Vector3d& w,
 // the previous (already unwrapped) column, so a body rolling through many turns gets a
 // continuous w instead of jumps of 2π (as from RotationVectorFromMatrix per frame).
 // Caveat: at |w| = 2πk (k ≥ 1) ∂R/∂w loses rank in the directions perpendicular to w, so an
-// unwrapped w passing such a shell gives a locally rank-deficient Jacobian (harmless for a
-// damped solver; re-anchoring w per frame would avoid it).
+// unwrapped w passing such a shell gives a locally rank-deficient Jacobian; solvers work on
+// re-anchored frames instead and unwrap only what they return (core/frame_rotations.h).
 void UnwrapRotationVectors(Eigen::Matrix3Xd* rotation_vectors);
 
 }  // namespace deformplan
