@@ -17,6 +17,7 @@
 #include "core/body.h"
 #include "core/cubature.h"
 #include "core/fem.h"
+#include "core/kinetic_cubature.h"
 #include "core/status.h"
 
 namespace deformplan {
@@ -39,6 +40,10 @@ struct BodyCubatureOptions {
   // "kinetic" frames: p_{i±1} = p_i ± this fraction of a fresh pose (u), of the diagonal (c)
   // and of π (w); the rotations w themselves are uniform in [−π, π]³. In (0, 1].
   double frame_step = 0.1;
+  // "kinetic": train on the u, c and w rows balanced (CubatureOptions::balance_blocks). Off,
+  // the translation rows (Σ_j m_j A_j, the largest) dominate and a set of a dozen vertices
+  // fits them while missing the deformation rows (test/benchmarks/cubature_sizes_benchmark.cc).
+  bool balance_kinetic_blocks = true;
   uint64_t seed = 1;  // Held-out draws use seed + 1000.
 
   bool IsValid(std::string* why) const;
@@ -56,6 +61,17 @@ struct CubatureSetReport {
   CubatureMethod method = CubatureMethod::kGreedyNnls;
   double seconds = 0.0;  // Wall time of sampling and training.
 };
+
+// σ of the softest mode's training amplitude: its largest vertex moves pose_amplitude × the
+// bounding-box diagonal of `rest` (3 × V). `modes`: 3V × r, column 0 the softest.
+double TrainingModalScale(const Eigen::Matrix3Xd& rest, const Eigen::MatrixXd& modes,
+                          double pose_amplitude);
+
+// The "kinetic" frame sampling TrainBodyCubature uses: its training draws, or (heldout) its
+// held-out draws. `options` must be valid.
+KineticFrameSampling BodyKineticFrameSampling(const Eigen::Matrix3Xd& rest,
+                                              const Eigen::MatrixXd& modes,
+                                              const BodyCubatureOptions& options, bool heldout);
 
 // Trains "reconstruction" then "kinetic" for a body with the 3V × r mass-orthonormal `modes`
 // (eigenvalues: r, ascending, positive) and the 3V × m Euclidean `subspace` of the fast path.
