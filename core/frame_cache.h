@@ -1,10 +1,16 @@
 // Per-frame evaluations of a reduced model along a trajectory, computed once per objective
-// evaluation point (frames in parallel) and read by every objective term: vertex positions
-// with their first and second derivatives for a requested vertex set, and the potential with
-// its gradient and Hessian (method.md §1: "compute and store them for all frames in parallel").
+// evaluation point (frames in parallel) and read by every objective term: the vertices each
+// frame's terms need, each at the derivative order it needs, and the potential with its
+// derivatives (method.md §1: "compute and store them for all frames in parallel").
 #ifndef DEFORMPLAN_CORE_FRAME_CACHE_H_
 #define DEFORMPLAN_CORE_FRAME_CACHE_H_
 
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Core>
@@ -13,48 +19,77 @@
 
 namespace deformplan {
 
-// Everything cached for one frame configuration p_i.
-struct FrameEvaluation {
-  VertexEvaluation vertices;         // For FrameCache::vertices(), in that order.
-  double potential = 0.0;            // P(p_i)
-  Eigen::VectorXd potential_gradient;  // n, ∇P(p_i) (when potentials are cached).
-  Eigen::MatrixXd potential_hessian;   // n × n, ∇²P(p_i) (when potentials are cached).
+// What one frame's terms read: mesh vertices with the highest derivative order any term asks
+// of each, and optionally the potential (kNone: P; kFirst: P, ∇P; kFirstAndSecond: P, ∇P, ∇²P).
+struct FrameRequest {
+  std::map<int, Derivatives> vertices;
+  std::optional<Derivatives> potential;
+
+  // Adds `vertex` (or raises its order) / the potential at `order`.
+  void Need(int vertex, Derivatives order);
+  void Need(const std::vector<int>& vertices, Derivatives order);
+  void NeedPotential(Derivatives order);
 };
 
-struct FrameCacheOptions {
-  Derivatives derivatives = Derivatives::kFirstAndSecond;  // Vertex derivatives to cache.
-  bool cache_potential = true;  // Also P, ∇P and ∇²P per frame.
+// The request with every order one lower: a residual-only evaluation reads one derivative
+// less than the same residual with its Jacobian (v_j for r = f(v_j), ∂v_j for ∂r/∂p).
+FrameRequest OneOrderLower(const FrameRequest& request);
+
+// One frame's cached data: the request's vertices in groups by derivative order.
+struct FrameEvaluation {
+  Eigen::VectorXd configuration;       // p_i (n), the key of the frame.
+  std::array<VertexEvaluation, 3> groups;       // Indexed by Derivatives.
+  std::array<std::vector<int>, 3> group_vertices;  // The mesh vertices of each group.
+  std::optional<Derivatives> potential_order;   // What was cached of the potential.
+  double potential = 0.0;              // P(p_i)
+  Eigen::VectorXd potential_gradient;  // n, ∇P(p_i) (potential order ≥ kFirst).
+  Eigen::MatrixXd potential_hessian;   // n × n, ∇²P(p_i) (order kFirstAndSecond).
 };
 
 // Mutable per-solve data over an immutable model; `model` must outlive the cache. Update() is
-// not thread-safe; the const accessors are once Update() has returned.
+// not thread-safe; the lookups are, between updates.
 class FrameCache {
  public:
-  FrameCache(const ReducedModel& model, const FrameCacheOptions& options);
+  explicit FrameCache(const ReducedModel& model);
 
-  // The mesh vertices to evaluate in every frame (duplicates are not allowed). Takes effect at
-  // the next Update(); may change between updates (dynamic contact sets).
-  void SetVertices(std::vector<int> vertices);
-  const std::vector<int>& vertices() const { return vertices_; }
-  // Index of mesh vertex j in each frame's VertexEvaluation, or −1 if j is not cached.
-  int Slot(int vertex) const { return slots_[vertex]; }
+  // Evaluates frame i at configurations[i] (n = model.dof() doubles, e.g. a Ceres parameter
+  // block) for requests[i], every frame in parallel (TBB), and indexes the frames by value.
+  void Update(const std::vector<const double*>& configurations,
+              const std::vector<FrameRequest>& requests);
 
-  // Evaluates every frame; configurations[i] points at p_i (n = model.dof() doubles), e.g.
-  // a Ceres parameter block.
-  void Update(const std::vector<const double*>& configurations);
-  // The same for an n × F matrix whose column i is p_i.
-  void Update(const Eigen::MatrixXd& configurations);
+  // True if frame i holds configurations[i] for every i (exact equality), i.e. an Update with
+  // a request no larger than the last one would recompute the same values.
+  bool Holds(const std::vector<const double*>& configurations) const;
+
+  // Answers ReducedModel::EvaluateVertices / Potential exactly as the model would (the model
+  // evaluates each vertex independently of the others in a call) when some frame holds
+  // configuration p (exact equality) and every vertex / derivative asked for; returns false,
+  // leaving the outputs unspecified, otherwise.
+  bool EvaluateVertices(const Eigen::VectorXd& p, const std::vector<int>& vertices,
+                        Derivatives derivatives, VertexEvaluation* out) const;
+  bool Potential(const Eigen::VectorXd& p, double* potential, Eigen::VectorXd* gradient,
+                 Eigen::MatrixXd* hessian) const;
 
   int num_frames() const { return static_cast<int>(frames_.size()); }
   const FrameEvaluation& frame(int i) const { return frames_[i]; }
   const ReducedModel& model() const { return model_; }
 
+  // Lookups answered and refused since construction (the fall-back's share shows how well
+  // the requests cover what the terms read).
+  int64_t hits() const { return hits_; }
+  int64_t misses() const { return misses_; }
+
  private:
+  // The frame holding configuration p, or null.
+  const FrameEvaluation* Find(const Eigen::VectorXd& p) const;
+  // Where vertex j sits in frame i: 3 k + order, k its column in groups[order]; −1 if absent.
+  int Slot(int frame, int vertex) const;
+
   const ReducedModel& model_;
-  FrameCacheOptions options_;
-  std::vector<int> vertices_;
-  std::vector<int> slots_;  // V
   std::vector<FrameEvaluation> frames_;
+  std::vector<std::unordered_map<int, int>> slots_;   // Per frame: vertex → Slot().
+  std::unordered_multimap<uint64_t, int> index_;      // Hash of p_i → i.
+  mutable std::atomic<int64_t> hits_{0}, misses_{0};
 };
 
 }  // namespace deformplan

@@ -69,17 +69,26 @@ const char* ToString(PlanTerm term) {
 }
 
 PlanObjective::PlanObjective(const PlanProblem& problem, const PlanState& state,
-                             Trajectory* frames)
-    : plan_(problem), frames_(frames), problem_(std::make_unique<ceres::Problem>()) {
+                             Trajectory* frames, ModelEvaluation evaluation)
+    : plan_(problem), frames_(frames), requests_(problem.num_frames + 1) {
   CHECK_EQ(frames->rows(), problem.dof());
   CHECK_EQ(frames->cols(), problem.num_frames + 1);
   CHECK_EQ(state.dmp_targets.cols(), problem.num_frames);
+  ceres::Problem::Options options;
+  if (evaluation == ModelEvaluation::kFrameCache) {
+    cache_ = std::make_unique<FrameCache>(*problem.model);
+    cached_model_ = std::make_unique<CachedReducedModel>(*cache_);
+    callback_ = std::make_unique<FrameCacheCallback>(cache_.get(), frames);
+    options.evaluation_callback = callback_.get();
+  }
+  problem_ = std::make_unique<ceres::Problem>(options);
   for (int i = 0; i <= problem.num_frames; ++i)
     problem_->AddParameterBlock(frames->col(i).data(), problem.dof());
   AddEquationsOfMotion(state);
   AddContactTerms(state);
   AddCollisionTerms();
   AddTaskTerms();
+  if (callback_) callback_->set_requests(requests_);
   problem_->SetParameterBlockConstant(frames->col(0).data());
   if (problem.planar_normal) {
     const std::vector<int> fixed = OutOfPlaneCoordinates(problem.model->layout(), *problem.planar_normal);
@@ -90,6 +99,10 @@ PlanObjective::PlanObjective(const PlanProblem& problem, const PlanState& state,
 
 PlanObjective::~PlanObjective() = default;
 
+const ReducedModel& PlanObjective::model() const {
+  return cached_model_ ? *cached_model_ : *plan_.model;
+}
+
 void PlanObjective::Add(PlanTerm term, std::unique_ptr<ceres::CostFunction> cost,
                         std::vector<int> frame_indices) {
   std::vector<double*> blocks;
@@ -98,11 +111,17 @@ void PlanObjective::Add(PlanTerm term, std::unique_ptr<ceres::CostFunction> cost
 }
 
 void PlanObjective::AddEquationsOfMotion(const PlanState& state) {
-  const ReducedModel& model = *plan_.model;
+  const std::vector<int>& kinetic = plan_.eom.kinetic_vertices;
   for (int i = 0; i < plan_.num_frames; ++i) {
     EomFrameData frame = MakeEomFrameData(plan_, state, i, state.dmp_targets.col(i));
     const bool first = i == 0;
-    Add(PlanTerm::kEom, std::make_unique<EomResidual>(model, plan_.eom, std::move(frame), first),
+    // Orders read with Jacobians: curvature at p_{i+1}, velocities' Jacobians at p_i, p_{i−1}.
+    requests_[i + 1].Need(kinetic, Derivatives::kFirstAndSecond);
+    requests_[i + 1].Need(frame.contact_vertices, Derivatives::kFirstAndSecond);
+    requests_[i + 1].NeedPotential(Derivatives::kFirstAndSecond);
+    requests_[i].Need(kinetic, Derivatives::kFirst);
+    if (!first) requests_[i - 1].Need(kinetic, Derivatives::kFirst);
+    Add(PlanTerm::kEom, std::make_unique<EomResidual>(model(), plan_.eom, std::move(frame), first),
         first ? std::vector<int>{1, 0} : std::vector<int>{i + 1, i, i - 1});
   }
 }
@@ -114,19 +133,23 @@ void PlanObjective::AddContactTerms(const PlanState& state) {
       const double magnitude = state.forces[i].col(c).norm();
       if (magnitude == 0) continue;
       const int vertex = plan_.contact_candidates[c];
-      if (plan_.weights.env > 0)
+      if (plan_.weights.env > 0) {
+        requests_[i + 1].Need(vertex, Derivatives::kFirst);
         Add(PlanTerm::kEnv,
-            std::make_unique<ContactEnvResidual>(*plan_.model, *plan_.environment, vertex,
-                                                 magnitude, plan_.weights.env),
+            std::make_unique<ContactEnvResidual>(model(), *plan_.environment, vertex, magnitude,
+                                                 plan_.weights.env),
             {i + 1});
+      }
       if (plan_.weights.shuffle > 0) {
         // The tangent plane at the contact's current closest point, held fixed in this step.
         VertexEvaluation eval;
         plan_.model->EvaluateVertices(frames_->col(i + 1), {vertex}, Derivatives::kNone, &eval);
         const std::optional<EnvironmentPoint> nearest = plan_.environment->Query(eval.positions.col(0));
         if (!nearest) continue;
+        requests_[i + 1].Need(vertex, Derivatives::kFirst);
+        requests_[i].Need(vertex, Derivatives::kFirst);
         Add(PlanTerm::kShuffle,
-            std::make_unique<ContactShuffleResidual>(*plan_.model, vertex, nearest->normal,
+            std::make_unique<ContactShuffleResidual>(model(), vertex, nearest->normal,
                                                      magnitude, plan_.time_step,
                                                      plan_.weights.shuffle),
             {i + 1, i});
@@ -137,15 +160,25 @@ void PlanObjective::AddContactTerms(const PlanState& state) {
 
 void PlanObjective::AddCollisionTerms() {
   if (plan_.environment == nullptr || plan_.weights.collision <= 0) return;
-  // Every candidate in every frame: the hinge is zero (and cheap) away from the world, and
-  // LM may move any vertex into it during the step.
-  for (int i = 1; i <= plan_.num_frames; ++i)
-    for (int vertex : plan_.contact_candidates)
+  // The hinge is zero away from the world, and LM may move any vertex into it during the step;
+  // candidates farther than margin + slack from every obstacle in the current frame are left
+  // out of this P-step (the next one re-decides).
+  const double reach = plan_.collision_margin + plan_.collision_slack;
+  for (int i = 1; i <= plan_.num_frames; ++i) {
+    VertexEvaluation now;
+    plan_.model->EvaluateVertices(frames_->col(i), plan_.contact_candidates, Derivatives::kNone,
+                                  &now);
+    for (size_t k = 0; k < plan_.contact_candidates.size(); ++k) {
+      if (!plan_.environment->Query(now.positions.col(k), reach)) continue;
+      const int vertex = plan_.contact_candidates[k];
+      requests_[i].Need(vertex, Derivatives::kFirst);
       Add(PlanTerm::kCollision,
-          std::make_unique<ObstacleCollisionResidual>(*plan_.model, *plan_.environment, vertex,
+          std::make_unique<ObstacleCollisionResidual>(model(), *plan_.environment, vertex,
                                                       plan_.collision_margin,
                                                       plan_.weights.collision),
           {i});
+    }
+  }
 }
 
 void PlanObjective::AddTaskTerms() {

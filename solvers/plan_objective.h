@@ -11,10 +11,12 @@
 
 #include <Eigen/Core>
 
+#include "core/cached_reduced_model.h"
+#include "core/frame_cache.h"
+#include "solvers/frame_cache_callback.h"
 #include "solvers/plan_problem.h"
 
 #include <ceres/problem.h>
-
 
 namespace deformplan {
 
@@ -50,13 +52,25 @@ enum class PlanTerm {
 };
 const char* ToString(PlanTerm term);
 
+// How the terms evaluate the reduced model.
+enum class ModelEvaluation {
+  // Through a FrameCache filled once per evaluation point, all frames in parallel, by an
+  // evaluation callback; each frame caches exactly what its terms read.
+  kFrameCache,
+  // Each residual evaluates the model itself (the reference the cache is tested against).
+  kDirect,
+};
+
 // Owns a ceres::Problem whose parameter blocks are the columns of *frames (p_0 constant).
 class PlanObjective {
  public:
-  PlanObjective(const PlanProblem& problem, const PlanState& state, Trajectory* frames);
+  PlanObjective(const PlanProblem& problem, const PlanState& state, Trajectory* frames,
+                ModelEvaluation evaluation = ModelEvaluation::kFrameCache);
   ~PlanObjective();
 
   ceres::Problem* problem() { return problem_.get(); }
+  // The cache the terms read (null for kDirect), e.g. for its hit and miss counts.
+  const FrameCache* frame_cache() const { return cache_.get(); }
 
   // Σ |r|² of each term present (C's convention, twice Ceres' ½ Σ r²) at the current frames.
   std::map<PlanTerm, double> TermCosts();
@@ -68,9 +82,15 @@ class PlanObjective {
   void AddCollisionTerms();
   void AddTaskTerms();
   void Add(PlanTerm term, std::unique_ptr<ceres::CostFunction> cost, std::vector<int> frames);
+  // The model the terms evaluate: the cached decorator or the plan's model.
+  const ReducedModel& model() const;
 
   const PlanProblem& plan_;
   Trajectory* frames_;
+  std::unique_ptr<FrameCache> cache_;
+  std::unique_ptr<CachedReducedModel> cached_model_;
+  std::unique_ptr<FrameCacheCallback> callback_;
+  std::vector<FrameRequest> requests_;  // T + 1: what each frame's terms read (see Add*).
   std::unique_ptr<ceres::Problem> problem_;
   std::map<PlanTerm, std::vector<ceres::ResidualBlockId>> blocks_;
 };

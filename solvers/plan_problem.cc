@@ -27,6 +27,8 @@ bool PlanProblem::IsValid(std::string* why) const {
   } else if (dmp.num_outputs != model->num_modes()) {
     message << "PlanProblem.dmp.num_outputs = " << dmp.num_outputs << ", expected r = "
             << model->num_modes();
+  } else if (!(collision_slack >= 0)) {
+    message << "PlanProblem.collision_slack = " << collision_slack << " must be non-negative";
   } else if (!(body_size > 0)) {
     message << "PlanProblem.body_size = " << body_size << " must be positive";
   } else {

@@ -33,6 +33,10 @@ struct PlanProblem {
   PhysicsWeights weights;                     // env, shuffle, collision (eom/dmp from `eom`).
   ContactSetOptions contact_set;
   double collision_margin = 0.005;            // δ, m.
+  // ≥ 0, m (∞: every candidate). A P-step penalizes obstacle collision only for candidates
+  // within δ + slack of an obstacle at its start: a vertex farther away meets the hinge only
+  // if LM moves it more than the slack within one P-step, and the next P-step re-decides.
+  double collision_slack = 0.05;
   TaskSettings task;
   DmpShape dmp;                               // num_outputs = r; t_end = T h if non-periodic.
   std::optional<Eigen::Vector3d> planar_normal;  // Restrict motion to this vertical plane.
