@@ -12,6 +12,7 @@
 #include <gflags/gflags.h>
 #include <glog/logging.h>
 #include <nlohmann/json.hpp>
+#include <tbb/global_control.h>
 
 #include "core/atomic_file.h"
 #include "core/body_file.h"
@@ -236,6 +237,9 @@ int Run() {
               plan.time_step);
 
   const Trajectory start = plan.initial.replicate(1, plan.num_frames + 1);
+  // The thread count bounds TBB too (the frame cache, contact sets), not only Ceres.
+  const tbb::global_control thread_limit(tbb::global_control::max_allowed_parallelism,
+                                         options.lm.num_threads);
   double elapsed = 0;
   StatusOr<HybridResult> result = RunHybridOptimizer(
       plan, options, start, [&](const OuterIterationLog& entry) {
