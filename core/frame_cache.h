@@ -71,7 +71,6 @@ class FrameCache {
                  Eigen::MatrixXd* hessian) const;
 
   int num_frames() const { return static_cast<int>(frames_.size()); }
-  const FrameEvaluation& frame(int i) const { return frames_[i]; }
   const ReducedModel& model() const { return model_; }
 
   // Lookups answered and refused since construction (the fall-back's share shows how well

@@ -20,10 +20,19 @@ class FrameCacheTest : public ::testing::Test {
   void SetUp() override {
     auto fem = BuildFemModel(MakeBoxTetMesh({3, 1, 1}, {1.5, 0.5, 0.5}), Material());
     ASSERT_TRUE(fem.ok());
-    const testing::DenseModes modes = testing::ComputeDenseModes(fem.value(), 3);
-    auto model = RsModel::CreateExact(fem.value(), 20.0 * modes.basis, RsModelOptions());
+    const testing::DenseModes modes = testing::ComputeDenseModes(fem.value(), 8);
+    const Eigen::MatrixXd basis = 20.0 * modes.basis.leftCols(3);
+    auto model = RsModel::CreateExact(fem.value(), basis, RsModelOptions());
     ASSERT_TRUE(model.ok());
     model_ = std::move(model).value();
+    // The fast path memoizes its subspace jet per thread: the cache must still match it.
+    std::vector<int> elements;
+    for (int e = 0; e < fem.value().num_tets(); e += 2) elements.push_back(e);
+    auto fast = RsModel::CreateFast(fem.value(), basis, modes.basis, elements,
+                                    Eigen::VectorXd::Constant(elements.size(), 2.0),
+                                    RsModelOptions());
+    ASSERT_TRUE(fast.ok()) << fast.status().message();
+    fast_ = std::move(fast).value();
     trajectory_.resize(model_->dof(), 6);
     for (int i = 0; i < trajectory_.cols(); ++i)
       trajectory_.col(i) = testing::RandomConfiguration(*model_, 100 + i, 0.5, 2.0, 6.0);
@@ -48,7 +57,7 @@ class FrameCacheTest : public ::testing::Test {
                                 const std::vector<int>& vertices, Derivatives order) {
     VertexEvaluation cached, direct;
     ASSERT_TRUE(cache.EvaluateVertices(p, vertices, order, &cached));
-    model_->EvaluateVertices(p, vertices, order, &direct);
+    cache.model().EvaluateVertices(p, vertices, order, &direct);
     EXPECT_EQ(cached.positions, direct.positions);
     ASSERT_EQ(cached.jacobians.size(), direct.jacobians.size());
     ASSERT_EQ(cached.hessians.size(), direct.hessians.size());
@@ -58,32 +67,34 @@ class FrameCacheTest : public ::testing::Test {
       EXPECT_EQ(cached.hessians[k], direct.hessians[k]) << "vertex " << vertices[k];
   }
 
-  std::unique_ptr<RsModel> model_;
+  std::unique_ptr<RsModel> model_, fast_;
   Eigen::MatrixXd trajectory_;  // n × F
   std::vector<const double*> columns_;
   std::vector<FrameRequest> requests_;
 };
 
 TEST_F(FrameCacheTest, AnswersEqualTheModelAtEveryCachedOrder) {
-  FrameCache cache(*model_);
-  cache.Update(columns_, requests_);
-  ASSERT_EQ(cache.num_frames(), trajectory_.cols());
-  for (int i : {0, 1, 5}) {
-    const Eigen::VectorXd p = trajectory_.col(i);
-    ExpectCachedEqualsDirect(cache, p, {3, 14}, Derivatives::kFirstAndSecond);
-    ExpectCachedEqualsDirect(cache, p, {9, 14, 0, 3}, Derivatives::kFirst);
-    ExpectCachedEqualsDirect(cache, p, {7, 3, 9}, Derivatives::kNone);
-    Eigen::VectorXd gradient, direct_gradient;
-    Eigen::MatrixXd hessian, direct_hessian;
-    double potential = 0;
-    ASSERT_TRUE(cache.Potential(p, &potential, &gradient, &hessian));
-    EXPECT_EQ(potential, model_->Potential(p, &direct_gradient, &direct_hessian));
-    EXPECT_EQ(gradient, direct_gradient);
-    EXPECT_EQ(hessian, direct_hessian);
+  for (const RsModel* model : {model_.get(), fast_.get()}) {
+    FrameCache cache(*model);
+    cache.Update(columns_, requests_);
+    ASSERT_EQ(cache.num_frames(), trajectory_.cols());
+    for (int i : {0, 1, 5}) {
+      const Eigen::VectorXd p = trajectory_.col(i);
+      ExpectCachedEqualsDirect(cache, p, {3, 14}, Derivatives::kFirstAndSecond);
+      ExpectCachedEqualsDirect(cache, p, {9, 14, 0, 3}, Derivatives::kFirst);
+      ExpectCachedEqualsDirect(cache, p, {7, 3, 9}, Derivatives::kNone);
+      Eigen::VectorXd gradient, direct_gradient;
+      Eigen::MatrixXd hessian, direct_hessian;
+      double potential = 0;
+      ASSERT_TRUE(cache.Potential(p, &potential, &gradient, &hessian));
+      EXPECT_EQ(potential, model->Potential(p, &direct_gradient, &direct_hessian));
+      EXPECT_EQ(gradient, direct_gradient);
+      EXPECT_EQ(hessian, direct_hessian);
+    }
+    ExpectCachedEqualsDirect(cache, trajectory_.col(2), {4, 1}, Derivatives::kNone);
+    EXPECT_EQ(cache.misses(), 0);
+    EXPECT_GT(cache.hits(), 0);
   }
-  ExpectCachedEqualsDirect(cache, trajectory_.col(2), {4, 1}, Derivatives::kNone);
-  EXPECT_EQ(cache.misses(), 0);
-  EXPECT_GT(cache.hits(), 0);
 }
 
 TEST_F(FrameCacheTest, RefusesWhatItDoesNotHold) {
