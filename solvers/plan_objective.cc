@@ -1,5 +1,7 @@
 #include "solvers/plan_objective.h"
 
+#include <utility>
+
 #include <ceres/manifold.h>
 #include <ceres/problem.h>
 #include <glog/logging.h>
@@ -88,7 +90,7 @@ PlanObjective::PlanObjective(const PlanProblem& problem, const PlanState& state,
   AddContactTerms(state);
   AddCollisionTerms();
   AddTaskTerms();
-  if (callback_) callback_->set_requests(requests_);
+  if (callback_) callback_->set_requests(std::move(requests_));
   problem_->SetParameterBlockConstant(frames->col(0).data());
   if (problem.planar_normal) {
     const std::vector<int> fixed = OutOfPlaneCoordinates(problem.model->layout(), *problem.planar_normal);

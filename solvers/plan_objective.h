@@ -90,7 +90,7 @@ class PlanObjective {
   std::unique_ptr<FrameCache> cache_;
   std::unique_ptr<CachedReducedModel> cached_model_;
   std::unique_ptr<FrameCacheCallback> callback_;
-  std::vector<FrameRequest> requests_;  // T + 1: what each frame's terms read (see Add*).
+  std::vector<FrameRequest> requests_;  // T + 1: what each frame's terms read, while adding them.
   std::unique_ptr<ceres::Problem> problem_;
   std::map<PlanTerm, std::vector<ceres::ResidualBlockId>> blocks_;
 };
