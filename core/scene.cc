@@ -180,8 +180,7 @@ class SceneBuilder {
     }
     if (t.contains("clearance")) {
       const Json& x = t["clearance"];
-      task->clearance = ClearanceTerm{x["value"].get<double>(),
-                                      Frame("task.clearance.frame", x["frame"], n),
+      task->clearance = ClearanceTerm{x["value"].get<double>(), Range("task.clearance", x, n, 1),
                                       x["weight"].get<double>()};
       const Json& environment = doc_["environment"];
       if (!environment["ground"]["enabled"].get<bool>() && environment["obstacles"].empty()) {
@@ -335,9 +334,8 @@ std::string SceneToJson(const Scene& s) {
                       {"weight", t.height->weight}};
   }
   if (t.clearance) {
-    task["clearance"] = {{"value", t.clearance->clearance},
-                         {"frame", t.clearance->frame},
-                         {"weight", t.clearance->weight}};
+    task["clearance"] = RangeJson(
+        {{"value", t.clearance->clearance}, {"weight", t.clearance->weight}}, t.clearance->frames);
   }
   if (t.orientation) {
     task["orientation"] = RangeJson(

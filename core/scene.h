@@ -87,12 +87,13 @@ struct HeightTerm {  // weight · (ĝ_up · c_frame − height)², ĝ_up = −gr
   int frame = 0;
   double weight = 1.0;
 };
-// weight · Σ_{j∈candidates} max(0, clearance − d(v_j(p_frame)))², d the signed distance to the
-// world: the whole body airborne at one frame (a jump's apex), not just its centre of mass
-// raised (which a soft body can do by stretching with its base on the ground).
+// weight · Σ_{i∈frames} Σ_{j∈candidates} max(0, clearance − d(v_j(p_i)))², d the signed
+// distance to the world: the whole body airborne over a range of frames (a jump's flight), not
+// just its centre of mass raised (which a soft body can do by stretching with its base on the
+// ground).
 struct ClearanceTerm {
   double clearance = 0.0;  // m, > 0.
-  int frame = 0;
+  FrameRange frames;
   double weight = 1.0;
 };
 struct OrientationTerm {  // weight · Σ_{i∈frames} |R(w_i) − R(target)|²_F.

@@ -115,10 +115,11 @@ const std::vector<SchemaEntry>& Table() {
       {"task.height.frame", T::kInteger, nullptr, AtLeast(-1), nullptr, "", kFrameDoc},
       {"task.height.weight", T::kNumber, "1", AtLeast(0), nullptr, "", kWeightDoc},
       {"task.clearance", T::kOptionalObject, nullptr, Any(), nullptr, "",
-       "Every contact candidate at least `value` away from the world (ground and obstacles) at "
-       "one frame: the body is airborne there, e.g. a jump's apex."},
+       "Every contact candidate at least `value` away from the world (ground and obstacles) "
+       "over a range of frames: the body is airborne there, e.g. a jump's flight."},
       {"task.clearance.value", T::kNumber, nullptr, Positive(), nullptr, "m", "Minimum distance."},
-      {"task.clearance.frame", T::kInteger, nullptr, AtLeast(-1), nullptr, "", kFrameDoc},
+      {"task.clearance.first_frame", T::kInteger, nullptr, AtLeast(-1), nullptr, "", kFrameDoc},
+      {"task.clearance.last_frame", T::kInteger, nullptr, AtLeast(-1), nullptr, "", kFrameDoc},
       {"task.clearance.weight", T::kNumber, "1", AtLeast(0), nullptr, "", kWeightDoc},
       {"task.orientation", T::kOptionalObject, nullptr, Any(), nullptr, "",
        "Orientation R(w_i) close to a target over a range of frames (upright: target 0)."},

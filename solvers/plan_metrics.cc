@@ -30,11 +30,14 @@ std::map<std::string, TaskError> TaskErrors(const PlanProblem& plan, const Traje
     errors["com_target"] = {(Com(plan, frames, task.com_target->frame) - task.com_target->point).norm(), "m"};
   if (task.height)
     errors["height"] = {std::abs(Up(plan).dot(Com(plan, frames, task.height->frame)) - task.height->height), "m"};
-  if (task.clearance && plan.environment != nullptr)
-    // How far the closest candidate falls short of the clearance (0 when airborne).
-    errors["clearance"] = {
-        std::max(0.0, task.clearance->clearance - WorldClearance(plan, frames.col(task.clearance->frame))),
-        "m"};
+  if (task.clearance && plan.environment != nullptr) {
+    // How far the closest candidate falls short of the clearance in the worst frame (0 when
+    // airborne throughout).
+    double worst = 0;
+    for (int i = task.clearance->frames.first; i <= task.clearance->frames.last; ++i)
+      worst = std::max(worst, task.clearance->clearance - WorldClearance(plan, frames.col(i)));
+    errors["clearance"] = {worst, "m"};
+  }
   if (task.com_velocity) {
     double sum = 0;
     const FrameRange& range = task.com_velocity->frames;

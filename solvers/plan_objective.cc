@@ -207,14 +207,19 @@ void PlanObjective::AddTaskTerms() {
     Add(PlanTerm::kHeight,
         MakeHeightResidual(layout, Up(plan_.gravity), task.height->height, task.height->weight),
         {task.height->frame});
-  if (task.clearance && plan_.environment != nullptr)
-    // The collision hinge with the clearance as its margin, on every candidate of one frame.
-    for (int vertex : plan_.contact_candidates)
-      Add(PlanTerm::kClearance,
-          std::make_unique<ObstacleCollisionResidual>(*plan_.model, *plan_.environment, vertex,
-                                                      task.clearance->clearance,
-                                                      task.clearance->weight),
-          {task.clearance->frame});
+  if (task.clearance && plan_.environment != nullptr) {
+    // The collision hinge with the clearance as its margin, on every candidate of each frame.
+    for (int i = task.clearance->frames.first; i <= task.clearance->frames.last; ++i) {
+      for (int vertex : plan_.contact_candidates) {
+        requests_[i].Need(vertex, Derivatives::kFirst);
+        Add(PlanTerm::kClearance,
+            std::make_unique<ObstacleCollisionResidual>(model(), *plan_.environment, vertex,
+                                                        task.clearance->clearance,
+                                                        task.clearance->weight),
+            {i});
+      }
+    }
+  }
   if (task.orientation)
     for (int i = std::max(1, task.orientation->frames.first); i <= task.orientation->frames.last; ++i)
       Add(PlanTerm::kOrientation,

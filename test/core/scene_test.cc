@@ -37,7 +37,7 @@ constexpr char kFullScene[] = R"({
     "com_target": {"point": [1, 0, 0.3], "weight": 5},
     "com_velocity": {"velocity": [0.5, 0, 0], "first_frame": 2, "last_frame": 10},
     "height": {"value": 0.7, "frame": 15},
-    "clearance": {"value": 0.05, "frame": -1, "weight": 3},
+    "clearance": {"value": 0.05, "first_frame": 12, "last_frame": -1, "weight": 3},
     "orientation": {"target": [0, 0, 0], "weight": 0.1},
     "angular_velocity": {"vector": [0, 1, 0], "first_frame": 5},
     "waypoints": {"weight": 2, "points": [{"point": [0.5, 0, 0.3], "frame": 10},
@@ -91,7 +91,8 @@ TEST(Scene, FullSceneRoundTrips) {
             1e-15);
   EXPECT_EQ(b.environment.obstacles[1].pose.rotation, Eigen::Vector3d(0.1, 0.2, 0.3));
   EXPECT_EQ(b.task.com_target->frame, 30);  // Default -1 resolved to the last frame.
-  EXPECT_EQ(b.task.clearance->frame, 30);
+  EXPECT_EQ(b.task.clearance->frames.first, 12);
+  EXPECT_EQ(b.task.clearance->frames.last, 30);
   EXPECT_EQ(b.task.clearance->clearance, 0.05);
   EXPECT_EQ(b.task.com_velocity->frames.first, 2);
   EXPECT_EQ(b.task.com_velocity->frames.last, 10);
@@ -142,11 +143,11 @@ std::vector<BadScene> BadScenes() {
        R"({"body": {)" + mesh + R"(}, "task": {"height": {"value": 1, "frame": 50}}})",
        {"task.height.frame = 50", "horizon.frames = 40"}},
       {"clearance not positive",
-       R"({"body": {)" + mesh + R"(}, "task": {"clearance": {"value": 0, "frame": 5}}})",
+       R"({"body": {)" + mesh + R"(}, "task": {"clearance": {"value": 0, "first_frame": 5, "last_frame": 6}}})",
        {"task.clearance.value = 0"}},
       {"clearance without a world",
        R"({"body": {)" + mesh + R"(}, "environment": {"ground": {"enabled": false}},
-          "task": {"clearance": {"value": 0.1, "frame": 5}}})",
+          "task": {"clearance": {"value": 0.1, "first_frame": 5, "last_frame": 6}}})",
        {"task.clearance", "ground or obstacles"}},
       {"fluid with ground", R"({"body": {)" + mesh + R"(}, "environment": {"fluid": {}}})",
        {"environment.fluid", "ground.enabled"}},

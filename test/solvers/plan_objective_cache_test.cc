@@ -39,6 +39,7 @@ class PlanObjectiveCacheTest : public ::testing::Test {
     plan_.collision_margin = 0.01;
     plan_.dmp.num_outputs = model_->num_modes();
     plan_.task.com_target = ComTargetTerm{Eigen::Vector3d(0.05, 0, 0.1), plan_.num_frames, 10.0};
+    plan_.task.clearance = ClearanceTerm{0.05, {3, 4}, 2.0};
 
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);

@@ -27,15 +27,17 @@ TEST(PlanObjective, ClearanceCostsTheShortfallOfEveryCandidate) {
   testing_util::TinyContactPlan scene;
   ClearanceTerm clearance;
   clearance.clearance = 0.05;
-  clearance.frame = 6;
+  clearance.frames = {5, 6};  // Frame 5 is lifted clear; frames 4 and 7 rest outside the range.
   clearance.weight = 3.0;
   scene.plan.task.com_target.reset();
   scene.plan.task.clearance = clearance;
   for (const double lift : {0.0, 0.02, 0.049, 0.051, 0.2}) {
-    Trajectory frames = LiftedAt(scene, clearance.frame, lift);
-    // Independently: each vertex's height above the ground z = 0 in the lifted frame.
+    Trajectory frames = LiftedAt(scene, 6, lift);
+    frames(scene.model->layout().c() + 2, 5) += 2 * clearance.clearance;
+    // Independently: each vertex's height above the ground z = 0 in frame 6 (frame 5 adds
+    // nothing).
     const Eigen::VectorXd z = scene.model->centred_rest().row(2).transpose().array() +
-                              frames(scene.model->layout().c() + 2, clearance.frame);
+                              frames(scene.model->layout().c() + 2, 6);
     double expected = 0, shortfall = 0;
     for (int j = 0; j < z.size(); ++j) {
       const double gap = std::max(0.0, clearance.clearance - z[j]);
