@@ -43,6 +43,8 @@ class SceneBuilder {
     s.weights = {w["eom"].get<double>(),     w["dmp"].get<double>(),
                  w["env"].get<double>(),     w["shuffle"].get<double>(),
                  w["collision"].get<double>(), w["self_collision"].get<double>()};
+    s.regularizers.modal_amplitude = doc_["regularizers"]["modal_amplitude"].get<double>();
+    s.regularizers.modal_velocity = doc_["regularizers"]["modal_velocity"].get<double>();
     const Json& c = doc_["contact"];
     s.contact.contact_set.distance_threshold = c["distance_threshold"].get<double>();
     s.contact.contact_set.force_ratio = c["force_ratio"].get<double>();
@@ -356,6 +358,8 @@ std::string SceneToJson(const Scene& s) {
                     {"shuffle", s.weights.shuffle},
                     {"collision", s.weights.collision},
                     {"self_collision", s.weights.self_collision}};
+  doc["regularizers"] = {{"modal_amplitude", s.regularizers.modal_amplitude},
+                         {"modal_velocity", s.regularizers.modal_velocity}};
   doc["contact"] = {{"distance_threshold", s.contact.contact_set.distance_threshold},
                     {"force_ratio", s.contact.contact_set.force_ratio},
                     {"collision_margin", s.contact.collision_margin}};

@@ -144,6 +144,13 @@ struct PhysicsWeights {
   double self_collision = 1.0;  // C_COLL,SELF.
 };
 
+// Regularizers (each ≥ 0; 0 = off). u is in the model's reduced coordinates (RS coordinates
+// or linear modal amplitudes); the costs are in the objective's own units.
+struct RegularizerWeights {
+  double modal_amplitude = 0.0;  // λ_u: λ_u Σ_{i≥1} |u_i|².
+  double modal_velocity = 0.0;   // λ_du, s²: λ_du Σ_{i≥1} |(u_i − u_{i−1})/h|².
+};
+
 struct ContactSettings {
   ContactSetOptions contact_set;   // ε1 (m), ε2.
   double collision_margin = 0.01;  // δ, m.
@@ -159,6 +166,7 @@ struct Scene {
   ControllerSettings controller;
   SolverSettings solver;
   PhysicsWeights weights;
+  RegularizerWeights regularizers;
   ContactSettings contact;
   // Present in planar mode: the normal (non-zero, ⟂ gravity, normalized on use) of the
   // vertical plane the motion is restricted to.

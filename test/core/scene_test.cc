@@ -45,6 +45,7 @@ constexpr char kFullScene[] = R"({
   "solver": {"method": "lbfgs", "outer_iterations": 50, "lm_iterations": 5,
              "function_tolerance": 1e-6, "gradient_tolerance": 1e-9, "threads": 2},
   "weights": {"eom": 2, "dmp": 0.5, "env": 3, "shuffle": 4, "collision": 5, "self_collision": 6},
+  "regularizers": {"modal_amplitude": 0.25, "modal_velocity": 1e-3},
   "contact": {"distance_threshold": 0.02, "force_ratio": 0.05, "collision_margin": 0.003},
   "planar": {"normal": [0, 1, 0]}
 })";
@@ -65,6 +66,9 @@ TEST(Scene, MinimalSceneTakesTheSchemaDefaults) {
   EXPECT_EQ(s.horizon.num_frames, 40);
   EXPECT_EQ(s.solver.method, SolverMethod::kHybrid);
   EXPECT_EQ(s.contact.contact_set.distance_threshold, 0.01);
+  // Regularizers are off unless a scene asks for them.
+  EXPECT_EQ(s.regularizers.modal_amplitude, 0.0);
+  EXPECT_EQ(s.regularizers.modal_velocity, 0.0);
   EXPECT_FALSE(s.environment.fluid || s.task.com_target || s.task.waypoints || s.planar_normal);
 }
 
@@ -97,6 +101,8 @@ TEST(Scene, FullSceneRoundTrips) {
   EXPECT_EQ(b.task.waypoints->points[1].frame, 30);
   EXPECT_EQ(b.solver.method, SolverMethod::kLbfgs);
   EXPECT_EQ(b.weights.self_collision, 6);
+  EXPECT_EQ(b.regularizers.modal_amplitude, 0.25);
+  EXPECT_EQ(b.regularizers.modal_velocity, 1e-3);
   EXPECT_EQ(b.contact.collision_margin, 0.003);
   EXPECT_EQ(*b.planar_normal, Eigen::Vector3d(0, 1, 0));
   EXPECT_EQ(a.initial.rotation, b.initial.rotation);
@@ -142,6 +148,18 @@ std::vector<BadScene> BadScenes() {
        {"environment.fluid", "ground.enabled"}},
       {"planar normal along gravity", R"({"body": {)" + mesh + R"(}, "planar": {"normal": [0, 0, 1]}})",
        {"planar.normal = [0,0,1]", "perpendicular"}},
+      {"negative regularizer",
+       R"({"body": {)" + mesh + R"(}, "regularizers": {"modal_amplitude": -0.1}})",
+       {"regularizers.modal_amplitude = -0.1", "[0, 1e+06]"}},
+      {"regularizer beyond its range",
+       R"({"body": {)" + mesh + R"(}, "regularizers": {"modal_velocity": 2e6}})",
+       {"regularizers.modal_velocity = 2000000.0", "[0, 1e+06]"}},
+      {"regularizer of the wrong type",
+       R"({"body": {)" + mesh + R"(}, "regularizers": {"modal_velocity": true}})",
+       {"regularizers.modal_velocity = true", "a number"}},
+      {"unknown regularizer",
+       R"({"body": {)" + mesh + R"(}, "regularizers": {"control_smoothness": 1}})",
+       {"'regularizers.control_smoothness'", "modal_amplitude, modal_velocity"}},
       {"size and scale", R"({"body": {)" + mesh + R"(, "size": 1, "scale": 2}})",
        {"body.size = 1", "body.scale = 2"}},
   };
