@@ -89,6 +89,7 @@ StatusOr<HybridResult> RunHybridOptimizer(
   StatusOr<ContactForceStep> force_step = ContactForceStep::Create(plan, options.qcqp);
   if (!force_step.ok()) return force_step.status();
   ControllerStep controller(plan, options.controller);
+  const std::unique_ptr<SelfContactSet> self_contacts = MakeSelfContactSet(plan);
   if (has_contacts) {
     contact_set.Update(*plan.environment, CandidatePositions(plan, result.frames), state.forces);
     for (int i = 0; i < plan.num_frames; ++i) state.contacts[i] = contact_set.env_members(i);
@@ -127,6 +128,15 @@ StatusOr<HybridResult> RunHybridOptimizer(
 
     // P.
     phase = std::chrono::steady_clock::now();
+    if (self_contacts) {
+      // Refit to the current trajectory; the pairs (and their barycentric weights) then stay
+      // fixed through this P-step, like the contact sets.
+      const auto search = std::chrono::steady_clock::now();
+      entry.self_contacts = self_contacts->Update(result.frames);
+      state.self_contacts = self_contacts->all_pairs();
+      VLOG(1) << "self-contact search: " << entry.self_contacts << " pairs in "
+              << SecondsSince(search) << " s";
+    }
     {
       PlanObjective objective(plan, state, &result.frames);
       StatusOr<MinimizerSummary> lm = SolveLevenbergMarquardt(options.lm, objective.problem());

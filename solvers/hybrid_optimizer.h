@@ -43,6 +43,7 @@ struct OuterIterationLog {
   double dmp_cost = 0;                // C_DMP = Σ |q_i − D(t_i)|² before the P-step.
   int contacts = 0;                   // (frame, vertex) pairs in C_ENV.
   int contacts_added = 0, contacts_removed = 0;
+  int self_contacts = 0;              // (frame, vertex, triangle) pairs in C_COLL,SELF.
   int candidates = 1;                 // DMP period candidates alive.
   double tau = 0;                     // Best period τ, s (0: non-periodic).
   int qcqp_failures = 0;              // Frames whose QCQP did not reach kSolved.

@@ -8,8 +8,11 @@
 #include "residuals/contact_shuffle_residual.h"
 #include "residuals/angular_velocity_residual.h"
 #include "residuals/linear_task_residual.h"
+#include "residuals/modal_amplitude_residual.h"
+#include "residuals/modal_velocity_residual.h"
 #include "residuals/obstacle_collision_residual.h"
 #include "residuals/orientation_residual.h"
+#include "residuals/self_collision_residual.h"
 
 namespace deformplan {
 namespace {
@@ -47,6 +50,16 @@ EomFrameData MakeEomFrameData(const PlanProblem& plan, const PlanState& state, i
   return frame;
 }
 
+std::unique_ptr<SelfContactSet> MakeSelfContactSet(const PlanProblem& plan) {
+  if (plan.surface_triangles.cols() == 0 || !(plan.weights.self_collision > 0) ||
+      !(plan.collision_margin > 0))
+    return nullptr;
+  SelfContactSetOptions options;
+  options.search_radius = 2.0 * plan.collision_margin;
+  return std::make_unique<SelfContactSet>(*plan.model, plan.surface_triangles, plan.num_frames,
+                                          options);
+}
+
 std::array<const double*, 3> EquationBlocks(const Trajectory& frames, int i) {
   return {frames.col(i + 1).data(), frames.col(i).data(), frames.col(i == 0 ? 0 : i - 1).data()};
 }
@@ -57,6 +70,9 @@ const char* ToString(PlanTerm term) {
     case PlanTerm::kEnv: return "env";
     case PlanTerm::kShuffle: return "shuffle";
     case PlanTerm::kCollision: return "collision";
+    case PlanTerm::kSelfCollision: return "self_collision";
+    case PlanTerm::kModalAmplitude: return "modal_amplitude";
+    case PlanTerm::kModalVelocity: return "modal_velocity";
     case PlanTerm::kComTarget: return "com_target";
     case PlanTerm::kComVelocity: return "com_velocity";
     case PlanTerm::kHeight: return "height";
@@ -79,6 +95,8 @@ PlanObjective::PlanObjective(const PlanProblem& problem, const PlanState& state,
   AddEquationsOfMotion(state);
   AddContactTerms(state);
   AddCollisionTerms();
+  AddSelfCollisionTerms(state);
+  AddRegularizerTerms();
   AddTaskTerms();
   problem_->SetParameterBlockConstant(frames->col(0).data());
   if (problem.planar_normal) {
@@ -146,6 +164,32 @@ void PlanObjective::AddCollisionTerms() {
                                                       plan_.collision_margin,
                                                       plan_.weights.collision),
           {i});
+}
+
+void PlanObjective::AddSelfCollisionTerms(const PlanState& state) {
+  if (state.self_contacts.empty() || !(plan_.weights.self_collision > 0)) return;
+  CHECK_EQ(static_cast<int>(state.self_contacts.size()), plan_.num_frames + 1);
+  // Frame 0 is fixed: a penalty there could not be lowered.
+  for (int i = 1; i <= plan_.num_frames; ++i)
+    for (const SelfContactPair& pair : state.self_contacts[i])
+      Add(PlanTerm::kSelfCollision,
+          std::make_unique<SelfCollisionResidual>(*plan_.model, pair.vertex, pair.corners,
+                                                  pair.barycentric, plan_.collision_margin,
+                                                  plan_.weights.self_collision),
+          {i});
+}
+
+void PlanObjective::AddRegularizerTerms() {
+  const FrameLayout layout = plan_.model->layout();
+  const RegularizerWeights& weights = plan_.regularizers;
+  for (int i = 1; i <= plan_.num_frames; ++i) {
+    if (weights.modal_amplitude > 0)
+      Add(PlanTerm::kModalAmplitude, MakeModalAmplitudeResidual(layout, weights.modal_amplitude),
+          {i});
+    if (weights.modal_velocity > 0)
+      Add(PlanTerm::kModalVelocity,
+          MakeModalVelocityResidual(layout, plan_.time_step, weights.modal_velocity), {i, i - 1});
+  }
 }
 
 void PlanObjective::AddTaskTerms() {

@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include "core/self_contact_set.h"
 #include "solvers/plan_problem.h"
 
 #include <ceres/problem.h>
@@ -24,7 +25,15 @@ struct PlanState {
   ContactForces forces;         // T entries (see plan_problem.h).
   // C_ENV per frame: indices into PlanProblem::contact_candidates; C_SHUFFLE equals it.
   std::vector<std::vector<int>> contacts;
+  // C_COLL,SELF per frame i = 0..T (T + 1 entries, SelfContactSet::all_pairs()); empty: no
+  // self-collision term.
+  std::vector<std::vector<SelfContactPair>> self_contacts;
 };
+
+// The self-contact finder of `plan`'s body, or null when the plan has no C_COLL,SELF (no
+// surface triangles, zero weight or zero margin). It searches up to twice the margin δ, so
+// that pairs LM moves into the margin within one P-step are already in the problem.
+std::unique_ptr<SelfContactSet> MakeSelfContactSet(const PlanProblem& plan);
 
 // Frame i's equations-of-motion data: its contact members' vertices and forces under
 // `dmp_target`.
@@ -41,6 +50,9 @@ enum class PlanTerm {
   kEnv,              // C_ENV.
   kShuffle,          // C_SHUFFLE.
   kCollision,        // Static-obstacle penetration.
+  kSelfCollision,    // C_COLL,SELF: the body's own surface.
+  kModalAmplitude,   // Regularizer λ_u Σ |u_i|².
+  kModalVelocity,    // Regularizer λ_du Σ |(u_i − u_{i−1})/h|².
   kComTarget,        // Task terms follow.
   kComVelocity,
   kHeight,
@@ -66,6 +78,8 @@ class PlanObjective {
   void AddEquationsOfMotion(const PlanState& state);
   void AddContactTerms(const PlanState& state);
   void AddCollisionTerms();
+  void AddSelfCollisionTerms(const PlanState& state);
+  void AddRegularizerTerms();
   void AddTaskTerms();
   void Add(PlanTerm term, std::unique_ptr<ceres::CostFunction> cost, std::vector<int> frames);
 

@@ -33,6 +33,10 @@ struct PlanProblem {
   PhysicsWeights weights;                     // env, shuffle, collision (eom/dmp from `eom`).
   ContactSetOptions contact_set;
   double collision_margin = 0.005;            // δ, m.
+  // The body's boundary triangles (3 × F, model vertex numbering, outward) for C_COLL,SELF;
+  // empty: no self-collision term.
+  Eigen::Matrix3Xi surface_triangles;
+  RegularizerWeights regularizers;            // λ_u, λ_du; 0 = off.
   TaskSettings task;
   DmpShape dmp;                               // num_outputs = r; t_end = T h if non-periodic.
   std::optional<Eigen::Vector3d> planar_normal;  // Restrict motion to this vertical plane.

@@ -100,10 +100,11 @@ StatusOr<std::unique_ptr<ScenePlan>> BuildScenePlan(const Scene& scene, const Bo
   plan.initial = Eigen::VectorXd::Zero(m.dof());
   plan.initial.segment<3>(m.layout().c()) = scene.initial.translation;
   plan.initial.segment<3>(m.layout().w()) = scene.initial.rotation;
-  if (plan.environment != nullptr) {
+  if (plan.environment != nullptr || scene.weights.self_collision > 0) {
     StatusOr<SurfacePatches> patches = ExtractSurfacePatches(body.mesh);
     if (!patches.ok()) return patches.status();
-    plan.contact_candidates = BoundaryVertices(patches.value());
+    if (plan.environment != nullptr) plan.contact_candidates = BoundaryVertices(patches.value());
+    plan.surface_triangles = patches.value().triangles;
   }
   if (const StoredCubature* kinetic = FindCubature(body, "kinetic")) {
     plan.eom.kinetic_vertices.assign(kinetic->indices.data(),
@@ -120,6 +121,7 @@ StatusOr<std::unique_ptr<ScenePlan>> BuildScenePlan(const Scene& scene, const Bo
       std::max(scene.gravity.norm(), plan.body_size / (plan.t_end() * plan.t_end()));
   plan.eom.force_scale = m.total_mass() * acceleration;
   plan.weights = scene.weights;
+  plan.regularizers = scene.regularizers;
   plan.contact_set = scene.contact.contact_set;
   plan.collision_margin = scene.contact.collision_margin;
   plan.task = scene.task;

@@ -39,7 +39,8 @@ struct ScenePlan {
 
 // Builds the model from the body (FEM of its tet mesh, its modes and extended basis) and the
 // plan from the scene: horizon, initial pose (the body's centre of mass placed at
-// scene.initial), contact candidates (the boundary vertices of the tet mesh), kinetic set
+// scene.initial), contact candidates (the boundary vertices of the tet mesh), the boundary
+// triangles for self-collision (when its weight is positive), regularizers, kinetic set
 // (the body's "kinetic" cubature, or every vertex), weights with F_ref = M max(|g|, L/t_end²),
 // the task, the DMP and planar mode. `load_mesh` reads obstacle meshes.
 StatusOr<std::unique_ptr<ScenePlan>> BuildScenePlan(const Scene& scene, const Body& body,

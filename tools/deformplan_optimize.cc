@@ -113,13 +113,17 @@ std::string TrajectoryCsv(const PlanProblem& plan, const Trajectory& frames) {
 std::string LogCsv(const std::vector<OuterIterationLog>& log) {
   std::ostringstream csv;
   csv.precision(10);
-  const PlanTerm terms[] = {PlanTerm::kEom, PlanTerm::kEnv, PlanTerm::kShuffle,
-                            PlanTerm::kCollision, PlanTerm::kComTarget, PlanTerm::kComVelocity,
-                            PlanTerm::kHeight, PlanTerm::kOrientation, PlanTerm::kAngularVelocity,
+  const PlanTerm terms[] = {PlanTerm::kEom,           PlanTerm::kEnv,
+                            PlanTerm::kShuffle,       PlanTerm::kCollision,
+                            PlanTerm::kSelfCollision, PlanTerm::kModalAmplitude,
+                            PlanTerm::kModalVelocity, PlanTerm::kComTarget,
+                            PlanTerm::kComVelocity,   PlanTerm::kHeight,
+                            PlanTerm::kOrientation,   PlanTerm::kAngularVelocity,
                             PlanTerm::kWaypoints};
   csv << "iteration,total";
   for (PlanTerm term : terms) csv << "," << ToString(term);
-  csv << ",dmp_cost,contacts,contacts_added,contacts_removed,candidates,tau,qcqp_failures,"
+  csv << ",dmp_cost,contacts,contacts_added,contacts_removed,self_contacts,candidates,tau,"
+         "qcqp_failures,"
          "seconds_controller,seconds_forces,seconds_trajectory,seconds_total,event\n";
   for (const OuterIterationLog& e : log) {
     csv << e.iteration << "," << e.total_cost;
@@ -128,7 +132,8 @@ std::string LogCsv(const std::vector<OuterIterationLog>& log) {
       csv << "," << (it == e.terms.end() ? 0.0 : it->second);
     }
     csv << "," << e.dmp_cost << "," << e.contacts << "," << e.contacts_added << ","
-        << e.contacts_removed << "," << e.candidates << "," << e.tau << "," << e.qcqp_failures
+        << e.contacts_removed << "," << e.self_contacts << "," << e.candidates << "," << e.tau
+        << "," << e.qcqp_failures
         << "," << e.seconds_controller << "," << e.seconds_forces << ","
         << e.seconds_trajectory << "," << e.seconds_total << ",\"" << e.event << "\"\n";
   }
@@ -184,7 +189,8 @@ void PrintProgress(const OuterIterationLog& entry, int total_iterations, double*
   const double per_iteration = *elapsed / (entry.iteration + 1);
   std::printf("[%3d/%d] cost %.6e", entry.iteration + 1, total_iterations, entry.total_cost);
   for (const auto& [term, value] : entry.terms) std::printf(" %s %.3e", ToString(term), value);
-  std::printf(" | contacts %d candidates %d", entry.contacts, entry.candidates);
+  std::printf(" | contacts %d self %d candidates %d", entry.contacts, entry.self_contacts,
+              entry.candidates);
   if (entry.tau > 0) std::printf(" tau %.3f", entry.tau);
   std::printf(" | %.2f s/it, ~%.0f s left %s\n", entry.seconds_total,
               per_iteration * (total_iterations - entry.iteration - 1), entry.event.c_str());
