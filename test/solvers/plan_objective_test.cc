@@ -5,53 +5,36 @@
 
 #include <gtest/gtest.h>
 
-#include "core/box_tet_mesh.h"
-#include "core/linear_modal_model.h"
-#include "core/surface_patches.h"
 #include "residuals/self_collision_residual.h"
 #include "solvers/levenberg_marquardt.h"
 #include "test/testing/cost_function_checker.h"
+#include "test/testing/folding_strip.h"
 
 namespace deformplan {
 namespace {
 
-constexpr double kLength = 0.8, kWidth = 0.2, kThickness = 0.05;
 constexpr double kGap = 0.01;     // Fold gap at u = 1, m.
 constexpr double kMargin = 0.02;  // δ > kGap: the folded halves are inside each other's margin.
 
-// A strip [0, 0.8] × [0, 0.2] × [0, 0.05] m (8 × 2 × 1 cells) whose single linear mode folds
-// it: at u = 1 the right half (x > 0.4) is turned over about the y-parallel line
-// (x = 0.4, z = 0.05 + gap/2), so it lies mirrored `kGap` above the left half.
+// The folding strip (test/testing/folding_strip.h) as a 3-frame plan without environment.
 struct FoldingStrip {
-  TetMesh mesh = MakeBoxTetMesh({8, 2, 1}, {kLength, kWidth, kThickness});
-  std::unique_ptr<LinearModalModel> model;
+  testing_util::FoldingStrip body = testing_util::MakeFoldingStrip(kGap);
+  const LinearModalModel* model = body.model.get();
   PlanProblem plan;
 
   FoldingStrip() {
-    const int v = mesh.num_vertices();
-    Eigen::MatrixXd fold = Eigen::MatrixXd::Zero(3 * v, 1);
-    for (int j = 0; j < v; ++j) {
-      const Eigen::Vector3d x = mesh.rest.col(j);
-      if (x.x() <= kLength / 2 + 1e-9) continue;
-      const Eigen::Vector3d turned(kLength - x.x(), x.y(), 2 * kThickness + kGap - x.z());
-      fold.block<3, 1>(3 * j, 0) = turned - x;
-    }
-    LinearModalModelOptions options;
-    options.gravity.setZero();
-    model = std::move(LinearModalModel::Create(mesh.rest, Eigen::VectorXd::Ones(v), fold,
-                                               Eigen::VectorXd::Constant(1, 1.0), options)
-                          .value());
-    plan.model = model.get();
+    const int v = model->num_vertices();
+    plan.model = model;
     plan.num_frames = 3;
     plan.time_step = 0.05;
     plan.gravity.setZero();
-    plan.body_size = Eigen::Vector3d(kLength, kWidth, kThickness).norm();
+    plan.body_size = 0.85;
     for (int j = 0; j < v; ++j) plan.eom.kinetic_vertices.push_back(j);
     plan.eom.kinetic_weights = Eigen::VectorXd::Ones(v);
     plan.eom.force_scale = model->total_mass();
     plan.weights.self_collision = 1e3;
     plan.collision_margin = kMargin;
-    plan.surface_triangles = ExtractSurfacePatches(mesh).value().triangles;
+    plan.surface_triangles = body.surface;
     plan.dmp.kind = DmpKind::kNonPeriodic;
     plan.dmp.num_neurons = 2;
     plan.dmp.num_outputs = 1;
