@@ -144,11 +144,11 @@ struct PhysicsWeights {
   double self_collision = 1.0;  // C_COLL,SELF.
 };
 
-// Regularizers (each ≥ 0; 0 = off). u is in the model's reduced coordinates (RS coordinates
-// or linear modal amplitudes); the costs are in the objective's own units.
+// Regularizers (each ≥ 0; 0 = off), unit-free: |u|² is measured in units of M L² (total mass
+// times body size squared), the mass-weighted mean squared modal displacement over L².
 struct RegularizerWeights {
-  double modal_amplitude = 0.0;  // λ_u: λ_u Σ_{i≥1} |u_i|².
-  double modal_velocity = 0.0;   // λ_du, s²: λ_du Σ_{i≥1} |(u_i − u_{i−1})/h|².
+  double modal_amplitude = 0.0;  // λ_u: λ_u Σ_{i≥1} |u_i|² / (M L²).
+  double modal_velocity = 0.0;   // λ_du, s²: λ_du Σ_{i≥1} |(u_i − u_{i−1})/h|² / (M L²).
 };
 
 struct ContactSettings {

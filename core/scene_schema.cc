@@ -167,11 +167,12 @@ const std::vector<SchemaEntry>& Table() {
       {"regularizers", T::kObject, nullptr, Any(), nullptr, "",
        "Small regularizers on the trajectory; 0 turns a term off."},
       {"regularizers.modal_amplitude", T::kNumber, "0", Closed(0, 1e6), nullptr, "",
-       "lambda_u: adds lambda_u * |u_i|^2 for every frame i >= 1 (u in the model's reduced "
-       "coordinates), keeping the deformation moderate."},
+       "lambda_u: adds lambda_u * |u_i|^2 / (M L^2) for every frame i >= 1 (M total mass, L "
+       "bounding-box diagonal; |u|^2 / M is the mass-weighted mean squared modal displacement), "
+       "keeping the deformation moderate so a task is met by moving, not by stretching."},
       {"regularizers.modal_velocity", T::kNumber, "0", Closed(0, 1e6), nullptr, "s^2",
-       "lambda_du: adds lambda_du * |(u_i - u_{i-1}) / h|^2 for every frame i >= 1, damping "
-       "frame-to-frame jitter of the deformation."},
+       "lambda_du: adds lambda_du * |(u_i - u_{i-1}) / h|^2 / (M L^2) for every frame i >= 1, "
+       "damping frame-to-frame jitter of the deformation."},
 
       {"contact", T::kObject, nullptr, Any(), nullptr, "", "Contact detection."},
       {"contact.distance_threshold", T::kNumber, "0.01", Positive(), nullptr, "m",

@@ -16,10 +16,15 @@ namespace deformplan {
 // S_u: the r × n selector of the u-block of a frame configuration p = [u; c; w].
 Eigen::MatrixXd ModalSelector(const FrameLayout& layout);
 
-// r = sqrt(λ_u) u_i (r residuals): λ_u |u_i|², u_i the deformation coordinates of frame i in
-// the model's own reduced coordinates, λ_u ≥ 0. Blocks: [p_i].
+// The unit-free deformation size |u| / s with s = sqrt(M) L (M the total mass, kg; L the body
+// size, m): for mass-orthonormal modes |u|² = Σ_j m_j |Φ_j u|², so |u|²/s² is the mass-weighted
+// mean squared displacement of the modes relative to L² (0.01: about 10% of the body size).
+double ModalScale(double total_mass, double body_size);
+
+// r = sqrt(λ_u) u_i / s (r residuals): λ_u |u_i|²/s², u_i the deformation coordinates of
+// frame i, s = ModalScale(...) > 0, λ_u ≥ 0 (unit-free). Blocks: [p_i].
 std::unique_ptr<ceres::CostFunction> MakeModalAmplitudeResidual(const FrameLayout& layout,
-                                                                double weight);
+                                                                double scale, double weight);
 
 }  // namespace deformplan
 

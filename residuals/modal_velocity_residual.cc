@@ -8,11 +8,14 @@
 namespace deformplan {
 
 std::unique_ptr<ceres::CostFunction> MakeModalVelocityResidual(const FrameLayout& layout,
-                                                               double time_step, double weight) {
+                                                               double time_step, double scale,
+                                                               double weight) {
   CHECK_GT(time_step, 0.0);
-  return std::make_unique<LinearTaskResidual>(
-      ModalSelector(layout), std::vector<double>{1.0 / time_step, -1.0 / time_step},
-      Eigen::VectorXd::Zero(layout.r), weight);
+  CHECK_GT(scale, 0.0);
+  const double rate = 1.0 / (time_step * scale);
+  return std::make_unique<LinearTaskResidual>(ModalSelector(layout),
+                                              std::vector<double>{rate, -rate},
+                                              Eigen::VectorXd::Zero(layout.r), weight);
 }
 
 }  // namespace deformplan

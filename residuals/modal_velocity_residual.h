@@ -13,11 +13,13 @@
 
 namespace deformplan {
 
-// r = sqrt(λ_du) (u_i − u_{i−1}) / h (r residuals): λ_du |u̇_i|² with the backward-difference
-// deformation velocity, h the time step (s), λ_du ≥ 0 (s², so that the cost has the units of
-// λ_u |u|²). Blocks: [p_i, p_{i−1}].
+// r = sqrt(λ_du) (u_i − u_{i−1}) / (h s) (r residuals): λ_du |u̇_i|²/s² with the
+// backward-difference deformation velocity, h the time step (s), s = ModalScale(...) (see
+// modal_amplitude_residual.h), λ_du ≥ 0 in s², so that the cost is unit-free.
+// Blocks: [p_i, p_{i−1}].
 std::unique_ptr<ceres::CostFunction> MakeModalVelocityResidual(const FrameLayout& layout,
-                                                               double time_step, double weight);
+                                                               double time_step, double scale,
+                                                               double weight);
 
 }  // namespace deformplan
 

@@ -182,13 +182,16 @@ void PlanObjective::AddSelfCollisionTerms(const PlanState& state) {
 void PlanObjective::AddRegularizerTerms() {
   const FrameLayout layout = plan_.model->layout();
   const RegularizerWeights& weights = plan_.regularizers;
+  if (!(weights.modal_amplitude > 0) && !(weights.modal_velocity > 0)) return;
+  const double scale = ModalScale(plan_.model->total_mass(), plan_.body_size);
   for (int i = 1; i <= plan_.num_frames; ++i) {
     if (weights.modal_amplitude > 0)
-      Add(PlanTerm::kModalAmplitude, MakeModalAmplitudeResidual(layout, weights.modal_amplitude),
-          {i});
+      Add(PlanTerm::kModalAmplitude,
+          MakeModalAmplitudeResidual(layout, scale, weights.modal_amplitude), {i});
     if (weights.modal_velocity > 0)
       Add(PlanTerm::kModalVelocity,
-          MakeModalVelocityResidual(layout, plan_.time_step, weights.modal_velocity), {i, i - 1});
+          MakeModalVelocityResidual(layout, plan_.time_step, scale, weights.modal_velocity),
+          {i, i - 1});
   }
 }
 

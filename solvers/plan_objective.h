@@ -51,8 +51,8 @@ enum class PlanTerm {
   kShuffle,          // C_SHUFFLE.
   kCollision,        // Static-obstacle penetration.
   kSelfCollision,    // C_COLL,SELF: the body's own surface.
-  kModalAmplitude,   // Regularizer λ_u Σ |u_i|².
-  kModalVelocity,    // Regularizer λ_du Σ |(u_i − u_{i−1})/h|².
+  kModalAmplitude,   // Regularizer λ_u Σ |u_i|² / (M L²).
+  kModalVelocity,    // Regularizer λ_du Σ |(u_i − u_{i−1})/h|² / (M L²).
   kComTarget,        // Task terms follow.
   kComVelocity,
   kHeight,

@@ -177,9 +177,10 @@ TEST(PlanObjectiveRegularizers, CostsMatchTheirFormulasAndAreAbsentWhenOff) {
   strip.plan.regularizers.modal_velocity = 0.5;
   PlanObjective objective(strip.plan, strip.State(), &frames);
   const std::map<PlanTerm, double> costs = objective.TermCosts();
-  // Frames 1..3: 2 (0.09 + 0.04 + 0.25); 0.5 (0.09 + 0.25 + 0.49) / 0.05².
-  EXPECT_NEAR(costs.at(PlanTerm::kModalAmplitude), 2.0 * 0.38, 1e-12);
-  EXPECT_NEAR(costs.at(PlanTerm::kModalVelocity), 0.5 * 0.83 / 0.0025, 1e-9);
+  // Frames 1..3, in units of s² = M L²: 2 (0.09 + 0.04 + 0.25); 0.5 (0.09 + 0.25 + 0.49) / 0.05².
+  const double s2 = strip.model->total_mass() * strip.plan.body_size * strip.plan.body_size;
+  EXPECT_NEAR(costs.at(PlanTerm::kModalAmplitude), 2.0 * 0.38 / s2, 1e-12);
+  EXPECT_NEAR(costs.at(PlanTerm::kModalVelocity), 0.5 * 0.83 / 0.0025 / s2, 1e-9);
   EXPECT_STREQ(ToString(PlanTerm::kModalAmplitude), "modal_amplitude");
   EXPECT_STREQ(ToString(PlanTerm::kModalVelocity), "modal_velocity");
   EXPECT_STREQ(ToString(PlanTerm::kSelfCollision), "self_collision");
