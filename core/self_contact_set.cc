@@ -5,6 +5,8 @@
 #include <glog/logging.h>
 #include <tbb/parallel_for.h>
 
+#include "core/deforming_surface.h"
+
 namespace deformplan {
 namespace {
 
@@ -64,26 +66,30 @@ SelfContactSet::SelfContactSet(const ReducedModel& model, const Eigen::Matrix3Xi
       options_(options),
       surface_vertices_(SortedCorners(triangles)),
       // DeformingSurface CHECK-fails on num_frames < 1 before pairs_ is sized.
-      surface_(CompactSurface(model, triangles, surface_vertices_), num_frames,
-               SurfaceOptions(options)),
+      surface_(std::make_unique<DeformingSurface>(
+          CompactSurface(model, triangles, surface_vertices_), num_frames,
+          SurfaceOptions(options))),
       pairs_(num_frames + 1) {}
 
+SelfContactSet::~SelfContactSet() = default;
+
 int SelfContactSet::Update(const Eigen::MatrixXd& frames) {
-  const int num_frames = surface_.num_frames();
+  const int num_frames = surface_->num_frames();
   CHECK_EQ(frames.rows(), model_.dof());
   CHECK_EQ(frames.cols(), num_frames + 1);
-  const Eigen::Matrix3Xi& local = surface_.triangles();
+  const Eigen::Matrix3Xi& local = surface_->triangles();
   tbb::parallel_for(1, num_frames + 1, [&](int i) {
     VertexEvaluation eval;
     model_.EvaluateVertices(frames.col(i), surface_vertices_, Derivatives::kNone, &eval);
-    surface_.Update(i - 1, eval.positions);
+    surface_->Update(i - 1, eval.positions);
     std::vector<SelfContactPair>& pairs = pairs_[i];
     pairs.clear();
     for (const SelfContactCandidate& c :
-         surface_.FindSelfContactCandidates(i - 1, options_.search_radius)) {
+         surface_->FindSelfContactCandidates(i - 1, options_.search_radius)) {
       SelfContactPair pair;
       pair.vertex = surface_vertices_[c.vertex];
-      for (int k = 0; k < 3; ++k) pair.corners[k] = surface_vertices_[local(k, c.closest.triangle)];
+      for (int k = 0; k < 3; ++k)
+        pair.corners[k] = surface_vertices_[local(k, c.closest.triangle)];
       pair.barycentric = c.closest.barycentric;
       pair.distance = c.closest.distance;
       pairs.push_back(pair);

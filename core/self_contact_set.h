@@ -4,15 +4,17 @@
 #ifndef DEFORMPLAN_CORE_SELF_CONTACT_SET_H_
 #define DEFORMPLAN_CORE_SELF_CONTACT_SET_H_
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
-#include "core/deforming_surface.h"
 #include "core/reduced_model.h"
 
 namespace deformplan {
+
+class DeformingSurface;  // core/deforming_surface.h; kept out of this header (Embree).
 
 struct SelfContactSetOptions {
   // Pairs are collected up to this distance, m (> 0). Larger than the penalty margin δ, so
@@ -41,6 +43,9 @@ class SelfContactSet {
   // no triangles or corners outside the model.
   SelfContactSet(const ReducedModel& model, const Eigen::Matrix3Xi& triangles, int num_frames,
                  const SelfContactSetOptions& options = {});
+  ~SelfContactSet();
+  SelfContactSet(const SelfContactSet&) = delete;
+  SelfContactSet& operator=(const SelfContactSet&) = delete;
 
   // Moves frame i's surface to v(p_i) for i = 1..T (frames: n × (T + 1)), refits, and
   // collects each frame's pairs. Frames run in parallel. Returns the total number of pairs.
@@ -55,7 +60,7 @@ class SelfContactSet {
   const ReducedModel& model_;
   SelfContactSetOptions options_;
   std::vector<int> surface_vertices_;  // Model index of each surface vertex, increasing.
-  DeformingSurface surface_;           // Over surface_vertices_ (compact numbering).
+  std::unique_ptr<DeformingSurface> surface_;  // Over surface_vertices_ (compact numbering).
   std::vector<std::vector<SelfContactPair>> pairs_;  // T + 1 entries.
 };
 

@@ -30,8 +30,9 @@ bool PlanProblem::IsValid(std::string* why) const {
   } else if (!(regularizers.modal_amplitude >= 0) || !(regularizers.modal_velocity >= 0)) {
     message << "PlanProblem.regularizers (" << regularizers.modal_amplitude << ", "
             << regularizers.modal_velocity << ") must be non-negative";
-  } else if (surface_triangles.cols() > 0 && (surface_triangles.minCoeff() < 0 ||
-                                              surface_triangles.maxCoeff() >= model->num_vertices())) {
+  } else if (surface_triangles.cols() > 0 &&
+             (surface_triangles.minCoeff() < 0 ||
+              surface_triangles.maxCoeff() >= model->num_vertices())) {
     message << "PlanProblem.surface_triangles has a corner outside [0, " << model->num_vertices()
             << ")";
   } else if (!(body_size > 0)) {

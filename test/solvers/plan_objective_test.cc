@@ -63,9 +63,9 @@ double ExpectedSelfCollisionCost(const FoldingStrip& strip, const Trajectory& fr
   for (int i = 1; i <= strip.plan.num_frames; ++i) {
     for (const SelfContactPair& pair : state.self_contacts[i]) {
       VertexEvaluation eval;
-      strip.model->EvaluateVertices(frames.col(i),
-                                    {pair.vertex, pair.corners[0], pair.corners[1], pair.corners[2]},
-                                    Derivatives::kNone, &eval);
+      const std::vector<int> vertices = {pair.vertex, pair.corners[0], pair.corners[1],
+                                         pair.corners[2]};
+      strip.model->EvaluateVertices(frames.col(i), vertices, Derivatives::kNone, &eval);
       const Eigen::Vector3d closest = eval.positions.rightCols<3>() * pair.barycentric;
       const double gap = std::max(0.0, kMargin - (eval.positions.col(0) - closest).norm());
       cost += strip.plan.weights.self_collision * gap * gap;
