@@ -154,6 +154,13 @@ struct PhysicsWeights {
   double self_collision = 1.0;  // C_COLL,SELF.
 };
 
+// Regularizers (each ≥ 0; 0 = off), unit-free: |u|² is measured in units of M L² (total mass
+// times body size squared), the mass-weighted mean squared modal displacement over L².
+struct RegularizerWeights {
+  double modal_amplitude = 0.0;  // λ_u: λ_u Σ_{i≥1} |u_i|² / (M L²).
+  double modal_velocity = 0.0;   // λ_du, s²: λ_du Σ_{i≥1} |(u_i − u_{i−1})/h|² / (M L²).
+};
+
 struct ContactSettings {
   ContactSetOptions contact_set;   // ε1 (m), ε2.
   double collision_margin = 0.01;  // δ, m.
@@ -169,6 +176,7 @@ struct Scene {
   ControllerSettings controller;
   SolverSettings solver;
   PhysicsWeights weights;
+  RegularizerWeights regularizers;
   ContactSettings contact;
   // Present in planar mode: the normal (non-zero, ⟂ gravity, normalized on use) of the
   // vertical plane the motion is restricted to.

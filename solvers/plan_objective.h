@@ -14,6 +14,7 @@
 #include "core/cached_reduced_model.h"
 #include "core/frame_cache.h"
 #include "solvers/frame_cache_callback.h"
+#include "core/self_contact_set.h"
 #include "solvers/plan_problem.h"
 
 #include <ceres/problem.h>
@@ -26,7 +27,15 @@ struct PlanState {
   ContactForces forces;         // T entries (see plan_problem.h).
   // C_ENV per frame: indices into PlanProblem::contact_candidates; C_SHUFFLE equals it.
   std::vector<std::vector<int>> contacts;
+  // C_COLL,SELF per frame i = 0..T (T + 1 entries, SelfContactSet::all_pairs()); empty: no
+  // self-collision term.
+  std::vector<std::vector<SelfContactPair>> self_contacts;
 };
+
+// The self-contact finder of `plan`'s body, or null when the plan has no C_COLL,SELF (no
+// surface triangles, zero weight or zero margin). It searches up to twice the margin δ, so
+// that pairs LM moves into the margin within one P-step are already in the problem.
+std::unique_ptr<SelfContactSet> MakeSelfContactSet(const PlanProblem& plan);
 
 // Frame i's equations-of-motion data: its contact members' vertices and forces under
 // `dmp_target`.
@@ -43,6 +52,9 @@ enum class PlanTerm {
   kEnv,              // C_ENV.
   kShuffle,          // C_SHUFFLE.
   kCollision,        // Static-obstacle penetration.
+  kSelfCollision,    // C_COLL,SELF: the body's own surface.
+  kModalAmplitude,   // Regularizer λ_u Σ |u_i|² / (M L²).
+  kModalVelocity,    // Regularizer λ_du Σ |(u_i − u_{i−1})/h|² / (M L²).
   kComTarget,        // Task terms follow.
   kComVelocity,
   kHeight,
@@ -53,7 +65,7 @@ enum class PlanTerm {
 };
 const char* ToString(PlanTerm term);
 // Every PlanTerm, in declaration order (log columns, summaries).
-extern const std::array<PlanTerm, 11> kAllPlanTerms;
+extern const std::array<PlanTerm, 14> kAllPlanTerms;
 
 // How the terms evaluate the reduced model.
 enum class ModelEvaluation {
@@ -83,6 +95,8 @@ class PlanObjective {
   void AddEquationsOfMotion(const PlanState& state);
   void AddContactTerms(const PlanState& state);
   void AddCollisionTerms();
+  void AddSelfCollisionTerms(const PlanState& state);
+  void AddRegularizerTerms();
   void AddTaskTerms();
   void Add(PlanTerm term, std::unique_ptr<ceres::CostFunction> cost, std::vector<int> frames);
   // The model the terms evaluate: the cached decorator or the plan's model.

@@ -37,6 +37,10 @@ struct PlanProblem {
   // within δ + slack of an obstacle at its start: a vertex farther away meets the hinge only
   // if LM moves it more than the slack within one P-step, and the next P-step re-decides.
   double collision_slack = 0.05;
+  // The body's boundary triangles (3 × F, model vertex numbering, outward) for C_COLL,SELF;
+  // empty: no self-collision term.
+  Eigen::Matrix3Xi surface_triangles;
+  RegularizerWeights regularizers;            // λ_u, λ_du; 0 = off.
   TaskSettings task;
   DmpShape dmp;                               // num_outputs = r; t_end = T h if non-periodic.
   std::optional<Eigen::Vector3d> planar_normal;  // Restrict motion to this vertical plane.

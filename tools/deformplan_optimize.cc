@@ -200,7 +200,7 @@ std::string LogCsv(const std::vector<OuterIterationLog>& log, bool phases) {
       csv << "," << (it == e.terms.end() ? 0.0 : it->second);
     }
     csv << "," << e.dmp_cost << "," << e.contacts << "," << e.contacts_added << ","
-        << e.contacts_removed << ",";
+        << e.contacts_removed << "," << e.self_contacts << ",";
     if (phases) csv << e.candidates;
     csv << "," << e.tau << ",";
     if (phases)
@@ -266,7 +266,8 @@ void PrintProgress(const OuterIterationLog& entry, int total_iterations, double*
   const double per_iteration = *elapsed / (entry.iteration + 1);
   std::printf("[%3d/%d] cost %.6e", entry.iteration + 1, total_iterations, entry.total_cost);
   for (const auto& [term, value] : entry.terms) std::printf(" %s %.3e", ToString(term), value);
-  std::printf(" | contacts %d candidates %d", entry.contacts, entry.candidates);
+  std::printf(" | contacts %d self %d candidates %d", entry.contacts, entry.self_contacts,
+              entry.candidates);
   if (entry.tau > 0) std::printf(" tau %.3f", entry.tau);
   std::printf(" | %.2f s/it, ~%.0f s left %s\n", entry.seconds_total,
               per_iteration * (total_iterations - entry.iteration - 1), entry.event.c_str());
