@@ -214,12 +214,15 @@ void PlanObjective::AddSelfCollisionTerms(const PlanState& state) {
   CHECK_EQ(static_cast<int>(state.self_contacts.size()), plan_.num_frames + 1);
   // Frame 0 is fixed: a penalty there could not be lowered.
   for (int i = 1; i <= plan_.num_frames; ++i)
-    for (const SelfContactPair& pair : state.self_contacts[i])
+    for (const SelfContactPair& pair : state.self_contacts[i]) {
+      requests_[i].Need(pair.vertex, Derivatives::kFirst);
+      for (int corner : pair.corners) requests_[i].Need(corner, Derivatives::kFirst);
       Add(PlanTerm::kSelfCollision,
-          std::make_unique<SelfCollisionResidual>(*plan_.model, pair.vertex, pair.corners,
+          std::make_unique<SelfCollisionResidual>(model(), pair.vertex, pair.corners,
                                                   pair.barycentric, plan_.collision_margin,
                                                   plan_.weights.self_collision),
           {i});
+    }
 }
 
 void PlanObjective::AddRegularizerTerms() {

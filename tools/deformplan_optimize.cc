@@ -21,6 +21,7 @@
 #include <tbb/global_control.h>
 
 #include "core/atomic_file.h"
+#include "core/binary_io.h"
 #include "core/body_file.h"
 #include "core/mesh_import.h"
 #include "core/precompute.h"
@@ -30,6 +31,7 @@
 #include "solvers/lbfgs_baseline.h"
 #include "solvers/plan_metrics.h"
 #include "solvers/scene_plan.h"
+#include "solvers/trajectory_csv.h"
 
 DEFINE_string(scene, "", "Scene file (JSON); see --helpscene.");
 DEFINE_string(out, "", "Output folder (created if missing).");
@@ -44,6 +46,9 @@ DEFINE_string(model, "rs", "Reduced model: rs (rotation-strain) or linear (linea
 DEFINE_double(relative_tolerance, 1e-4,
               "Stop when the cost falls by less than this fraction over --patience iterations.");
 DEFINE_int32(patience, 5, "Outer iterations over which --relative_tolerance is measured.");
+DEFINE_string(initial_trajectory, "",
+              "Start from this trajectory.csv (an earlier run's, or a hand-made guess) instead of "
+              "holding the initial pose in every frame.");
 DEFINE_int32(lbfgs_iterations, 1000, "--solver=lbfgs: L-BFGS iterations in all (> 0).");
 DEFINE_int32(lbfgs_run, 25, "--solver=lbfgs: L-BFGS iterations between contact-set updates, "
                             "each of which restarts L-BFGS (> 0).");
@@ -164,25 +169,6 @@ RunOutput FromLbfgs(LbfgsBaselineResult result) {
   out.details["restarts"] = result.restarts;
   out.details["gradient_max_norm"] = result.gradient_max_norm;
   return out;
-}
-
-// One row per frame: p_i, then (with an environment) its clearance from the world.
-std::string TrajectoryCsv(const PlanProblem& plan, const Trajectory& frames,
-                          const PlanMetrics& metrics) {
-  std::ostringstream csv;
-  csv.precision(17);
-  const int r = plan.model->num_modes();
-  const bool clearance = !metrics.clearance.empty();
-  csv << "frame,t";
-  for (int k = 0; k < r; ++k) csv << ",u" << k;
-  csv << ",c_x,c_y,c_z,w_x,w_y,w_z" << (clearance ? ",clearance" : "") << "\n";
-  for (int i = 0; i < frames.cols(); ++i) {
-    csv << i << "," << i * plan.time_step;
-    for (int k = 0; k < frames.rows(); ++k) csv << "," << frames(k, i);
-    if (clearance) csv << "," << metrics.clearance[i];
-    csv << "\n";
-  }
-  return csv.str();
 }
 
 // `phases`: the hybrid's per-phase columns apply (false for lbfgs: left empty).
@@ -318,7 +304,14 @@ int Run() {
               plan.contact_candidates.size(), plan.eom.kinetic_vertices.size(), plan.num_frames,
               plan.time_step);
 
-  const Trajectory start = plan.initial.replicate(1, plan.num_frames + 1);
+  Trajectory start = plan.initial.replicate(1, plan.num_frames + 1);
+  if (!FLAGS_initial_trajectory.empty()) {
+    StatusOr<std::string> text = ReadWholeFile(FLAGS_initial_trajectory);
+    if (!text.ok()) return Fail("--initial_trajectory: " + text.status().message());
+    StatusOr<Trajectory> frames = TrajectoryFromCsv(plan, text.value(), FLAGS_initial_trajectory);
+    if (!frames.ok()) return Fail("--initial_trajectory: " + frames.status().message());
+    start = std::move(frames).value();
+  }
   // The thread count bounds TBB too (the frame cache, contact sets), not only Ceres.
   const tbb::global_control thread_limit(tbb::global_control::max_allowed_parallelism,
                                          options.lm.num_threads);
@@ -343,7 +336,7 @@ int Run() {
     return Fail(FLAGS_out + ": cannot create the output folder");
   const std::string summary = SummaryJson(*scene_plan.value(), body.value(), result, metrics);
   const Status written = WriteFilesAtomically({
-      {FLAGS_out + "/trajectory.csv", TrajectoryCsv(plan, result.frames, metrics)},
+      {FLAGS_out + "/trajectory.csv", TrajectoryToCsv(plan, result.frames, metrics.clearance)},
       {FLAGS_out + "/controller.json", ControllerJson(plan, result)},
       {FLAGS_out + "/log.csv", LogCsv(result.log, /*phases=*/!lbfgs)},
       {FLAGS_out + "/summary.json", summary},

@@ -1,0 +1,113 @@
+#include "solvers/trajectory_csv.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include <glog/logging.h>
+
+namespace deformplan {
+namespace {
+
+std::vector<std::string> Header(const PlanProblem& plan) {
+  std::vector<std::string> names = {"frame", "t"};
+  for (int k = 0; k < plan.model->num_modes(); ++k) names.push_back("u" + std::to_string(k));
+  for (const char* name : {"c_x", "c_y", "c_z", "w_x", "w_y", "w_z"}) names.push_back(name);
+  return names;
+}
+
+std::vector<std::string> SplitFields(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream stream(line);
+  std::string field;
+  while (std::getline(stream, field, ',')) fields.push_back(field);
+  if (!line.empty() && line.back() == ',') fields.push_back("");
+  return fields;
+}
+
+// Parses a whole field as a finite double.
+bool ParseNumber(const std::string& field, double* value) {
+  if (field.empty()) return false;
+  char* end = nullptr;
+  *value = std::strtod(field.c_str(), &end);
+  return end == field.c_str() + field.size() && std::isfinite(*value);
+}
+
+}  // namespace
+
+std::string TrajectoryToCsv(const PlanProblem& plan, const Trajectory& frames,
+                            const std::vector<double>& clearance) {
+  CHECK_EQ(frames.rows(), plan.dof());
+  CHECK(clearance.empty() || clearance.size() == static_cast<size_t>(frames.cols()));
+  std::ostringstream csv;
+  csv.precision(17);
+  const std::vector<std::string> header = Header(plan);
+  for (size_t k = 0; k < header.size(); ++k) csv << (k ? "," : "") << header[k];
+  csv << (clearance.empty() ? "" : ",clearance") << "\n";
+  for (int i = 0; i < frames.cols(); ++i) {
+    csv << i << "," << i * plan.time_step;
+    for (int k = 0; k < frames.rows(); ++k) csv << "," << frames(k, i);
+    if (!clearance.empty()) csv << "," << clearance[i];
+    csv << "\n";
+  }
+  return csv.str();
+}
+
+StatusOr<Trajectory> TrajectoryFromCsv(const PlanProblem& plan, const std::string& text,
+                                       const std::string& source) {
+  const int n = plan.dof();
+  std::stringstream lines(text);
+  std::string line;
+  const std::vector<std::string> expected = Header(plan);
+  std::string wanted;
+  for (size_t k = 0; k < expected.size(); ++k) wanted += (k ? "," : "") + expected[k];
+  if (!std::getline(lines, line)) return Status::Error(source + ": empty file");
+  std::vector<std::string> header = SplitFields(line);
+  const bool clearance = header.size() == expected.size() + 1 && header.back() == "clearance";
+  if (clearance) header.pop_back();
+  if (header != expected) {
+    return Status::Error(source + ": header '" + line + "' does not match the scene's body (" +
+                         std::to_string(plan.model->num_modes()) + " modes): expected '" + wanted +
+                         "'");
+  }
+  Trajectory frames(n, plan.num_frames + 1);
+  int row = 0;
+  for (int line_number = 2; std::getline(lines, line); ++line_number) {
+    if (line.empty()) continue;
+    const std::string where = source + ":" + std::to_string(line_number);
+    if (row > plan.num_frames) {
+      return Status::Error(where + ": more rows than the scene's " +
+                           std::to_string(plan.num_frames + 1) + " frames");
+    }
+    const std::vector<std::string> fields = SplitFields(line);
+    if (fields.size() != expected.size() + (clearance ? 1 : 0)) {
+      return Status::Error(where + ": " + std::to_string(fields.size()) + " fields, expected " +
+                           std::to_string(expected.size() + (clearance ? 1 : 0)));
+    }
+    double frame = 0;
+    if (!ParseNumber(fields[0], &frame) || frame != row) {
+      return Status::Error(where + ": frame = '" + fields[0] + "', expected " + std::to_string(row));
+    }
+    for (int k = 0; k < n; ++k) {
+      if (!ParseNumber(fields[2 + k], &frames(k, row))) {
+        return Status::Error(where + ": " + expected[2 + k] + " = '" + fields[2 + k] +
+                             "' is not a finite number");
+      }
+    }
+    ++row;
+  }
+  if (row != plan.num_frames + 1) {
+    return Status::Error(source + ": " + std::to_string(row) + " frames, the scene has " +
+                         std::to_string(plan.num_frames + 1) + " (horizon.frames + 1)");
+  }
+  const double mismatch = (frames.col(0) - plan.initial).cwiseAbs().maxCoeff();
+  if (mismatch > 1e-9 * (1 + plan.initial.cwiseAbs().maxCoeff())) {
+    std::ostringstream message;
+    message << source << ": frame 0 differs from the scene's initial pose by " << mismatch
+            << " (largest coordinate difference); the start is given, not optimized";
+    return Status::Error(message.str());
+  }
+  return frames;
+}
+
+}  // namespace deformplan
