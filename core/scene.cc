@@ -35,7 +35,18 @@ class SceneBuilder {
     ReadEnvironment(&s.environment);
     s.initial.translation = Vec3(doc_["initial"]["translation"]);
     s.initial.rotation = Vec3(doc_["initial"]["rotation"]);
+    s.initial.guess = doc_["initial"]["guess"].get<std::string>() == "ballistic"
+                          ? InitialGuess::kBallistic
+                          : InitialGuess::kStatic;
     ReadTask(s.horizon.num_frames, &s.task);
+    if (s.initial.guess == InitialGuess::kBallistic) {
+      if (!s.task.height) {
+        Fail("initial.guess", doc_["initial"]["guess"], "needs task.height (the arc's apex)");
+      } else if (!(s.task.height->height > -s.gravity.normalized().dot(s.initial.translation))) {
+        Fail("task.height.value", doc_["task"]["height"]["value"],
+             "must be above the initial centre of mass for initial.guess = \"ballistic\"");
+      }
+    }
     s.controller.periodic = doc_["controller"]["periodic"].get<bool>();
     s.controller.num_neurons = doc_["controller"]["neurons"].get<int>();
     ReadSolver(&s.solver);
@@ -317,7 +328,8 @@ std::string SceneToJson(const Scene& s) {
   doc["gravity"] = ToJson(s.gravity);
   doc["horizon"] = {{"frames", s.horizon.num_frames}, {"time_step", s.horizon.time_step}};
   doc["initial"] = {{"translation", ToJson(s.initial.translation)},
-                    {"rotation", ToJson(s.initial.rotation)}};
+                    {"rotation", ToJson(s.initial.rotation)},
+                    {"guess", s.initial.guess == InitialGuess::kBallistic ? "ballistic" : "static"}};
   Json task = Json::object();
   const TaskSettings& t = s.task;
   if (t.com_target) {

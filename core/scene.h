@@ -61,9 +61,15 @@ struct HorizonSettings {
 };
 
 // p_0 = (u_0 = 0, c_0, w_0); the body starts at rest (p_{-1} = p_0).
+// The trajectory the optimizer starts from.
+enum class InitialGuess {
+  kStatic,     // p_0 held in every frame.
+  kBallistic,  // The rest body on a free-flight arc through the height task (see solvers/initial_guess.h).
+};
 struct InitialPose {
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();  // c_0, centre of mass, m.
   Eigen::Vector3d rotation = Eigen::Vector3d::Zero();     // w_0, rotation vector, rad.
+  InitialGuess guess = InitialGuess::kStatic;
 };
 
 // Frame indices below are resolved: 0 ≤ frame ≤ num_frames (the file's −1 is the last frame).

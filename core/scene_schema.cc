@@ -96,6 +96,10 @@ const std::vector<SchemaEntry>& Table() {
        "Centre of mass c_0."},
       {"initial.rotation", T::kVector3, "[0, 0, 0]", Any(), nullptr, "rad",
        "Rotation vector w_0."},
+      {"initial.guess", T::kString, "\"static\"", Any(), "static|ballistic", "",
+       "Starting trajectory: static holds p_0 in every frame; ballistic puts the rest body on "
+       "the free-flight arc whose apex is task.height (value, frame), resting before and after "
+       "it (a jump's shape for the optimizer to make physical; needs task.height)."},
 
       {"task", T::kObject, nullptr, Any(), nullptr, "", "Task terms C_OBJ; each is optional."},
       {"task.com_target", T::kOptionalObject, nullptr, Any(), nullptr, "",

@@ -28,6 +28,7 @@
 #include "core/scene.h"
 #include "core/scene_schema.h"
 #include "solvers/hybrid_optimizer.h"
+#include "solvers/initial_guess.h"
 #include "solvers/lbfgs_baseline.h"
 #include "solvers/plan_metrics.h"
 #include "solvers/scene_plan.h"
@@ -48,7 +49,7 @@ DEFINE_double(relative_tolerance, 1e-4,
 DEFINE_int32(patience, 5, "Outer iterations over which --relative_tolerance is measured.");
 DEFINE_string(initial_trajectory, "",
               "Start from this trajectory.csv (an earlier run's, or a hand-made guess) instead of "
-              "holding the initial pose in every frame.");
+              "the scene's initial.guess.");
 DEFINE_int32(lbfgs_iterations, 1000, "--solver=lbfgs: L-BFGS iterations in all (> 0).");
 DEFINE_int32(lbfgs_run, 25, "--solver=lbfgs: L-BFGS iterations between contact-set updates, "
                             "each of which restarts L-BFGS (> 0).");
@@ -304,7 +305,12 @@ int Run() {
               plan.contact_candidates.size(), plan.eom.kinetic_vertices.size(), plan.num_frames,
               plan.time_step);
 
-  Trajectory start = plan.initial.replicate(1, plan.num_frames + 1);
+  Trajectory start = StaticGuess(plan);
+  if (scene.value().initial.guess == InitialGuess::kBallistic) {
+    StatusOr<Trajectory> arc = BallisticGuess(plan);
+    if (!arc.ok()) return Fail(FLAGS_scene + ": initial.guess: " + arc.status().message());
+    start = std::move(arc).value();
+  }
   if (!FLAGS_initial_trajectory.empty()) {
     StatusOr<std::string> text = ReadWholeFile(FLAGS_initial_trajectory);
     if (!text.ok()) return Fail("--initial_trajectory: " + text.status().message());

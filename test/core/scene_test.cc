@@ -32,7 +32,7 @@ constexpr char kFullScene[] = R"({
     "friction": 0.5},
   "gravity": [0, 0, -9.8],
   "horizon": {"frames": 30, "time_step": 0.02},
-  "initial": {"translation": [0, 0, 0.4], "rotation": [0, 0, 0.1]},
+  "initial": {"translation": [0, 0, 0.4], "rotation": [0, 0, 0.1], "guess": "ballistic"},
   "task": {
     "com_target": {"point": [1, 0, 0.3], "weight": 5},
     "com_velocity": {"velocity": [0.5, 0, 0], "first_frame": 2, "last_frame": 10},
@@ -110,6 +110,7 @@ TEST(Scene, FullSceneRoundTrips) {
   EXPECT_EQ(b.contact.collision_margin, 0.003);
   EXPECT_EQ(*b.planar_normal, Eigen::Vector3d(0, 1, 0));
   EXPECT_EQ(a.initial.rotation, b.initial.rotation);
+  EXPECT_EQ(b.initial.guess, InitialGuess::kBallistic);
 }
 
 struct BadScene {
@@ -155,6 +156,13 @@ std::vector<BadScene> BadScenes() {
        R"({"body": {)" + mesh + R"(}, "environment": {"ground": {"enabled": false}},
           "task": {"clearance": {"value": 0.1, "first_frame": 5, "last_frame": 6}}})",
        {"task.clearance", "ground or obstacles"}},
+      {"ballistic guess without a height task",
+       R"({"body": {)" + mesh + R"(}, "initial": {"guess": "ballistic"}})",
+       {"initial.guess = \"ballistic\"", "task.height"}},
+      {"ballistic apex below the start",
+       R"({"body": {)" + mesh + R"(}, "initial": {"translation": [0, 0, 0.5], "guess": "ballistic"},
+          "task": {"height": {"value": 0.4, "frame": 20}}})",
+       {"task.height.value = 0.4", "above the initial centre of mass"}},
       {"fluid with ground", R"({"body": {)" + mesh + R"(}, "environment": {"fluid": {}}})",
        {"environment.fluid", "ground.enabled"}},
       {"planar normal along gravity", R"({"body": {)" + mesh + R"(}, "planar": {"normal": [0, 0, 1]}})",
