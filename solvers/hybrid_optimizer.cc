@@ -57,10 +57,7 @@ StatusOr<HybridResult> RunHybridOptimizer(
   std::string why;
   if (!plan.IsValid(&why)) return Status::Error(why);
   if (!options.IsValid(&why)) return Status::Error(why);
-  if (initial.rows() != plan.dof() || initial.cols() != plan.num_frames + 1)
-    return Status::Error("initial trajectory is " + std::to_string(initial.rows()) + " x " +
-                         std::to_string(initial.cols()) + ", expected " +
-                         std::to_string(plan.dof()) + " x " + std::to_string(plan.num_frames + 1));
+  if (Status shape = CheckTrajectoryShape(plan, initial); !shape.ok()) return shape;
   const auto start = std::chrono::steady_clock::now();
 
   HybridResult result;

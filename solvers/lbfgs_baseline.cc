@@ -109,10 +109,7 @@ StatusOr<LbfgsBaselineResult> RunLbfgsBaseline(
   std::string why;
   if (!plan.IsValid(&why)) return Status::Error(why);
   if (!options.IsValid(&why)) return Status::Error(why);
-  if (initial.rows() != plan.dof() || initial.cols() != plan.num_frames + 1)
-    return Status::Error("initial trajectory is " + std::to_string(initial.rows()) + " x " +
-                         std::to_string(initial.cols()) + ", expected " +
-                         std::to_string(plan.dof()) + " x " + std::to_string(plan.num_frames + 1));
+  if (Status shape = CheckTrajectoryShape(plan, initial); !shape.ok()) return shape;
   const auto start = std::chrono::steady_clock::now();
   const bool has_contacts = plan.environment != nullptr && !plan.contact_candidates.empty();
   const int num_candidates = static_cast<int>(plan.contact_candidates.size());

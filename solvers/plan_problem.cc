@@ -60,4 +60,11 @@ std::vector<Eigen::Matrix3Xd> CandidatePositions(const PlanProblem& plan,
   return positions;
 }
 
+Status CheckTrajectoryShape(const PlanProblem& plan, const Trajectory& frames) {
+  if (frames.rows() == plan.dof() && frames.cols() == plan.num_frames + 1) return Status::Ok();
+  return Status::Error("initial trajectory is " + std::to_string(frames.rows()) + " x " +
+                       std::to_string(frames.cols()) + ", expected " + std::to_string(plan.dof()) +
+                       " x " + std::to_string(plan.num_frames + 1));
+}
+
 }  // namespace deformplan

@@ -64,6 +64,9 @@ using ContactForces = std::vector<Eigen::Matrix3Xd>;
 // 3 × |contact_candidates|), as ContactSet::Update takes them.
 std::vector<Eigen::Matrix3Xd> CandidatePositions(const PlanProblem& plan, const Trajectory& frames);
 
+// OK when `frames` is n × (T + 1) for `plan`; otherwise the error gives both shapes.
+Status CheckTrajectoryShape(const PlanProblem& plan, const Trajectory& frames);
+
 }  // namespace deformplan
 
 #endif  // DEFORMPLAN_SOLVERS_PLAN_PROBLEM_H_

@@ -138,11 +138,13 @@ struct RunOutput {
   nlohmann::ordered_json details;  // Solver-specific summary entries.
 };
 
-RunOutput FromHybrid(HybridResult result) {
+// The fields every optimizer's result shares.
+template <typename Result>
+RunOutput FromResult(const std::string& solver, bool failed, Result result) {
   RunOutput out;
-  out.solver = "hybrid";
+  out.solver = solver;
   out.status = ToString(result.status);
-  out.failed = result.status == HybridStatus::kFailed;
+  out.failed = failed;
   out.message = std::move(result.message);
   out.frames = std::move(result.frames);
   out.state = std::move(result.state);
@@ -153,22 +155,20 @@ RunOutput FromHybrid(HybridResult result) {
   return out;
 }
 
+RunOutput FromHybrid(HybridResult result) {
+  const bool failed = result.status == HybridStatus::kFailed;
+  return FromResult("hybrid", failed, std::move(result));
+}
+
 RunOutput FromLbfgs(LbfgsBaselineResult result) {
-  RunOutput out;
-  out.solver = "lbfgs";
-  out.status = ToString(result.status);
-  out.failed = result.status == LbfgsBaselineStatus::kFailed;
-  out.message = std::move(result.message);
-  out.frames = std::move(result.frames);
-  out.state = std::move(result.state);
-  out.dmp_parameters = std::move(result.dmp_parameters);
-  out.tau = result.tau;
-  out.log = std::move(result.log);
-  out.wall_seconds = result.wall_seconds;
-  out.details["initial_cost"] = result.initial_cost;
-  out.details["evaluations"] = result.evaluations;
-  out.details["restarts"] = result.restarts;
-  out.details["gradient_max_norm"] = result.gradient_max_norm;
+  nlohmann::ordered_json details;
+  details["initial_cost"] = result.initial_cost;
+  details["evaluations"] = result.evaluations;
+  details["restarts"] = result.restarts;
+  details["gradient_max_norm"] = result.gradient_max_norm;
+  const bool failed = result.status == LbfgsBaselineStatus::kFailed;
+  RunOutput out = FromResult("lbfgs", failed, std::move(result));
+  out.details = std::move(details);
   return out;
 }
 
