@@ -221,7 +221,8 @@ std::string SummaryJson(const ScenePlan& scene_plan, const Body& body, const Run
   json["solver"] = result.solver;
   json["status"] = result.status;
   if (!result.message.empty()) json["message"] = result.message;
-  json[result.solver == "lbfgs" ? "lbfgs_iterations" : "outer_iterations"] = result.log.size();
+  // For the baseline, an "outer iteration" is one L-BFGS iteration (one row of log.csv).
+  json["outer_iterations"] = result.log.size();
   json["wall_seconds"] = result.wall_seconds;
   json["frames"] = plan.num_frames;
   json["time_step"] = plan.time_step;
