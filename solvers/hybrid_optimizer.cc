@@ -54,10 +54,7 @@ const char* ToString(HybridStatus status) {
 StatusOr<HybridResult> RunHybridOptimizer(
     const PlanProblem& plan, const HybridOptions& options, const Trajectory& initial,
     const std::function<void(const OuterIterationLog&)>& progress) {
-  std::string why;
-  if (!plan.IsValid(&why)) return Status::Error(why);
-  if (!options.IsValid(&why)) return Status::Error(why);
-  if (Status shape = CheckTrajectoryShape(plan, initial); !shape.ok()) return shape;
+  if (Status inputs = CheckOptimizerInputs(plan, options, initial); !inputs.ok()) return inputs;
   const auto start = std::chrono::steady_clock::now();
 
   HybridResult result;

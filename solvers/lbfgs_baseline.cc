@@ -106,10 +106,7 @@ const char* ToString(LbfgsBaselineStatus status) {
 StatusOr<LbfgsBaselineResult> RunLbfgsBaseline(
     const PlanProblem& plan, const LbfgsBaselineOptions& options, const Trajectory& initial,
     const std::function<void(const OuterIterationLog&)>& progress) {
-  std::string why;
-  if (!plan.IsValid(&why)) return Status::Error(why);
-  if (!options.IsValid(&why)) return Status::Error(why);
-  if (Status shape = CheckTrajectoryShape(plan, initial); !shape.ok()) return shape;
+  if (Status inputs = CheckOptimizerInputs(plan, options, initial); !inputs.ok()) return inputs;
   const auto start = std::chrono::steady_clock::now();
   const bool has_contacts = plan.environment != nullptr && !plan.contact_candidates.empty();
   const int num_candidates = static_cast<int>(plan.contact_candidates.size());

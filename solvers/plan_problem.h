@@ -15,6 +15,7 @@
 #include "core/generalized_force.h"
 #include "core/reduced_model.h"
 #include "core/scene.h"
+#include "core/status.h"
 #include "residuals/eom_residual.h"
 
 namespace deformplan {
@@ -66,6 +67,16 @@ std::vector<Eigen::Matrix3Xd> CandidatePositions(const PlanProblem& plan, const 
 
 // OK when `frames` is n × (T + 1) for `plan`; otherwise the error gives both shapes.
 Status CheckTrajectoryShape(const PlanProblem& plan, const Trajectory& frames);
+
+// What every optimizer checks first: the plan, its options (anything with
+// `bool IsValid(std::string*) const`) and the starting trajectory's shape.
+template <typename Options>
+Status CheckOptimizerInputs(const PlanProblem& plan, const Options& options,
+                            const Trajectory& initial) {
+  std::string why;
+  if (!plan.IsValid(&why) || !options.IsValid(&why)) return Status::Error(why);
+  return CheckTrajectoryShape(plan, initial);
+}
 
 }  // namespace deformplan
 
