@@ -8,10 +8,11 @@
 // qcqp_failures, seconds_controller, seconds_forces, seconds_trajectory; seconds_total is the
 // iteration's time inside L-BFGS, and contacts_added / contacts_removed are set on the first
 // iteration after a contact-set update (which restarts L-BFGS).
-#include <sys/stat.h>
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <system_error>
 #include <iostream>
 #include <sstream>
 
@@ -269,6 +270,12 @@ int Run() {
   }
   if (FLAGS_scene.empty()) return Fail("--scene is required (see --helpscene)");
   if (FLAGS_out.empty()) return Fail("--out is required");
+  // Before any work: a run must not end in an output folder it cannot write.
+  std::error_code folder_error;
+  std::filesystem::create_directories(FLAGS_out, folder_error);
+  if (folder_error || !std::filesystem::is_directory(FLAGS_out))
+    return Fail(FLAGS_out + ": cannot create the output folder" +
+                (folder_error ? " (" + folder_error.message() + ")" : std::string()));
   StatusOr<ModelKind> model_kind = ParseModelKind(FLAGS_model);
   if (!model_kind.ok()) return Fail("--model: " + model_kind.status().message());
   StatusOr<Scene> scene = LoadScene(FLAGS_scene);
@@ -339,8 +346,6 @@ int Run() {
   }
   const PlanMetrics metrics = ComputePlanMetrics(plan, result.frames, result.state);
 
-  if (mkdir(FLAGS_out.c_str(), 0755) != 0 && errno != EEXIST)
-    return Fail(FLAGS_out + ": cannot create the output folder");
   const std::string summary = SummaryJson(*scene_plan.value(), body.value(), result, metrics);
   const Status written = WriteFilesAtomically({
       {FLAGS_out + "/trajectory.csv", TrajectoryToCsv(plan, result.frames, metrics.clearance)},
