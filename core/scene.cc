@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include <Eigen/Geometry>
+#include <glog/logging.h>
 #include <nlohmann/json.hpp>
 
 #include "core/scene_schema.h"
@@ -19,6 +20,23 @@ Eigen::Vector3d Vec3(const Json& v) {
   return Eigen::Vector3d(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
 }
 Json ToJson(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
+
+// The schema admits exactly these names.
+InitialGuess ParseGuess(const std::string& name) {
+  if (name == "ballistic") return InitialGuess::kBallistic;
+  if (name == "wave") return InitialGuess::kWave;
+  CHECK_EQ(name, "static");
+  return InitialGuess::kStatic;
+}
+
+const char* ToString(InitialGuess guess) {
+  switch (guess) {
+    case InitialGuess::kStatic: return "static";
+    case InitialGuess::kBallistic: return "ballistic";
+    case InitialGuess::kWave: return "wave";
+  }
+  return "?";
+}
 
 // Turns a validated, default-filled document into a Scene, checking the rules that involve
 // more than one key. Every error names a key path.
@@ -35,9 +53,10 @@ class SceneBuilder {
     ReadEnvironment(&s.environment);
     s.initial.translation = Vec3(doc_["initial"]["translation"]);
     s.initial.rotation = Vec3(doc_["initial"]["rotation"]);
-    s.initial.guess = doc_["initial"]["guess"].get<std::string>() == "ballistic"
-                          ? InitialGuess::kBallistic
-                          : InitialGuess::kStatic;
+    s.initial.guess = ParseGuess(doc_["initial"]["guess"].get<std::string>());
+    const Json& wave = doc_["initial"]["wave"];
+    s.initial.wave = {wave["frequency"].get<double>(), wave["amplitude"].get<double>(),
+                      wave["wavelength"].get<double>(), wave["ramp_time"].get<double>()};
     ReadTask(s.horizon.num_frames, &s.task);
     if (s.initial.guess == InitialGuess::kBallistic) {
       if (!s.task.height) {
@@ -47,6 +66,8 @@ class SceneBuilder {
              "must be above the initial centre of mass for initial.guess = \"ballistic\"");
       }
     }
+    if (s.initial.guess == InitialGuess::kWave && !s.environment.fluid)
+      Fail("initial.guess", doc_["initial"]["guess"], "needs environment.fluid (drag to swim in)");
     s.controller.periodic = doc_["controller"]["periodic"].get<bool>();
     s.controller.num_neurons = doc_["controller"]["neurons"].get<int>();
     ReadSolver(&s.solver);
@@ -329,7 +350,11 @@ std::string SceneToJson(const Scene& s) {
   doc["horizon"] = {{"frames", s.horizon.num_frames}, {"time_step", s.horizon.time_step}};
   doc["initial"] = {{"translation", ToJson(s.initial.translation)},
                     {"rotation", ToJson(s.initial.rotation)},
-                    {"guess", s.initial.guess == InitialGuess::kBallistic ? "ballistic" : "static"}};
+                    {"guess", ToString(s.initial.guess)},
+                    {"wave", {{"frequency", s.initial.wave.frequency},
+                              {"amplitude", s.initial.wave.amplitude},
+                              {"wavelength", s.initial.wave.wavelength},
+                              {"ramp_time", s.initial.wave.ramp_time}}}};
   Json task = Json::object();
   const TaskSettings& t = s.task;
   if (t.com_target) {

@@ -65,11 +65,20 @@ struct HorizonSettings {
 enum class InitialGuess {
   kStatic,     // p_0 held in every frame.
   kBallistic,  // The rest body on a free-flight arc through the height task (see solvers/initial_guess.h).
+  kWave,       // A travelling bending wave, drifting as the drag makes it (see solvers/wave_guess.h).
+};
+// The wave of InitialGuess::kWave.
+struct WaveSettings {
+  double frequency = 2.0;   // Hz.
+  double amplitude = 0.1;   // Lateral amplitude at the tail, fraction of the body length.
+  double wavelength = 1.0;  // Multiple of the body length.
+  double ramp_time = 1.0;   // s: the amplitude eases in over [0, ramp_time].
 };
 struct InitialPose {
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();  // c_0, centre of mass, m.
   Eigen::Vector3d rotation = Eigen::Vector3d::Zero();     // w_0, rotation vector, rad.
   InitialGuess guess = InitialGuess::kStatic;
+  WaveSettings wave;
 };
 
 // Frame indices below are resolved: 0 ≤ frame ≤ num_frames (the file's −1 is the last frame).

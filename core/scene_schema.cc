@@ -96,10 +96,23 @@ const std::vector<SchemaEntry>& Table() {
        "Centre of mass c_0."},
       {"initial.rotation", T::kVector3, "[0, 0, 0]", Any(), nullptr, "rad",
        "Rotation vector w_0."},
-      {"initial.guess", T::kString, "\"static\"", Any(), "static|ballistic", "",
+      {"initial.guess", T::kString, "\"static\"", Any(), "static|ballistic|wave", "",
        "Starting trajectory: static holds p_0 in every frame; ballistic puts the rest body on "
        "the free-flight arc whose apex is task.height (value, frame), resting before and after "
-       "it (a jump's shape for the optimizer to make physical; needs task.height)."},
+       "it (a jump's shape for the optimizer to make physical; needs task.height); wave bends "
+       "the body in a travelling wave (initial.wave) and lets the fluid drag move it, head "
+       "first toward task.com_target if there is one (a swimming stroke to start from; needs "
+       "environment.fluid)."},
+      {"initial.wave", T::kObject, nullptr, Any(), nullptr, "",
+       "The travelling wave of initial.guess = \"wave\": lateral displacement "
+       "A L s sin(2 pi f t - 2 pi s / lambda) at the fraction s of the length L from the head."},
+      {"initial.wave.frequency", T::kNumber, "2", Positive(), nullptr, "Hz", "Stroke frequency f."},
+      {"initial.wave.amplitude", T::kNumber, "0.1", OpenClosed(0, 1), nullptr, "",
+       "Lateral amplitude A at the tail, as a fraction of the body length."},
+      {"initial.wave.wavelength", T::kNumber, "1", Positive(), nullptr, "",
+       "Wavelength lambda, as a multiple of the body length."},
+      {"initial.wave.ramp_time", T::kNumber, "1", Positive(), nullptr, "s",
+       "The amplitude eases in from 0 over this time."},
 
       {"task", T::kObject, nullptr, Any(), nullptr, "", "Task terms C_OBJ; each is optional."},
       {"task.com_target", T::kOptionalObject, nullptr, Any(), nullptr, "",

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <sstream>
 
+#include "solvers/wave_guess.h"
+
 namespace deformplan {
 
 Trajectory StaticGuess(const PlanProblem& plan) {
@@ -28,6 +30,24 @@ StatusOr<Trajectory> BallisticGuess(const PlanProblem& plan) {
     frames.col(i).segment<3>(c) += up * std::max(0.0, rise - 0.5 * g * dt * dt);
   }
   return frames;
+}
+
+StatusOr<Trajectory> SceneGuess(const InitialPose& initial, const PlanProblem& plan) {
+  switch (initial.guess) {
+    case InitialGuess::kStatic:
+      return StaticGuess(plan);
+    case InitialGuess::kBallistic:
+      return BallisticGuess(plan);
+    case InitialGuess::kWave: {
+      WaveGuessOptions options;
+      options.frequency = initial.wave.frequency;
+      options.amplitude = initial.wave.amplitude;
+      options.wavelength = initial.wave.wavelength;
+      options.ramp_time = initial.wave.ramp_time;
+      return WaveGuess(plan, options);
+    }
+  }
+  return Status::Error("unknown initial guess");
 }
 
 }  // namespace deformplan

@@ -1,4 +1,5 @@
-// Starting trajectories for the optimizers (n × (T + 1), column 0 = plan.initial).
+// Starting trajectories for the optimizers (n × (T + 1), column 0 = plan.initial); the
+// swimming start is in solvers/wave_guess.h.
 //
 // The objective is not convex: from a static start the hybrid optimizer can settle in a local
 // minimum that meets a jump's height task by stretching the body upward with its base on the
@@ -21,6 +22,10 @@ Trajectory StaticGuess(const PlanProblem& plan);
 // landing, in free flight between. Frame 0 is p_0 even if the arc would start earlier. Fails,
 // with the reason, without a height task or gravity, or when Δ ≤ 0.
 StatusOr<Trajectory> BallisticGuess(const PlanProblem& plan);
+
+// The scene's choice (initial.guess, with initial.wave for WaveGuess). Fails, with the
+// reason, when that guess does not apply to the plan.
+StatusOr<Trajectory> SceneGuess(const InitialPose& initial, const PlanProblem& plan);
 
 }  // namespace deformplan
 

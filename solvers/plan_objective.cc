@@ -24,17 +24,6 @@ Eigen::Vector3d Up(const Eigen::Vector3d& gravity) {
   return gravity.norm() > 0 ? Eigen::Vector3d(-gravity.normalized()) : Eigen::Vector3d::UnitZ();
 }
 
-// Planar mode: the coordinates of p that stay constant (out-of-plane translation and
-// rotation about in-plane axes). Only axis-aligned plane normals are supported.
-std::vector<int> OutOfPlaneCoordinates(const FrameLayout& layout, const Eigen::Vector3d& normal) {
-  int axis = 0;
-  normal.cwiseAbs().maxCoeff(&axis);
-  std::vector<int> fixed = {layout.c() + axis};
-  for (int k = 0; k < 3; ++k)
-    if (k != axis) fixed.push_back(layout.w() + k);
-  return fixed;
-}
-
 }  // namespace
 
 EomFrameData MakeEomFrameData(const PlanProblem& plan, const PlanState& state, int i,

@@ -4,6 +4,15 @@
 
 namespace deformplan {
 
+std::vector<int> OutOfPlaneCoordinates(const FrameLayout& layout, const Eigen::Vector3d& normal) {
+  int axis = 0;
+  normal.cwiseAbs().maxCoeff(&axis);
+  std::vector<int> fixed = {layout.c() + axis};
+  for (int k = 0; k < 3; ++k)
+    if (k != axis) fixed.push_back(layout.w() + k);
+  return fixed;
+}
+
 bool PlanProblem::IsValid(std::string* why) const {
   std::ostringstream message;
   if (model == nullptr) {

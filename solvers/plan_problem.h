@@ -65,6 +65,10 @@ using ContactForces = std::vector<Eigen::Matrix3Xd>;
 // 3 × |contact_candidates|), as ContactSet::Update takes them.
 std::vector<Eigen::Matrix3Xd> CandidatePositions(const PlanProblem& plan, const Trajectory& frames);
 
+// Planar mode: the coordinates of p that stay constant (out-of-plane translation and rotation
+// about in-plane axes), ascending. Only axis-aligned plane normals are supported.
+std::vector<int> OutOfPlaneCoordinates(const FrameLayout& layout, const Eigen::Vector3d& normal);
+
 // OK when `frames` is n × (T + 1) for `plan`; otherwise the error gives both shapes.
 Status CheckTrajectoryShape(const PlanProblem& plan, const Trajectory& frames);
 

@@ -313,13 +313,12 @@ int Run() {
               plan.contact_candidates.size(), plan.eom.kinetic_vertices.size(), plan.num_frames,
               plan.time_step);
 
-  Trajectory start = StaticGuess(plan);
-  if (scene.value().initial.guess == InitialGuess::kBallistic) {
-    StatusOr<Trajectory> arc = BallisticGuess(plan);
-    if (!arc.ok()) return Fail(FLAGS_scene + ": initial.guess: " + arc.status().message());
-    start = std::move(arc).value();
-  }
-  if (!FLAGS_initial_trajectory.empty()) {
+  Trajectory start;
+  if (FLAGS_initial_trajectory.empty()) {
+    StatusOr<Trajectory> guess = SceneGuess(scene.value().initial, plan);
+    if (!guess.ok()) return Fail(FLAGS_scene + ": initial.guess: " + guess.status().message());
+    start = std::move(guess).value();
+  } else {
     StatusOr<std::string> text = ReadWholeFile(FLAGS_initial_trajectory);
     if (!text.ok()) return Fail("--initial_trajectory: " + text.status().message());
     StatusOr<Trajectory> frames = TrajectoryFromCsv(plan, text.value(), FLAGS_initial_trajectory);
@@ -349,6 +348,7 @@ int Run() {
   const std::string summary = SummaryJson(*scene_plan.value(), body.value(), result, metrics);
   const Status written = WriteFilesAtomically({
       {FLAGS_out + "/trajectory.csv", TrajectoryToCsv(plan, result.frames, metrics.clearance)},
+      {FLAGS_out + "/start.csv", TrajectoryToCsv(plan, start, {})},
       {FLAGS_out + "/controller.json", ControllerJson(plan, result)},
       {FLAGS_out + "/log.csv", LogCsv(result.log, /*phases=*/!lbfgs)},
       {FLAGS_out + "/summary.json", summary},
