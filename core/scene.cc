@@ -70,6 +70,9 @@ class SceneBuilder {
       Fail("initial.guess", doc_["initial"]["guess"], "needs environment.fluid (drag to swim in)");
     s.controller.periodic = doc_["controller"]["periodic"].get<bool>();
     s.controller.num_neurons = doc_["controller"]["neurons"].get<int>();
+    s.controller.min_frequency = doc_["controller"]["min_frequency"].get<double>();
+    s.controller.frequency_step = doc_["controller"]["frequency_step"].get<double>();
+    s.controller.period_candidates = doc_["controller"]["period_candidates"].get<int>();
     ReadSolver(&s.solver);
     const Json& w = doc_["weights"];
     s.weights = {w["eom"].get<double>(),     w["dmp"].get<double>(),
@@ -395,7 +398,10 @@ std::string SceneToJson(const Scene& s) {
   }
   doc["task"] = task;
   doc["controller"] = {{"periodic", s.controller.periodic},
-                       {"neurons", s.controller.num_neurons}};
+                       {"neurons", s.controller.num_neurons},
+                       {"min_frequency", s.controller.min_frequency},
+                       {"frequency_step", s.controller.frequency_step},
+                       {"period_candidates", s.controller.period_candidates}};
   doc["solver"] = {{"method", MethodName(s.solver.method)},
                    {"outer_iterations", s.solver.outer_iterations},
                    {"lm_iterations", s.solver.lm_iterations},

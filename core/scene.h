@@ -144,6 +144,11 @@ struct TaskSettings {
 struct ControllerSettings {
   bool periodic = true;  // Eq. 4.9 (periodic) or 4.10 (non-periodic) DMP.
   int num_neurons = 10;  // N.
+  // Periodic: the W-step's period multi-start, 2π/τ = min_frequency + k frequency_step (rad/s),
+  // k = 0 … period_candidates − 1.
+  double min_frequency = 0.2;
+  double frequency_step = 0.2;
+  int period_candidates = 25;
 };
 
 enum class SolverMethod {

@@ -162,6 +162,14 @@ const std::vector<SchemaEntry>& Table() {
       {"controller", T::kObject, nullptr, Any(), nullptr, "", "The DMP controller D(t; W)."},
       {"controller.periodic", T::kBool, "true", Any(), nullptr, "",
        "Periodic (gaits) or non-periodic (one-shot motions) DMP."},
+      {"controller.min_frequency", T::kNumber, "0.2", Positive(), nullptr, "rad/s",
+       "Periodic DMP: the lowest start 2 pi / tau of the period multi-start."},
+      {"controller.frequency_step", T::kNumber, "0.2", Positive(), nullptr, "rad/s",
+       "Periodic DMP: spacing of the multi-start's 2 pi / tau grid (the seed's grid is 0.2, "
+       "0.4, ..., 5). A gait faster than the grid's top, e.g. a 2 Hz swimming stroke "
+       "(12.6 rad/s), needs a grid that reaches it."},
+      {"controller.period_candidates", T::kInteger, "25", Closed(1, 1000), nullptr, "",
+       "Periodic DMP: number of multi-start candidates."},
       {"controller.neurons", T::kInteger, "10", Closed(1, 1000), nullptr, "", "Number of neurons N."},
 
       {"solver", T::kObject, nullptr, Any(), nullptr, "", "The spacetime optimizer."},

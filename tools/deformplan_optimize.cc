@@ -98,8 +98,11 @@ StatusOr<Body> ObtainBody(const Scene& scene) {
   return body;
 }
 
-HybridOptions OptionsFromScene(const SolverSettings& solver) {
+HybridOptions OptionsFromScene(const SolverSettings& solver, const ControllerSettings& controller) {
   HybridOptions options;
+  options.controller.multistart.min_frequency = controller.min_frequency;
+  options.controller.multistart.frequency_step = controller.frequency_step;
+  options.controller.multistart.num_candidates = controller.period_candidates;
   options.outer_iterations = solver.outer_iterations;
   options.lm.max_iterations = solver.lm_iterations;
   options.lm.function_tolerance = solver.function_tolerance;
@@ -289,7 +292,7 @@ int Run() {
     return Fail("--solver=" + FLAGS_solver + " is not one of: hybrid, lbfgs");
   }
   const bool lbfgs = method == SolverMethod::kLbfgs;
-  const HybridOptions options = OptionsFromScene(scene.value().solver);
+  const HybridOptions options = OptionsFromScene(scene.value().solver, scene.value().controller);
   const LbfgsBaselineOptions lbfgs_options = LbfgsOptionsFromScene(scene.value().solver);
   std::string why;
   if (!(lbfgs ? lbfgs_options.IsValid(&why) : options.IsValid(&why))) return Fail(why);

@@ -32,7 +32,8 @@ constexpr char kFullScene[] = R"({
     "friction": 0.5},
   "gravity": [0, 0, -9.8],
   "horizon": {"frames": 30, "time_step": 0.02},
-  "initial": {"translation": [0, 0, 0.4], "rotation": [0, 0, 0.1], "guess": "ballistic"},
+  "initial": {"translation": [0, 0, 0.4], "rotation": [0, 0, 0.1], "guess": "ballistic",
+              "wave": {"frequency": 1.5, "amplitude": 0.2, "wavelength": 0.8, "ramp_time": 0.5}},
   "task": {
     "com_target": {"point": [1, 0, 0.3], "weight": 5},
     "com_velocity": {"velocity": [0.5, 0, 0], "first_frame": 2, "last_frame": 10},
@@ -42,7 +43,8 @@ constexpr char kFullScene[] = R"({
     "angular_velocity": {"vector": [0, 1, 0], "first_frame": 5},
     "waypoints": {"weight": 2, "points": [{"point": [0.5, 0, 0.3], "frame": 10},
                                           {"point": [1, 0, 0.3], "frame": -1}]}},
-  "controller": {"periodic": false, "neurons": 7},
+  "controller": {"periodic": false, "neurons": 7, "min_frequency": 1, "frequency_step": 0.5,
+                 "period_candidates": 30},
   "solver": {"method": "lbfgs", "outer_iterations": 50, "lm_iterations": 5,
              "function_tolerance": 1e-6, "gradient_tolerance": 1e-9, "threads": 2},
   "weights": {"eom": 2, "dmp": 0.5, "env": 3, "shuffle": 4, "collision": 5, "self_collision": 6},
@@ -58,6 +60,10 @@ TEST(Scene, MinimalSceneTakesTheSchemaDefaults) {
   EXPECT_EQ(std::filesystem::path(s.body.mesh),
             std::filesystem::path(kScenes + "/meshes/letter_t.obj").lexically_normal());
   EXPECT_EQ(s.body.scale, 1.0);
+  EXPECT_EQ(s.controller.min_frequency, 0.2);  // The seed's grid 0.2, 0.4, ..., 5 rad/s.
+  EXPECT_EQ(s.controller.frequency_step, 0.2);
+  EXPECT_EQ(s.controller.period_candidates, 25);
+  EXPECT_EQ(s.initial.guess, InitialGuess::kStatic);
   EXPECT_EQ(s.body.tetrahedralization.method, TetrahedralizationMethod::kVoxel);
   EXPECT_EQ(s.body.material.poisson_ratio, 0.4);
   EXPECT_EQ(s.body.material.youngs_modulus, 1e5);
@@ -111,6 +117,13 @@ TEST(Scene, FullSceneRoundTrips) {
   EXPECT_EQ(*b.planar_normal, Eigen::Vector3d(0, 1, 0));
   EXPECT_EQ(a.initial.rotation, b.initial.rotation);
   EXPECT_EQ(b.initial.guess, InitialGuess::kBallistic);
+  EXPECT_EQ(b.initial.wave.frequency, 1.5);
+  EXPECT_EQ(b.initial.wave.amplitude, 0.2);
+  EXPECT_EQ(b.initial.wave.wavelength, 0.8);
+  EXPECT_EQ(b.initial.wave.ramp_time, 0.5);
+  EXPECT_EQ(b.controller.min_frequency, 1.0);
+  EXPECT_EQ(b.controller.frequency_step, 0.5);
+  EXPECT_EQ(b.controller.period_candidates, 30);
 }
 
 struct BadScene {
@@ -156,6 +169,12 @@ std::vector<BadScene> BadScenes() {
        R"({"body": {)" + mesh + R"(}, "environment": {"ground": {"enabled": false}},
           "task": {"clearance": {"value": 0.1, "first_frame": 5, "last_frame": 6}}})",
        {"task.clearance", "ground or obstacles"}},
+      {"wave guess without a fluid",
+       R"({"body": {)" + mesh + R"(}, "initial": {"guess": "wave"}})",
+       {"initial.guess", "environment.fluid"}},
+      {"wave amplitude above the body length",
+       R"({"body": {)" + mesh + R"(}, "initial": {"wave": {"amplitude": 1.5}}})",
+       {"initial.wave.amplitude", "1.5"}},
       {"ballistic guess without a height task",
        R"({"body": {)" + mesh + R"(}, "initial": {"guess": "ballistic"}})",
        {"initial.guess = \"ballistic\"", "task.height"}},
