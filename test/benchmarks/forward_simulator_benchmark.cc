@@ -1,19 +1,18 @@
 // Wall time per step of the open-loop forward simulation ("runs in real time on the reduced
-// model", method.md §4): a 0.3 × 0.2 × 0.2 m box of 6 tets (8 vertices, 1 kg each, r = 2 stiff
-// random modes, n = 8) on the ground, h = 10 ms, 40 steps, μ = 0.4, in three regimes: free
-// fall (no contacts), resting (4 sticking contacts) and sliding at 1 m/s until it stops (the
-// De Saxcé iteration needs the most QCQP solves). time_per_step is wall time; real time
-// means time_per_step < h.
+// model", method.md §4): the stiff box of test/testing/stiff_box.h (0.3 × 0.2 × 0.2 m, 6 tets,
+// 8 vertices of 1 kg, r = 2 stiff random modes, n = 8) on the ground, h = 10 ms, 40 steps,
+// μ = 0.4, in three regimes: free fall (no contacts), resting (4 sticking contacts) and sliding
+// at 1 m/s until it stops (the De Saxcé iteration needs the most QCQP solves). time_per_step is
+// wall time; real time means time_per_step < h.
 #include <benchmark/benchmark.h>
 #include <glog/logging.h>
 
-#include <memory>
-#include <random>
-#include <string>
+#include <optional>
+#include <utility>
 
-#include "core/box_tet_mesh.h"
-#include "core/linear_modal_model.h"
 #include "solvers/forward_simulator.h"
+#include "test/testing/benchmark_main.h"
+#include "test/testing/stiff_box.h"
 
 namespace deformplan {
 namespace {
@@ -21,22 +20,10 @@ namespace {
 constexpr double kStep = 0.01;
 constexpr int kSteps = 40;
 
-std::unique_ptr<LinearModalModel> MakeStiffBox() {
-  const TetMesh mesh = MakeBoxTetMesh({1, 1, 1}, {0.3, 0.2, 0.2});
-  std::mt19937 rng(13);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  const Eigen::MatrixXd basis =
-      Eigen::MatrixXd::NullaryExpr(24, 2, [&] { return 0.1 * unit(rng); });
-  auto model = LinearModalModel::Create(mesh.rest, Eigen::VectorXd::Ones(8), basis,
-                                        Eigen::Vector2d(1e6, 3e6), LinearModalModelOptions());
-  CHECK(model.ok()) << model.status().message();
-  return std::move(model).value();
-}
-
 // Regimes: 0 free fall (no ground), 1 resting, 2 sliding.
 void BM_ForwardSimulation(benchmark::State& state) {
   const int regime = static_cast<int>(state.range(0));
-  const auto model = MakeStiffBox();
+  const auto model = testing_util::MakeStiffBox();
   const Environment environment =
       std::move(Environment::Create(
                     regime == 0 ? std::nullopt : std::optional<GroundPlane>(GroundPlane()), {})
@@ -75,12 +62,9 @@ BENCHMARK(BM_ForwardSimulation)
 }  // namespace deformplan
 
 int main(int argc, char** argv) {
-  google::InitGoogleLogging(argv[0]);
-  benchmark::Initialize(&argc, argv);
-  benchmark::AddCustomContext("setup",
-                              "6-tet box, 8 vertices, r=2 (n=8), h=10 ms, 40 steps, mu=0.4, "
-                              "single thread; time_per_step = wall time per step");
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return deformplan::testing_util::RunBenchmarkMain(argc, argv, [] {
+    benchmark::AddCustomContext("setup",
+                                "6-tet box, 8 vertices, r=2 (n=8), h=10 ms, 40 steps, mu=0.4, "
+                                "single thread; time_per_step = wall time per step");
+  });
 }

@@ -3,37 +3,25 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <memory>
-#include <random>
+#include <utility>
 
-#include "core/box_tet_mesh.h"
 #include "core/linear_modal_model.h"
+#include "test/testing/stiff_box.h"
 
 namespace deformplan {
 namespace {
 
+using testing_util::MakeStiffBox;
+using testing_util::StiffBoxStiffness;
+
 constexpr double kGravity = 9.81;
 constexpr double kStep = 0.01;  // h, s.
-
-// A 0.3 × 0.2 × 0.2 m box of 6 tets (8 vertices of 1 kg) with two random, stiff modes: its
-// centred rest shape spans z ∈ [−0.1, 0.1], so it rests with c_z = 0.1 on the ground z = 0.
-std::unique_ptr<LinearModalModel> MakeStiffBox() {
-  const TetMesh mesh = MakeBoxTetMesh({1, 1, 1}, {0.3, 0.2, 0.2});
-  std::mt19937 rng(13);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  const Eigen::MatrixXd basis =
-      Eigen::MatrixXd::NullaryExpr(24, 2, [&] { return 0.1 * unit(rng); });
-  auto model = LinearModalModel::Create(mesh.rest, Eigen::VectorXd::Ones(8), basis,
-                                        Eigen::Vector2d(1e6, 3e6), LinearModalModelOptions());
-  CHECK(model.ok()) << model.status().message();
-  return std::move(model).value();
-}
 
 // Static sag bound: a vertex force F_j (Σ_j |F_j| ≤ 2 M g: gravity and the ground's support)
 // drives mode k with |Σ_j Φ_jkᵀ F_j| ≤ 2 M g max_j |Φ_jk|, so at equilibrium |u_k| ≤ that / Λ_k
 // and no vertex moves by more than Σ_k max_j |Φ_jk| |u_k| from its rigid position.
 double SagBound(const LinearModalModel& model) {
-  const Eigen::Vector2d stiffness(1e6, 3e6);
+  const Eigen::Vector2d stiffness = StiffBoxStiffness();
   double bound = 0;
   for (int k = 0; k < model.num_modes(); ++k) {
     const Eigen::Matrix3Xd mode =
