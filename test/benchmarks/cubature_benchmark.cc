@@ -20,6 +20,7 @@
 
 #include "core/box_tet_mesh.h"
 #include "core/cubature.h"
+#include "test/testing/benchmark_main.h"
 
 namespace deformplan {
 namespace {
@@ -136,11 +137,4 @@ BENCHMARK(BM_TrainCubature)
 }  // namespace deformplan
 
 // glog initialized so that GLOG_v=1 (λ path) or GLOG_v=2 (greedy steps) shows the search.
-int main(int argc, char** argv) {
-  FLAGS_logtostderr = true;
-  google::InitGoogleLogging(argv[0]);
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+int main(int argc, char** argv) { return deformplan::testing_util::RunBenchmarkMain(argc, argv); }

@@ -46,6 +46,7 @@
 #include "core/precompute.h"
 #include "core/rs_model.h"
 #include "core/surface_patches.h"
+#include "test/testing/benchmark_main.h"
 
 namespace deformplan {
 namespace {
@@ -261,11 +262,6 @@ BENCHMARK(BM_FishDrag)
 }  // namespace deformplan
 
 int main(int argc, char** argv) {
-  FLAGS_logtostderr = true;
   FLAGS_minloglevel = 1;  // The pipeline's stage lines would bury the table.
-  google::InitGoogleLogging(argv[0]);
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return deformplan::testing_util::RunBenchmarkMain(argc, argv);
 }

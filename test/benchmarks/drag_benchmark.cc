@@ -17,6 +17,7 @@
 #include <string>
 
 #include "core/drag_cubature.h"
+#include "test/testing/benchmark_main.h"
 #include "test/testing/box_swimmer.h"
 
 namespace deformplan {
@@ -99,11 +100,4 @@ BENCHMARK(BM_DragEvaluate)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMicr
 }  // namespace
 }  // namespace deformplan
 
-int main(int argc, char** argv) {
-  FLAGS_logtostderr = true;
-  google::InitGoogleLogging(argv[0]);
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+int main(int argc, char** argv) { return deformplan::testing_util::RunBenchmarkMain(argc, argv); }

@@ -9,6 +9,7 @@
 #include "core/environment.h"
 #include "core/triangle_distance.h"
 #include "test/core/test_meshes.h"
+#include "test/testing/benchmark_main.h"
 
 namespace deformplan {
 namespace {
@@ -111,13 +112,10 @@ BENCHMARK(BM_DeformingSurfaceBuild)->Unit(benchmark::kMicrosecond);
 }  // namespace deformplan
 
 int main(int argc, char** argv) {
-  std::printf("setup: lumpy sphere, %d triangles, %d vertices; %d query points uniform in "
-              "[-1, 1]^3; queries single-threaded\n",
-              deformplan::Mesh().num_triangles(), deformplan::Mesh().num_vertices(),
-              static_cast<int>(deformplan::Points().cols()));
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return deformplan::testing_util::RunBenchmarkMain(argc, argv, [] {
+    std::printf("setup: lumpy sphere, %d triangles, %d vertices; %d query points uniform in "
+                "[-1, 1]^3; queries single-threaded\n",
+                deformplan::Mesh().num_triangles(), deformplan::Mesh().num_vertices(),
+                static_cast<int>(deformplan::Points().cols()));
+  });
 }

@@ -12,6 +12,7 @@
 #include "solvers/hybrid_optimizer.h"
 #include "solvers/lbfgs_baseline.h"
 #include "solvers/plan_metrics.h"
+#include "test/testing/benchmark_main.h"
 #include "test/testing/tiny_contact_plan.h"
 
 namespace deformplan {
@@ -92,20 +93,17 @@ std::string LoadAverage() {
 }  // namespace deformplan
 
 int main(int argc, char** argv) {
-  FLAGS_logtostderr = true;
-  google::InitGoogleLogging(argv[0]);
-  benchmark::AddCustomContext(
-      "scene",
-      "box 0.4x0.2x0.2 m, 12 vertices, linear modal r=3 (n=9), T=12 frames x 50 ms, "
-      "ground contact (mu 0.8), com target +5 cm at the last frame; static start");
-  benchmark::AddCustomContext(
-      "solvers",
-      "hybrid: LM 10 its/outer, 1 thread, QCQP f-step, DMP fit; lbfgs: joint over "
-      "P, cone-parameterized f, W; Ceres L-BFGS rank 20, Wolfe; 1 thread");
-  benchmark::AddCustomContext("load_average_at_start", deformplan::LoadAverage());
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  std::printf("load average at end: %s\n", deformplan::LoadAverage().c_str());
-  return 0;
+  const int exit_code = deformplan::testing_util::RunBenchmarkMain(argc, argv, [] {
+    benchmark::AddCustomContext(
+        "scene",
+        "box 0.4x0.2x0.2 m, 12 vertices, linear modal r=3 (n=9), T=12 frames x 50 ms, "
+        "ground contact (mu 0.8), com target +5 cm at the last frame; static start");
+    benchmark::AddCustomContext(
+        "solvers",
+        "hybrid: LM 10 its/outer, 1 thread, QCQP f-step, DMP fit; lbfgs: joint over "
+        "P, cone-parameterized f, W; Ceres L-BFGS rank 20, Wolfe; 1 thread");
+    benchmark::AddCustomContext("load_average_at_start", deformplan::LoadAverage());
+  });
+  if (exit_code == 0) std::printf("load average at end: %s\n", deformplan::LoadAverage().c_str());
+  return exit_code;
 }

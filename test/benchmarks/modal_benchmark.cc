@@ -17,6 +17,7 @@
 #include "core/modal_analysis.h"
 #include "core/modal_derivatives.h"
 #include "core/sparse_spd_solver.h"
+#include "test/testing/benchmark_main.h"
 
 namespace deformplan {
 namespace {
@@ -104,13 +105,9 @@ BENCHMARK(BM_BeamConvergence)->ArgName("n")->DenseRange(2, 8)->Iterations(1)->Un
 }  // namespace deformplan
 
 int main(int argc, char** argv) {
-  FLAGS_logtostderr = true;
-  google::InitGoogleLogging(argv[0]);
-  benchmark::Initialize(&argc, argv);
-  std::printf("deformplan modal precompute benchmark; CHOLMOD %s; machine: %u hardware threads\n",
-              deformplan::SparseSpdSolver::HasCholmod() ? "linked" : "not linked",
-              std::thread::hardware_concurrency());
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return deformplan::testing_util::RunBenchmarkMain(argc, argv, [] {
+    std::printf("deformplan modal precompute benchmark; CHOLMOD %s; machine: %u hardware threads\n",
+                deformplan::SparseSpdSolver::HasCholmod() ? "linked" : "not linked",
+                std::thread::hardware_concurrency());
+  });
 }

@@ -24,6 +24,8 @@
 #include "core/rs_model.h"
 #include "solvers/levenberg_marquardt.h"
 #include "solvers/plan_objective.h"
+#include "test/testing/benchmark_main.h"
+#include "test/testing/polynomial_fields.h"
 
 namespace deformplan {
 namespace {
@@ -33,23 +35,6 @@ constexpr int kModes = 9;     // r; n = 15.
 constexpr int kFrames = 200;  // T.
 constexpr int kCubatureElements = 48;
 constexpr double kTimeStep = 0.025;
-
-// Degree-1 and -2 monomials of the rest position times each axis: 27 smooth fields, 3V × 27
-// (timing does not depend on the basis values).
-Eigen::MatrixXd PolynomialFields(const Eigen::Matrix3Xd& rest) {
-  const int v = static_cast<int>(rest.cols());
-  const Eigen::Vector3d lo = rest.rowwise().minCoeff(), hi = rest.rowwise().maxCoeff();
-  Eigen::MatrixXd fields = Eigen::MatrixXd::Zero(3 * v, 27);
-  for (int j = 0; j < v; ++j) {
-    const Eigen::Vector3d x = (rest.col(j) - lo).cwiseQuotient(hi - lo);
-    std::vector<double> monomials = {x[0], x[1], x[2]};
-    for (int a = 0; a < 3; ++a)
-      for (int b = a; b < 3; ++b) monomials.push_back(x[a] * x[b]);
-    for (int m = 0; m < 9; ++m)
-      for (int axis = 0; axis < 3; ++axis) fields(3 * j + axis, 3 * m + axis) = monomials[m];
-  }
-  return fields;
-}
 
 struct Setup {
   std::unique_ptr<RsModel> model;
@@ -67,7 +52,7 @@ Setup& GetSetup() {
         MakeBoxTetMesh(Eigen::Vector3i::Constant(kCells), Eigen::Vector3d(0.4, 0.4, 0.4)),
         Material());
     CHECK(fem.ok()) << fem.status().message();
-    const Eigen::MatrixXd fields = PolynomialFields(fem.value().mesh.rest);
+    const Eigen::MatrixXd fields = testing_util::PolynomialFields(fem.value().mesh.rest);
     const int elements = fem.value().num_tets();
     std::vector<int> cubature;
     for (int k = 0; k < kCubatureElements; ++k)
@@ -198,22 +183,19 @@ BENCHMARK(BM_LevenbergMarquardtIteration)
 }  // namespace deformplan
 
 int main(int argc, char** argv) {
-  google::InitGoogleLogging(argv[0]);
-  benchmark::Initialize(&argc, argv);
-  const deformplan::Setup& s = deformplan::GetSetup();
-  const int blocks = deformplan::GetObjective(deformplan::ModelEvaluation::kDirect)
-                         .objective->problem()
-                         ->NumResidualBlocks();
-  benchmark::AddCustomContext(
-      "setup", "RS fast path r=" + std::to_string(deformplan::kModes) +
-                   " (n=15), V=" + std::to_string(s.model->num_vertices()) +
-                   ", |T|=" + std::to_string(deformplan::kCubatureElements) + " elements, " +
-                   std::to_string(deformplan::kFrames) + " frames, " + std::to_string(blocks) +
-                   " residual blocks (C_EOM over all vertices, orientation, angular velocity, "
-                   "COM velocity per frame, final COM target) through PlanObjective; "
-                   "Problem::Evaluate with Jacobian at a new point each time; paths direct "
-                   "(residuals evaluate the model) and frame_cache (one cache fill per point)");
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return deformplan::testing_util::RunBenchmarkMain(argc, argv, [] {
+    const deformplan::Setup& s = deformplan::GetSetup();
+    const int blocks = deformplan::GetObjective(deformplan::ModelEvaluation::kDirect)
+                           .objective->problem()
+                           ->NumResidualBlocks();
+    benchmark::AddCustomContext(
+        "setup", "RS fast path r=" + std::to_string(deformplan::kModes) +
+                     " (n=15), V=" + std::to_string(s.model->num_vertices()) +
+                     ", |T|=" + std::to_string(deformplan::kCubatureElements) + " elements, " +
+                     std::to_string(deformplan::kFrames) + " frames, " + std::to_string(blocks) +
+                     " residual blocks (C_EOM over all vertices, orientation, angular velocity, "
+                     "COM velocity per frame, final COM target) through PlanObjective; "
+                     "Problem::Evaluate with Jacobian at a new point each time; paths direct "
+                     "(residuals evaluate the model) and frame_cache (one cache fill per point)");
+  });
 }

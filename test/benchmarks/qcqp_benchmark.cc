@@ -18,6 +18,7 @@
 #include "solvers/pyramid_qp_solver.h"
 #include "solvers/qcqp_problem.h"
 #include "solvers/qcqp_solver.h"
+#include "test/testing/benchmark_main.h"
 
 namespace deformplan {
 namespace {
@@ -113,14 +114,12 @@ BENCHMARK(BM_ContactForces)->Apply(Arguments);
 }  // namespace deformplan
 
 int main(int argc, char** argv) {
-  benchmark::AddCustomContext(
-      "setup",
-      "rigid body 10 kg on k contacts (1 m patch, normals tilted <= 14 deg, mu 0.4-0.8), "
-      "H = J^T J + 1e-4 I, 32 frames per k; warm = from the solution before a 0.1% "
-      "change of the target wrench; default QcqpSettings (tolerances 1e-9); "
-      "sides = 0 is the QCQP, otherwise the inscribed pyramid QP");
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return deformplan::testing_util::RunBenchmarkMain(argc, argv, [] {
+    benchmark::AddCustomContext(
+        "setup",
+        "rigid body 10 kg on k contacts (1 m patch, normals tilted <= 14 deg, mu 0.4-0.8), "
+        "H = J^T J + 1e-4 I, 32 frames per k; warm = from the solution before a 0.1% "
+        "change of the target wrench; default QcqpSettings (tolerances 1e-9); "
+        "sides = 0 is the QCQP, otherwise the inscribed pyramid QP");
+  });
 }

@@ -14,6 +14,8 @@
 #include "core/box_tet_mesh.h"
 #include "core/fem.h"
 #include "core/rs_model.h"
+#include "test/testing/benchmark_main.h"
+#include "test/testing/polynomial_fields.h"
 
 namespace deformplan {
 namespace {
@@ -21,22 +23,6 @@ namespace {
 constexpr int kModes = 12;             // r
 constexpr int kCubatureElements = 200;  // |T|
 constexpr int kEvaluatedVertices = 200;  // K
-
-// Degree-1 and -2 monomials of the rest position times each axis: 27 fields, 3V × 27.
-Eigen::MatrixXd PolynomialFields(const Eigen::Matrix3Xd& rest) {
-  const int v = static_cast<int>(rest.cols());
-  const Eigen::Vector3d lo = rest.rowwise().minCoeff(), hi = rest.rowwise().maxCoeff();
-  Eigen::MatrixXd fields = Eigen::MatrixXd::Zero(3 * v, 27);
-  for (int j = 0; j < v; ++j) {
-    const Eigen::Vector3d x = (rest.col(j) - lo).cwiseQuotient(hi - lo);
-    std::vector<double> monomials = {x[0], x[1], x[2]};
-    for (int a = 0; a < 3; ++a)
-      for (int b = a; b < 3; ++b) monomials.push_back(x[a] * x[b]);
-    for (int m = 0; m < 9; ++m)
-      for (int axis = 0; axis < 3; ++axis) fields(3 * j + axis, 3 * m + axis) = monomials[m];
-  }
-  return fields;
-}
 
 // Every n-th index of [0, count) for `samples` indices.
 std::vector<int> Spread(int count, int samples) {
@@ -65,7 +51,7 @@ const Setup& GetSetup(int cells) {
   CHECK(fem.ok()) << fem.status().message();
   s.vertices = fem.value().num_vertices();
   s.elements = fem.value().num_tets();
-  const Eigen::MatrixXd fields = PolynomialFields(fem.value().mesh.rest);
+  const Eigen::MatrixXd fields = testing_util::PolynomialFields(fem.value().mesh.rest);
   const Eigen::MatrixXd rs_basis = fields.leftCols(kModes);
   const std::vector<int> elements = Spread(s.elements, kCubatureElements);
   const Eigen::VectorXd weights =
@@ -126,10 +112,7 @@ BENCHMARK(BM_RsExactPath)->ArgsProduct({{9}, {0, 1, 2}})->Unit(benchmark::kMilli
 }  // namespace deformplan
 
 int main(int argc, char** argv) {
-  google::InitGoogleLogging(argv[0]);
-  benchmark::Initialize(&argc, argv);
-  benchmark::AddCustomContext("setup", "RS fast path, single thread, polynomial bases");
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return deformplan::testing_util::RunBenchmarkMain(argc, argv, [] {
+    benchmark::AddCustomContext("setup", "RS fast path, single thread, polynomial bases");
+  });
 }
