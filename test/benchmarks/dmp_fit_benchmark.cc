@@ -7,6 +7,7 @@
 
 #include "solvers/dmp_fit.h"
 #include "solvers/period_multistart.h"
+#include "test/testing/benchmark_main.h"
 
 namespace deformplan {
 namespace {
@@ -73,4 +74,4 @@ BENCHMARK(BM_MultiStartRestart)
 }  // namespace
 }  // namespace deformplan
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) { return deformplan::testing_util::RunBenchmarkMain(argc, argv); }

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/mesh_import.h"
+#include "test/testing/benchmark_main.h"
 
 namespace deformplan {
 namespace {
@@ -31,4 +32,4 @@ BENCHMARK(BM_ImportSurfaceMesh)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)
 }  // namespace
 }  // namespace deformplan
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) { return deformplan::testing_util::RunBenchmarkMain(argc, argv); }

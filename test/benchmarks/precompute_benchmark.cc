@@ -16,6 +16,7 @@
 #include <string>
 
 #include "core/precompute.h"
+#include "test/testing/benchmark_main.h"
 
 namespace deformplan {
 namespace {
@@ -72,4 +73,4 @@ BENCHMARK(BM_PrecomputeRock)
 }  // namespace
 }  // namespace deformplan
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) { return deformplan::testing_util::RunBenchmarkMain(argc, argv); }

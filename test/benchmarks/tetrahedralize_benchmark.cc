@@ -6,6 +6,7 @@
 #include "core/tetgen_tetrahedralizer.h"
 #include "core/voxel_tetrahedralizer.h"
 #include "test/core/procedural_surfaces.h"
+#include "test/testing/benchmark_main.h"
 
 namespace deformplan {
 namespace {
@@ -66,4 +67,4 @@ BENCHMARK(BM_TetGenTetrahedralize)
 }  // namespace
 }  // namespace deformplan
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) { return deformplan::testing_util::RunBenchmarkMain(argc, argv); }
