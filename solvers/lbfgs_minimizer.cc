@@ -1,7 +1,7 @@
 #include "solvers/lbfgs_minimizer.h"
 
-#include <cmath>
 #include <sstream>
+#include <string>
 
 #include <ceres/gradient_problem.h>
 #include <ceres/gradient_problem_solver.h>
@@ -46,26 +46,14 @@ class ObserverCallback final : public ceres::IterationCallback {
   const Eigen::VectorXd& x_;
 };
 
-bool IsNonNegative(double value) { return value >= 0.0 && std::isfinite(value); }
-
 }  // namespace
 
 bool LbfgsOptions::IsValid(std::string* why) const {
-  std::ostringstream s;
-  if (max_iterations < 1) {
-    s << "LbfgsOptions.max_iterations = " << max_iterations << " must be >= 1";
-  } else if (!IsNonNegative(function_tolerance)) {
-    s << "LbfgsOptions.function_tolerance = " << function_tolerance << " must be finite, >= 0";
-  } else if (!IsNonNegative(gradient_tolerance)) {
-    s << "LbfgsOptions.gradient_tolerance = " << gradient_tolerance << " must be finite, >= 0";
-  } else if (!IsNonNegative(parameter_tolerance)) {
-    s << "LbfgsOptions.parameter_tolerance = " << parameter_tolerance << " must be finite, >= 0";
-  } else if (lbfgs_rank < 1) {
-    s << "LbfgsOptions.lbfgs_rank = " << lbfgs_rank << " must be >= 1";
-  } else {
-    return true;
+  if (!SharedFieldsValid("LbfgsOptions", why)) return false;
+  if (lbfgs_rank >= 1) return true;
+  if (why != nullptr) {
+    *why = "LbfgsOptions.lbfgs_rank = " + std::to_string(lbfgs_rank) + " must be >= 1";
   }
-  if (why != nullptr) *why = s.str();
   return false;
 }
 
@@ -83,17 +71,11 @@ StatusOr<MinimizerSummary> MinimizeLbfgs(const ceres::FirstOrderFunction& functi
   }
 
   ceres::GradientProblemSolver::Options ceres_options;
+  SetSharedCeresOptions(options, &ceres_options);
   ceres_options.line_search_direction_type = ceres::LBFGS;
   // Wolfe (curvature) steps keep the L-BFGS inverse-Hessian model positive definite.
   ceres_options.line_search_type = ceres::WOLFE;
-  ceres_options.max_num_iterations = options.max_iterations;
-  ceres_options.function_tolerance = options.function_tolerance;
-  ceres_options.gradient_tolerance = options.gradient_tolerance;
-  ceres_options.parameter_tolerance = options.parameter_tolerance;
   ceres_options.max_lbfgs_rank = options.lbfgs_rank;
-  ceres_options.minimizer_progress_to_stdout = options.log_progress;
-  ceres_options.logging_type =
-      options.log_progress ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
   ObserverCallback callback(observer, *x);
   if (observer) {
     ceres_options.update_state_every_iteration = true;

@@ -10,17 +10,17 @@
 #include <ceres/first_order_function.h>
 
 #include "core/status.h"
+#include "solvers/minimizer_options.h"
 #include "solvers/minimizer_summary.h"
 
 namespace deformplan {
 
-struct LbfgsOptions {
-  int max_iterations = 100;           // ≥ 1; stop with kMaxIterations after this many.
-  double function_tolerance = 1e-12;  // ≥ 0; kFunctionTolerance when |Δf|/f ≤ this.
-  double gradient_tolerance = 1e-10;  // ≥ 0; kGradientTolerance when max |∂f/∂x_i| ≤ this.
-  double parameter_tolerance = 1e-12;  // ≥ 0; kParameterTolerance when |Δx| ≤ this (|x| + this).
-  int lbfgs_rank = 20;        // ≥ 1; number of (s, y) pairs in the inverse-Hessian model.
-  bool log_progress = false;  // Print one line per iteration to stdout (Ceres' table).
+struct LbfgsOptions : MinimizerOptions {
+  LbfgsOptions()
+      : MinimizerOptions(/*max_iterations=*/100, /*function_tolerance=*/1e-12,
+                         /*gradient_tolerance=*/1e-10, /*parameter_tolerance=*/1e-12) {}
+
+  int lbfgs_rank = 20;  // ≥ 1; number of (s, y) pairs in the inverse-Hessian model.
 
   // False, with the offending field and value in *why, if a field is out of range.
   bool IsValid(std::string* why) const;

@@ -10,22 +10,14 @@
 namespace deformplan {
 namespace {
 
-bool IsNonNegative(double value) { return value >= 0.0 && std::isfinite(value); }
-
 ceres::Solver::Options ToCeres(const LevenbergMarquardtOptions& options) {
   ceres::Solver::Options ceres_options;
+  SetSharedCeresOptions(options, &ceres_options);
   ceres_options.minimizer_type = ceres::TRUST_REGION;
   ceres_options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   ceres_options.linear_solver_type = options.linear_solver_type;
-  ceres_options.max_num_iterations = options.max_iterations;
-  ceres_options.function_tolerance = options.function_tolerance;
-  ceres_options.gradient_tolerance = options.gradient_tolerance;
-  ceres_options.parameter_tolerance = options.parameter_tolerance;
   ceres_options.initial_trust_region_radius = options.initial_trust_region_radius;
   ceres_options.num_threads = options.num_threads;
-  ceres_options.minimizer_progress_to_stdout = options.log_progress;
-  ceres_options.logging_type =
-      options.log_progress ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
   return ceres_options;
 }
 
@@ -39,19 +31,9 @@ bool IsSupported(ceres::LinearSolverType type) {
 }  // namespace
 
 bool LevenbergMarquardtOptions::IsValid(std::string* why) const {
+  if (!SharedFieldsValid("LevenbergMarquardtOptions", why)) return false;
   std::ostringstream s;
-  if (max_iterations < 1) {
-    s << "LevenbergMarquardtOptions.max_iterations = " << max_iterations << " must be >= 1";
-  } else if (!IsNonNegative(function_tolerance)) {
-    s << "LevenbergMarquardtOptions.function_tolerance = " << function_tolerance
-      << " must be finite, >= 0";
-  } else if (!IsNonNegative(gradient_tolerance)) {
-    s << "LevenbergMarquardtOptions.gradient_tolerance = " << gradient_tolerance
-      << " must be finite, >= 0";
-  } else if (!IsNonNegative(parameter_tolerance)) {
-    s << "LevenbergMarquardtOptions.parameter_tolerance = " << parameter_tolerance
-      << " must be finite, >= 0";
-  } else if (!(initial_trust_region_radius > 0.0) || !std::isfinite(initial_trust_region_radius)) {
+  if (!(initial_trust_region_radius > 0.0) || !std::isfinite(initial_trust_region_radius)) {
     s << "LevenbergMarquardtOptions.initial_trust_region_radius = " << initial_trust_region_radius
       << " must be finite, > 0";
   } else if (num_threads < 1) {

@@ -8,6 +8,7 @@
 #include <ceres/types.h>
 
 #include "core/status.h"
+#include "solvers/minimizer_options.h"
 #include "solvers/minimizer_summary.h"
 
 namespace ceres {
@@ -16,17 +17,17 @@ class Problem;
 
 namespace deformplan {
 
-struct LevenbergMarquardtOptions {
-  int max_iterations = 50;            // ≥ 1; stop with kMaxIterations after this many.
-  double function_tolerance = 1e-10;  // ≥ 0; kFunctionTolerance when |Δcost|/cost ≤ this.
-  double gradient_tolerance = 1e-12;  // ≥ 0; kGradientTolerance when max |∂cost/∂x_i| ≤ this.
-  double parameter_tolerance = 1e-10;  // ≥ 0; kParameterTolerance when |Δx| ≤ this (|x| + this).
+// The shared fields' f is the cost ½ Σ |r_k|².
+struct LevenbergMarquardtOptions : MinimizerOptions {
+  LevenbergMarquardtOptions()
+      : MinimizerOptions(/*max_iterations=*/50, /*function_tolerance=*/1e-10,
+                         /*gradient_tolerance=*/1e-12, /*parameter_tolerance=*/1e-10) {}
+
   double initial_trust_region_radius = 1e4;  // > 0; 1/λ of the first damped step.
   // The spacetime Jacobian is block-banded (frame i couples to i−1, i+1), so sparse Cholesky of
   // JᵀJ is the default; DENSE_QR suits only a few hundred parameters.
   ceres::LinearSolverType linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-  int num_threads = 1;        // ≥ 1; Jacobian evaluation and linear algebra threads.
-  bool log_progress = false;  // Print one line per iteration to stdout (Ceres' table).
+  int num_threads = 1;  // ≥ 1; Jacobian evaluation and linear algebra threads.
 
   // False, with the offending field and value in *why, if a field is out of range or the
   // linear solver is not available in this Ceres build.
