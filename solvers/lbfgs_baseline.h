@@ -12,9 +12,9 @@
 
 #include "core/dmp.h"
 #include "core/status.h"
-#include "solvers/hybrid_optimizer.h"
 #include "solvers/lbfgs_minimizer.h"
 #include "solvers/plan_objective.h"
+#include "solvers/plan_result.h"
 
 namespace deformplan {
 
@@ -46,24 +46,18 @@ enum class LbfgsBaselineStatus {
 };
 const char* ToString(LbfgsBaselineStatus status);
 
-// Shaped like HybridResult so that tools write the same files. Each log entry is one L-BFGS
-// iteration: total_cost, terms, dmp_cost (C_DMP with q eliminated), contacts, contacts_added
-// and contacts_removed (on the first iteration after an update), tau and seconds_total (the
-// iteration's time inside L-BFGS) apply; candidates is 1 and qcqp_failures and the
-// seconds_controller / seconds_forces / seconds_trajectory phase times are 0 (no phases).
-struct LbfgsBaselineResult {
+// Each log entry is one L-BFGS iteration: total_cost, terms, dmp_cost (C_DMP with q
+// eliminated), contacts, contacts_added and contacts_removed (on the first iteration after an
+// update), tau and seconds_total (the iteration's time inside L-BFGS) apply; candidates is 1
+// and qcqp_failures and the seconds_controller / seconds_forces / seconds_trajectory phase
+// times are 0 (no phases). state.dmp_targets is D(t_i; W); wall_seconds includes the
+// per-iteration term breakdown of the log.
+struct LbfgsBaselineResult : PlanResult {
   LbfgsBaselineStatus status = LbfgsBaselineStatus::kFailed;
-  std::string message;
-  Trajectory frames;               // n × (T + 1).
-  PlanState state;                 // D(t_i; W), forces and contact sets at the end.
-  Eigen::VectorXd dmp_parameters;  // W (Dmp layout of PlanProblem::dmp).
-  double tau = 0;                  // Periodic DMPs: τ, s; 0 otherwise.
-  double initial_cost = 0;         // C at the start.
-  double gradient_max_norm = 0;    // max |∂C/∂x_k| at the last iterate (small at a minimum).
-  std::vector<OuterIterationLog> log;
-  int evaluations = 0;      // Objective evaluations, line searches included.
-  int restarts = 0;         // L-BFGS runs after the first.
-  double wall_seconds = 0;  // Including the per-iteration term breakdown of the log.
+  double initial_cost = 0;       // C at the start.
+  double gradient_max_norm = 0;  // max |∂C/∂x_k| at the last iterate (small at a minimum).
+  int evaluations = 0;           // Objective evaluations, line searches included.
+  int restarts = 0;              // L-BFGS runs after the first.
 };
 
 // Runs the baseline from `initial` (n × (T + 1); its column 0 is replaced by plan.initial).

@@ -124,53 +124,32 @@ LbfgsBaselineOptions LbfgsOptionsFromScene(const SolverSettings& solver) {
   return options;
 }
 
-// What either optimizer hands to the output files.
-struct RunOutput {
+// How a run ended, as summary.json reports it; the rest of the output is its PlanResult.
+struct RunStatus {
   std::string solver;  // "hybrid" or "lbfgs".
   std::string status;
   bool failed = false;
-  std::string message;
-  Trajectory frames;
-  PlanState state;
-  Eigen::VectorXd dmp_parameters;
-  double tau = 0;
-  std::vector<OuterIterationLog> log;
-  double wall_seconds = 0;
   nlohmann::ordered_json details;  // Solver-specific summary entries.
 };
 
-// The fields every optimizer's result shares.
-template <typename Result>
-RunOutput FromResult(const std::string& solver, bool failed, Result result) {
-  RunOutput out;
-  out.solver = solver;
-  out.status = ToString(result.status);
-  out.failed = failed;
-  out.message = std::move(result.message);
-  out.frames = std::move(result.frames);
-  out.state = std::move(result.state);
-  out.dmp_parameters = std::move(result.dmp_parameters);
-  out.tau = result.tau;
-  out.log = std::move(result.log);
-  out.wall_seconds = result.wall_seconds;
-  return out;
+RunStatus StatusOf(const HybridResult& result) {
+  RunStatus run;
+  run.solver = "hybrid";
+  run.status = ToString(result.status);
+  run.failed = result.status == HybridStatus::kFailed;
+  return run;
 }
 
-RunOutput FromHybrid(HybridResult result) {
-  const bool failed = result.status == HybridStatus::kFailed;
-  return FromResult("hybrid", failed, std::move(result));
-}
-
-RunOutput FromLbfgs(LbfgsBaselineResult result) {
-  nlohmann::ordered_json details;
-  details["initial_cost"] = result.initial_cost;
-  details["evaluations"] = result.evaluations;
-  details["restarts"] = result.restarts;
-  details["gradient_max_norm"] = result.gradient_max_norm;
-  const bool failed = result.status == LbfgsBaselineStatus::kFailed;
-  RunOutput out = FromResult("lbfgs", failed, std::move(result));
-  out.details = std::move(details);
-  return out;
+RunStatus StatusOf(const LbfgsBaselineResult& result) {
+  RunStatus run;
+  run.solver = "lbfgs";
+  run.status = ToString(result.status);
+  run.failed = result.status == LbfgsBaselineStatus::kFailed;
+  run.details["initial_cost"] = result.initial_cost;
+  run.details["evaluations"] = result.evaluations;
+  run.details["restarts"] = result.restarts;
+  run.details["gradient_max_norm"] = result.gradient_max_norm;
+  return run;
 }
 
 // `phases`: the hybrid's per-phase columns apply (false for lbfgs: left empty).
@@ -201,7 +180,7 @@ std::string LogCsv(const std::vector<OuterIterationLog>& log, bool phases) {
   return csv.str();
 }
 
-std::string ControllerJson(const PlanProblem& plan, const RunOutput& result) {
+std::string ControllerJson(const PlanProblem& plan, const PlanResult& result) {
   const Dmp dmp(plan.dmp);
   nlohmann::ordered_json json;
   json["kind"] = dmp.periodic() ? "periodic" : "non_periodic";
@@ -215,12 +194,12 @@ std::string ControllerJson(const PlanProblem& plan, const RunOutput& result) {
   return json.dump(2) + "\n";
 }
 
-std::string SummaryJson(const ScenePlan& scene_plan, const Body& body, const RunOutput& result,
-                        const PlanMetrics& metrics) {
+std::string SummaryJson(const ScenePlan& scene_plan, const Body& body, const RunStatus& run,
+                        const PlanResult& result, const PlanMetrics& metrics) {
   const PlanProblem& plan = scene_plan.plan;
   nlohmann::ordered_json json;
-  json["solver"] = result.solver;
-  json["status"] = result.status;
+  json["solver"] = run.solver;
+  json["status"] = run.status;
   if (!result.message.empty()) json["message"] = result.message;
   // For the baseline, an "outer iteration" is one L-BFGS iteration (one row of log.csv).
   json["outer_iterations"] = result.log.size();
@@ -245,7 +224,7 @@ std::string SummaryJson(const ScenePlan& scene_plan, const Body& body, const Run
   json["com_rise"] = metrics.com_rise;
   if (plan.environment != nullptr) json["longest_flight_frames"] = metrics.longest_flight;
   json["tau"] = result.tau;
-  if (!result.details.empty()) json[result.solver] = result.details;
+  if (!run.details.empty()) json[run.solver] = run.details;
   return json.dump(2) + "\n";
 }
 
@@ -334,19 +313,23 @@ int Run() {
   const auto progress = [&](const OuterIterationLog& entry) {
     PrintProgress(entry, total_iterations, &elapsed);
   };
-  RunOutput result;
+  RunStatus run_status;
+  PlanResult result;  // The shared part of either optimizer's result.
   if (lbfgs) {
     StatusOr<LbfgsBaselineResult> run = RunLbfgsBaseline(plan, lbfgs_options, start, progress);
     if (!run.ok()) return Fail(run.status().message());
-    result = FromLbfgs(std::move(run).value());
+    run_status = StatusOf(run.value());
+    result = std::move(run).value();
   } else {
     StatusOr<HybridResult> run = RunHybridOptimizer(plan, options, start, progress);
     if (!run.ok()) return Fail(run.status().message());
-    result = FromHybrid(std::move(run).value());
+    run_status = StatusOf(run.value());
+    result = std::move(run).value();
   }
   const PlanMetrics metrics = ComputePlanMetrics(plan, result.frames, result.state);
 
-  const std::string summary = SummaryJson(*scene_plan.value(), body.value(), result, metrics);
+  const std::string summary =
+      SummaryJson(*scene_plan.value(), body.value(), run_status, result, metrics);
   const Status written = WriteFilesAtomically({
       {FLAGS_out + "/trajectory.csv", TrajectoryToCsv(plan, result.frames, metrics.clearance)},
       {FLAGS_out + "/controller.json", ControllerJson(plan, result)},
@@ -355,9 +338,9 @@ int Run() {
   });
   if (!written.ok()) return Fail(written.message());
   std::printf("%s: %s (%s) after %zu iterations, %.1f s\n%s", FLAGS_out.c_str(),
-              result.status.c_str(), result.solver.c_str(), result.log.size(),
+              run_status.status.c_str(), run_status.solver.c_str(), result.log.size(),
               result.wall_seconds, summary.c_str());
-  return result.failed ? 2 : 0;
+  return run_status.failed ? 2 : 0;
 }
 
 }  // namespace
