@@ -11,8 +11,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <system_error>
 #include <iostream>
 #include <sstream>
 
@@ -25,6 +23,7 @@
 #include "core/binary_io.h"
 #include "core/body_file.h"
 #include "core/mesh_import.h"
+#include "core/output_folder.h"
 #include "core/precompute.h"
 #include "core/scene.h"
 #include "core/scene_schema.h"
@@ -250,11 +249,8 @@ int Run() {
   if (FLAGS_scene.empty()) return Fail("--scene is required (see --helpscene)");
   if (FLAGS_out.empty()) return Fail("--out is required");
   // Before any work: a run must not end in an output folder it cannot write.
-  std::error_code folder_error;
-  std::filesystem::create_directories(FLAGS_out, folder_error);
-  if (folder_error || !std::filesystem::is_directory(FLAGS_out))
-    return Fail(FLAGS_out + ": cannot create the output folder" +
-                (folder_error ? " (" + folder_error.message() + ")" : std::string()));
+  if (Status folder = CreateOutputFolder(FLAGS_out); !folder.ok())
+    return Fail("--out: " + folder.message());
   StatusOr<ModelKind> model_kind = ParseModelKind(FLAGS_model);
   if (!model_kind.ok()) return Fail("--model: " + model_kind.status().message());
   StatusOr<Scene> scene = LoadScene(FLAGS_scene);

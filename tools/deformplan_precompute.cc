@@ -6,6 +6,7 @@
 // cubature training → save. Progress lines go to stderr (glog), the summary to stdout. On any
 // error (bad flag value, unreadable mesh, failed stage) the message goes to stderr, the exit
 // code is non-zero, and no output file is written: all outputs are written at the very end.
+// The output files' missing folders are created (with parents) once the flags are valid.
 #include <gflags/gflags.h>
 #include <glog/logging.h>
 
@@ -24,6 +25,7 @@
 #include "core/atomic_file.h"
 #include "core/body_file.h"
 #include "core/body_summary.h"
+#include "core/output_folder.h"
 #include "core/precompute.h"
 #include "core/stage_timer.h"
 #include "core/vtk_export.h"
@@ -95,25 +97,37 @@ Status Apply(const std::string& name, PrecomputeOptions* options,
   return Status::Error(FlagError(name, why));
 }
 
-// An output file's folder must exist before hours of work are spent on it.
-Status CheckOutputPath(const std::string& name, const std::string& path) {
-  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  if (std::filesystem::is_directory(path)) return Status::Error(FlagError(name, "is a directory"));
-  if (!parent.empty() && !std::filesystem::is_directory(parent)) {
-    return Status::Error(FlagError(name, "folder " + parent.string() + " does not exist"));
+// The output file flags that are set, by flag name.
+std::vector<std::pair<std::string, std::string>> OutputPaths() {
+  std::vector<std::pair<std::string, std::string>> paths;
+  for (const auto& [name, path] : {std::pair<std::string, std::string>{"out", FLAGS_out},
+                                   {"summary_json", FLAGS_summary_json},
+                                   {"vtk", FLAGS_vtk}}) {
+    if (!path.empty()) paths.emplace_back(name, path);
+  }
+  return paths;
+}
+
+// Before hours of work are spent: every output file's folder, with its parents, exists.
+Status CreateOutputFolders() {
+  for (const auto& [name, path] : OutputPaths()) {
+    const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+    if (parent.empty()) continue;
+    if (Status status = CreateOutputFolder(parent.string()); !status.ok()) {
+      return Status::Error(FlagError(name, status.message()));
+    }
   }
   return Status::Ok();
 }
 
-// The one place flags become options.
+// The one place flags become options. Creates nothing, so a bad flag leaves no trace.
 StatusOr<PrecomputeOptions> OptionsFromFlags() {
   if (FLAGS_mesh.empty()) return Status::Error("--mesh is required");
   if (FLAGS_out.empty()) return Status::Error("--out is required");
-  for (const auto& [name, path] : {std::pair<std::string, std::string>{"out", FLAGS_out},
-                                   {"summary_json", FLAGS_summary_json},
-                                   {"vtk", FLAGS_vtk}}) {
-    if (path.empty()) continue;
-    if (Status status = CheckOutputPath(name, path); !status.ok()) return status;
+  for (const auto& [name, path] : OutputPaths()) {
+    if (std::filesystem::is_directory(path)) {
+      return Status::Error(FlagError(name, "is a directory"));
+    }
   }
   if (!FLAGS_vtk.empty()) {
     const std::string extension = std::filesystem::path(FLAGS_vtk).extension().string();
@@ -210,6 +224,7 @@ int Fail(const std::string& message) {
 int Run() {
   StatusOr<PrecomputeOptions> options = OptionsFromFlags();
   if (!options.ok()) return Fail(options.status().message());
+  if (Status folders = CreateOutputFolders(); !folders.ok()) return Fail(folders.message());
 
   PrecomputeReport report;
   StatusOr<Body> body = PrecomputeFromFile(FLAGS_mesh, options.value(), &report);

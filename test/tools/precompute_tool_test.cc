@@ -135,16 +135,32 @@ TEST_F(PrecomputeTool, BadFlagValuesFailNamingTheFlag) {
   EXPECT_NE(Run("--out=" + Out("body.bin")).err.find("--mesh is required"), std::string::npos);
   EXPECT_NE(Run("--mesh=" + std::string(kLetterT)).err.find("--out is required"),
             std::string::npos);
-  const ToolRun missing_folder =
-      Run("--mesh=" + std::string(kLetterT) + " --out=" + Out("no/such/folder/body.bin"));
-  EXPECT_NE(missing_folder.exit_code, 0);
-  EXPECT_NE(missing_folder.err.find("--out="), std::string::npos) << missing_folder.err;
+  // Missing output folders are created only once every flag is valid.
+  const ToolRun bad_flag = Run("--mesh=" + std::string(kLetterT) + " --out=" +
+                               Out("no/such/folder/body.bin") + " --modes=0");
+  EXPECT_NE(bad_flag.exit_code, 0);
+  EXPECT_NE(bad_flag.err.find("--modes=0"), std::string::npos) << bad_flag.err;
   EXPECT_TRUE(OutputFolderEmpty());
 }
 
+TEST_F(PrecomputeTool, AnOutputFolderThatCannotBeCreatedFailsNamingTheFlagAndFolder) {
+  const fs::path blocker = dir_ / "blocker";  // A file where a folder of --out would go.
+  std::ofstream(blocker) << "not a folder";
+  const fs::path folder = blocker / "sub";
+  const ToolRun run = Run("--mesh=" + std::string(kLetterT) + " --out=" +
+                          (folder / "body.bin").string() + " " + FastFlags());
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.err.find("--out="), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("cannot create the folder " + folder.string()), std::string::npos)
+      << run.err;
+  EXPECT_TRUE(fs::is_regular_file(blocker));
+}
+
+// The body goes into folders that do not exist yet: the tool creates them.
 TEST_F(PrecomputeTool, LetterTWritesALoadableBodyAndTheSummaryJson) {
   constexpr double kDensity = 640.0;
-  const ToolRun run = Run("--mesh=" + std::string(kLetterT) + " --out=" + Out("letter_t.body") +
+  const std::string body_path = Out("bodies/letter_t/letter_t.body");
+  const ToolRun run = Run("--mesh=" + std::string(kLetterT) + " --out=" + body_path +
                           " --summary_json=" + Out("summary.json") +
                           " --vtk=" + Out("letter_t.vtu") + " --density=640 " + FastFlags());
   ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -152,7 +168,7 @@ TEST_F(PrecomputeTool, LetterTWritesALoadableBodyAndTheSummaryJson) {
   EXPECT_NE(run.out.find("frequencies_hz"), std::string::npos) << run.out;
   EXPECT_TRUE(fs::exists(Out("letter_t.vtu")));
 
-  const StatusOr<Body> body = LoadBody(Out("letter_t.body"));
+  const StatusOr<Body> body = LoadBody(body_path);
   ASSERT_TRUE(body.ok()) << body.status().message();
   EXPECT_EQ(body.value().modes.cols(), 4);
   EXPECT_EQ(body.value().material.density, kDensity);
