@@ -160,8 +160,9 @@ std::string LogCsv(const std::vector<OuterIterationLog>& log, bool phases) {
   csv.precision(10);
   csv << "iteration,total";
   for (PlanTerm term : kAllPlanTerms) csv << "," << ToString(term);
-  csv << ",dmp_cost,contacts,contacts_added,contacts_removed,candidates,tau,qcqp_failures,"
-         "seconds_controller,seconds_forces,seconds_trajectory,seconds_total,event\n";
+  csv << ",dmp_cost,contacts,contacts_added,contacts_removed,self_contacts,candidates,tau,"
+         "qcqp_failures,seconds_controller,seconds_forces,seconds_trajectory,seconds_total,"
+         "event\n";
   for (const OuterIterationLog& e : log) {
     csv << e.iteration << "," << e.total_cost;
     for (PlanTerm term : kAllPlanTerms) {
