@@ -1,5 +1,7 @@
 #include "solvers/controller_step.h"
 
+#include <string>
+
 #include <glog/logging.h>
 
 #include "solvers/dmp_fit.h"
@@ -7,6 +9,11 @@
 namespace deformplan {
 
 bool ControllerStepOptions::IsValid(std::string* why) const {
+  if (first_fit_iterations < 1) {
+    *why = "ControllerStepOptions.first_fit_iterations = " +
+           std::to_string(first_fit_iterations) + " must be >= 1";
+    return false;
+  }
   return init.IsValid(why) && multistart.IsValid(why) && fit.IsValid(why);
 }
 
@@ -52,16 +59,20 @@ Status ControllerStep::Step(int outer_iteration, const Trajectory& frames,
                                 MakeEomFrameData(plan_, state, i, Eigen::VectorXd::Zero(r)),
                                 i == 0);
     const Eigen::VectorXd a = equations.Force(EquationBlocks(frames, i).data()).head(r);
-    controls_.col(i) = (le * a + ld * targets_.col(i)) / (le + ld);
+    controls_.col(i) = a;
+    if (fitted_) controls_.col(i) = (le * a + ld * targets_.col(i)) / (le + ld);
   }
   // W-step: fit D(t; W) to the controls.
   const Eigen::MatrixXd rows = controls_.transpose();  // T × r, row i = q_iᵀ.
   if (multistart_) {
     if (Status s = multistart_->Step(outer_iteration, rows, times_); !s.ok()) return s;
   } else {
-    StatusOr<MinimizerSummary> fit = FitDmp(dmp_, rows, times_, options_.fit, &w_);
+    LbfgsOptions fit_options = options_.fit;
+    if (!fitted_) fit_options.max_iterations = options_.first_fit_iterations;
+    StatusOr<MinimizerSummary> fit = FitDmp(dmp_, rows, times_, fit_options, &w_);
     if (!fit.ok()) return fit.status();
   }
+  fitted_ = true;
   UpdateTargets();
   return Status::Ok();
 }

@@ -23,6 +23,9 @@ struct ControllerStepOptions {
     few.max_iterations = 20;
     return few;
   }();
+  // Non-periodic DMPs: L-BFGS iterations of the first W-step instead of fit.max_iterations
+  // (periodic: multistart.first_step_iterations); ≥ 1.
+  int first_fit_iterations = 100;
 
   bool IsValid(std::string* why) const;
 };
@@ -33,7 +36,10 @@ class ControllerStep {
 
   // Q-step then W-step at outer iteration k: a_i is the u-block of frame i's equations
   // without control (at the current P and f_E), q_i = (λ_EOM a_i + λ_DMP D_i)/(λ_EOM + λ_DMP),
-  // and W is refit to the q_i. Afterwards targets() holds the new D(t_i; W).
+  // and W is refit to the q_i. Afterwards targets() holds the new D(t_i; W). The first Step
+  // takes q_i = a_i (the initial W's D_i are arbitrary, not a controller to stay close to)
+  // and fits W with the first-step iteration counts: W starts as the controller of the
+  // starting trajectory.
   Status Step(int outer_iteration, const Trajectory& frames, const PlanState& state);
 
   const Dmp& dmp() const { return dmp_; }
@@ -55,6 +61,7 @@ class ControllerStep {
   std::unique_ptr<PeriodMultiStart> multistart_;  // Periodic only.
   Eigen::MatrixXd targets_;   // r × T.
   Eigen::MatrixXd controls_;  // r × T.
+  bool fitted_ = false;       // Whether a Step has run.
 };
 
 }  // namespace deformplan

@@ -25,6 +25,9 @@ bool PeriodMultiStartOptions::IsValid(std::string* why) const {
     s << "PeriodMultiStartOptions.prune_window = " << prune_window << " must be >= 1";
   } else if (!(merge_tolerance >= 0.0) || !std::isfinite(merge_tolerance)) {
     s << "PeriodMultiStartOptions.merge_tolerance = " << merge_tolerance << " must be finite, >= 0";
+  } else if (first_step_iterations < 1) {
+    s << "PeriodMultiStartOptions.first_step_iterations = " << first_step_iterations
+      << " must be >= 1";
   } else if (!lbfgs.IsValid(&lbfgs_why)) {
     s << "PeriodMultiStartOptions.lbfgs: " << lbfgs_why;
   } else {
@@ -66,10 +69,12 @@ Status PeriodMultiStart::Step(int outer_iteration, const Eigen::MatrixXd& target
   }
   last_iteration_ = outer_iteration;
   if (!first_step && outer_iteration % options_.restart_interval != 0) {
-    return Run(targets, times, &candidates_.front());
+    return Run(targets, times, options_.lbfgs.max_iterations, &candidates_.front());
   }
+  const int iterations =
+      first_step ? options_.first_step_iterations : options_.lbfgs.max_iterations;
   for (PeriodCandidate& candidate : candidates_) {
-    const Status status = Run(targets, times, &candidate);
+    const Status status = Run(targets, times, iterations, &candidate);
     if (!status.ok()) return status;
   }
   ChooseBest(outer_iteration);
@@ -82,9 +87,11 @@ Status PeriodMultiStart::Step(int outer_iteration, const Eigen::MatrixXd& target
 }
 
 Status PeriodMultiStart::Run(const Eigen::MatrixXd& targets, const Eigen::VectorXd& times,
-                             PeriodCandidate* candidate) const {
+                             int iterations, PeriodCandidate* candidate) const {
+  LbfgsOptions lbfgs = options_.lbfgs;
+  lbfgs.max_iterations = iterations;
   // Every L-BFGS outcome leaves the best point found in w, so only bad input is an error.
-  StatusOr<MinimizerSummary> summary = FitDmp(dmp_, targets, times, options_.lbfgs, &candidate->w);
+  StatusOr<MinimizerSummary> summary = FitDmp(dmp_, targets, times, lbfgs, &candidate->w);
   if (!summary.ok()) return summary.status();
   candidate->cost = summary.value().final_cost;
   return Status::Ok();

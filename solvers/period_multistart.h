@@ -29,6 +29,10 @@ struct PeriodMultiStartOptions {
     few.max_iterations = 5;
     return few;
   }();
+  // L-BFGS iterations per candidate at the first Step instead of lbfgs.max_iterations: that
+  // step fits the starting trajectory's controls from the arbitrary initial W, so a few
+  // iterations would leave the first P-step fighting a controller that fits nothing; ≥ 1.
+  int first_step_iterations = 100;
 
   // False, with the offending field and value in *why, if a field is out of range.
   bool IsValid(std::string* why) const;
@@ -73,7 +77,7 @@ class PeriodMultiStart {
   const std::vector<PeriodCandidate>& candidates() const { return candidates_; }
 
  private:
-  Status Run(const Eigen::MatrixXd& targets, const Eigen::VectorXd& times,
+  Status Run(const Eigen::MatrixXd& targets, const Eigen::VectorXd& times, int iterations,
              PeriodCandidate* candidate) const;
   // Sorts by cost, marks the front as chosen at outer_iteration.
   void ChooseBest(int outer_iteration);

@@ -106,6 +106,19 @@ TEST(PeriodMultiStart, FirstStepRunsEveryCandidateWhateverTheIteration) {
   EXPECT_EQ(multistart.candidates().front().last_chosen, 7);
 }
 
+TEST(PeriodMultiStart, FirstStepFitsLongerThanTheLaterSteps) {
+  const Dmp dmp = SmallDmp();
+  const Targets targets(2 * M_PI / 1.1);
+  PeriodMultiStartOptions short_first;
+  short_first.first_step_iterations = short_first.lbfgs.max_iterations;
+  PeriodMultiStart quick(dmp, short_first, dmp.InitialParameters({}));
+  PeriodMultiStart thorough(dmp, PeriodMultiStartOptions(), dmp.InitialParameters({}));
+  ASSERT_TRUE(quick.Step(0, targets.values, targets.times).ok());
+  ASSERT_TRUE(thorough.Step(0, targets.values, targets.times).ok());
+  EXPECT_LT(thorough.best_cost(), 0.5 * quick.best_cost())
+      << "thorough " << thorough.best_cost() << " quick " << quick.best_cost();
+}
+
 TEST(PeriodMultiStart, RejectsMalformedTargets) {
   const Dmp dmp = SmallDmp();
   PeriodMultiStart multistart(dmp, PeriodMultiStartOptions(), dmp.InitialParameters({}));
@@ -163,6 +176,12 @@ TEST(PeriodMultiStartOptions, RejectsNegativeMergeTolerance) {
   PeriodMultiStartOptions options;
   options.merge_tolerance = -1e-3;
   ExpectRejected(options, "merge_tolerance");
+}
+
+TEST(PeriodMultiStartOptions, RejectsZeroFirstStepIterations) {
+  PeriodMultiStartOptions options;
+  options.first_step_iterations = 0;
+  ExpectRejected(options, "first_step_iterations");
 }
 
 TEST(PeriodMultiStartOptions, RejectsInvalidLbfgsOptions) {
