@@ -72,8 +72,12 @@ Status ControllerStep::Step(int outer_iteration, const Trajectory& frames,
     StatusOr<MinimizerSummary> fit = FitDmp(dmp_, rows, times_, fit_options, &w_);
     if (!fit.ok()) return fit.status();
   }
-  fitted_ = true;
   UpdateTargets();
+  if (!fitted_) {
+    VLOG(1) << "first W-step: |a| = " << controls_.norm() << " N, |a - D| = "
+            << (controls_ - targets_).norm() << " N over " << plan_.num_frames << " frames";
+  }
+  fitted_ = true;
   return Status::Ok();
 }
 

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include <ceres/first_order_function.h>
+#include <Eigen/QR>
 #include <glog/logging.h>
 
 namespace deformplan {
@@ -52,6 +53,23 @@ double DmpFitCost(const Dmp& dmp, const Eigen::MatrixXd& targets, const Eigen::V
   return cost;
 }
 
+void SolveDmpOutputWeights(const Dmp& dmp, const Eigen::MatrixXd& targets,
+                           const Eigen::VectorXd& times, Eigen::VectorXd* w) {
+  CHECK_EQ(targets.rows(), times.size());
+  CHECK_EQ(targets.cols(), dmp.num_outputs());
+  CHECK_EQ(w->size(), dmp.num_parameters());
+  const int n = dmp.num_neurons(), r = dmp.num_outputs();
+  Eigen::MatrixXd basis_matrix(times.size(), n);  // Φ, T × N.
+  DmpBasis basis;
+  for (int i = 0; i < times.size(); ++i) {
+    dmp.EvaluateBasis(*w, times[i], &basis);
+    basis_matrix.row(i) = basis.phi.transpose();
+  }
+  const Eigen::MatrixXd beta_transpose =  // N × r.
+      basis_matrix.completeOrthogonalDecomposition().solve(targets);
+  for (int k = 0; k < n; ++k) w->segment(dmp.beta_index(k), r) = beta_transpose.row(k).transpose();
+}
+
 StatusOr<MinimizerSummary> FitDmp(const Dmp& dmp, const Eigen::MatrixXd& targets,
                                   const Eigen::VectorXd& times, const LbfgsOptions& options,
                                   Eigen::VectorXd* w) {
@@ -66,7 +84,14 @@ StatusOr<MinimizerSummary> FitDmp(const Dmp& dmp, const Eigen::MatrixXd& targets
     s << "FitDmp: w has " << w->size() << " entries, the DMP has " << dmp.num_parameters()
       << " parameters";
   } else {
-    return MinimizeLbfgs(DmpFitFunction(dmp, targets, times), options, w);
+    SolveDmpOutputWeights(dmp, targets, times, w);
+    StatusOr<MinimizerSummary> summary =
+        MinimizeLbfgs(DmpFitFunction(dmp, targets, times), options, w);
+    if (summary.ok()) {
+      SolveDmpOutputWeights(dmp, targets, times, w);
+      summary.value().final_cost = DmpFitCost(dmp, targets, times, *w, nullptr);
+    }
+    return summary;
   }
   return Status::Error(s.str());
 }

@@ -17,7 +17,16 @@ namespace deformplan {
 double DmpFitCost(const Dmp& dmp, const Eigen::MatrixXd& targets, const Eigen::VectorXd& times,
                   const Eigen::Ref<const Eigen::VectorXd>& w, Eigen::VectorXd* gradient);
 
-// Runs L-BFGS on C_DMP from *w (updated in place). Fails, naming the argument, when targets is
+// Sets the output weights β of *w to their least-squares optimum for its α, μ (and τ): D is
+// linear in β, D(t_i) = Σ_n β_n φ_n(t_i), so with Φ the T × N basis matrix the optimum
+// solves min |targets − Φ Bᵀ|² (B = [β_0 … β_{N−1}], minimum-norm where Φ is rank deficient).
+// C_DMP never increases. CHECKs the sizes.
+void SolveDmpOutputWeights(const Dmp& dmp, const Eigen::MatrixXd& targets,
+                           const Eigen::VectorXd& times, Eigen::VectorXd* w);
+
+// Runs L-BFGS on C_DMP from *w (updated in place), with β solved exactly before and after (L-BFGS
+// alone needs many iterations for the β block, which is a linear least-squares problem; a few
+// iterations from an arbitrary W then leave most of the controls unfitted). Fails, naming the argument, when targets is
 // not T × r with r = dmp.num_outputs(), times is not T long, T = 0, or *w has the wrong size.
 StatusOr<MinimizerSummary> FitDmp(const Dmp& dmp, const Eigen::MatrixXd& targets,
                                   const Eigen::VectorXd& times, const LbfgsOptions& options,

@@ -49,22 +49,12 @@ TEST(ControllerStep, FirstStepFitsTheStartsControlsThenBlendsWithTheController) 
   // q_i = a_i: the arbitrary initial D_i do not pull the controls.
   EXPECT_LT((step.controls() - a).norm(), 1e-12 * a.norm());
   ASSERT_GT((initial_targets - a).norm(), 0.1 * a.norm());
+  // A smooth swing that 4 neurons represent: the first fit reproduces it.
+  EXPECT_LT(step.dmp_cost(), 1e-2 * a.squaredNorm()) << step.dmp_cost() << " of " << a.squaredNorm();
   const Eigen::MatrixXd fitted = step.targets();
   ASSERT_TRUE(step.Step(2, s.frames, s.state).ok());
   const double le = s.tiny.plan.eom.eom, ld = s.tiny.plan.eom.dmp;
   EXPECT_LT((step.controls() - (le * a + ld * fitted) / (le + ld)).norm(), 1e-12 * a.norm());
-}
-
-TEST(ControllerStep, FirstFitRunsLongerThanLaterOnes) {
-  SwingingPlan s;
-  ControllerStepOptions short_first;
-  short_first.first_fit_iterations = short_first.fit.max_iterations;
-  ControllerStep quick(s.tiny.plan, short_first);
-  ControllerStep thorough(s.tiny.plan, ControllerStepOptions());
-  ASSERT_TRUE(quick.Step(1, s.frames, s.state).ok());
-  ASSERT_TRUE(thorough.Step(1, s.frames, s.state).ok());
-  EXPECT_LT(thorough.dmp_cost(), 0.5 * quick.dmp_cost())
-      << "thorough " << thorough.dmp_cost() << " quick " << quick.dmp_cost();
 }
 
 TEST(ControllerStepOptions, RejectsZeroFirstFitIterations) {

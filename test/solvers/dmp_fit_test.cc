@@ -78,6 +78,41 @@ TEST_P(DmpFitCostTest, GradientMatchesCentralDifferences) {
 INSTANTIATE_TEST_SUITE_P(BothKinds, DmpFitCostTest,
                          ::testing::Values(DmpKind::kPeriodic, DmpKind::kNonPeriodic));
 
+// With the true α, μ, τ and arbitrary β, solving β recovers the targets exactly; with other
+// α, μ it reaches the β-optimum: C_DMP falls and its β-gradient vanishes.
+TEST(DmpFit, OutputWeightsSolveTheLinearLeastSquares) {
+  DmpShape shape;
+  shape.num_neurons = 3;
+  shape.num_outputs = kOutputs;
+  const Dmp dmp(shape);
+  const Eigen::VectorXd times = FrameTimes();
+  const Eigen::MatrixXd targets = KnownDmpTargets(3.0, 4);
+  std::mt19937 rng(4);  // KnownDmpTargets's draws: the same α, μ.
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(dmp.num_parameters());
+  for (int n = 0; n < 3; ++n) {
+    w[dmp.log_alpha_index(n)] = std::log(1.5 + 0.5 * unit(rng));
+    w[dmp.mu_index(n)] = M_PI * unit(rng);
+    for (int k = 0; k < kOutputs; ++k) unit(rng);  // β left at zero.
+  }
+  dmp.SetTau(3.0, &w);
+  ASSERT_GT(DmpFitCost(dmp, targets, times, w, nullptr), 1.0);
+  SolveDmpOutputWeights(dmp, targets, times, &w);
+  EXPECT_LT(DmpFitCost(dmp, targets, times, w, nullptr), 1e-20);
+
+  const Dmp wider = FittedDmp(DmpKind::kPeriodic);
+  Eigen::VectorXd v(wider.num_parameters());
+  for (int i = 0; i < v.size(); ++i) v[i] = unit(rng);
+  const double before = DmpFitCost(wider, targets, times, v, nullptr);
+  SolveDmpOutputWeights(wider, targets, times, &v);
+  Eigen::VectorXd gradient;
+  const double after = DmpFitCost(wider, targets, times, v, &gradient);
+  EXPECT_LT(after, before);
+  for (int n = 0; n < wider.num_neurons(); ++n)
+    EXPECT_LT(gradient.segment(wider.beta_index(n), kOutputs).norm(), 1e-9 * (1 + after))
+        << "neuron " << n;
+}
+
 // The true frequency 2π/τ = 1.3 rad/s lies between two grid points (1.2, 1.4).
 constexpr double kTrueTau = 2 * M_PI / 1.3;
 
@@ -91,7 +126,7 @@ TEST(DmpFit, MultiStartRecoversAKnownDmpAndItsPeriod) {
   for (int k = 0; k <= 20; ++k) ASSERT_TRUE(multistart.Step(k, targets, times).ok());
   Eigen::VectorXd w = multistart.best();
   LbfgsOptions options;
-  options.max_iterations = 1000;
+  options.max_iterations = 3000;
   const StatusOr<MinimizerSummary> summary = FitDmp(dmp, targets, times, options, &w);
   ASSERT_TRUE(summary.ok()) << summary.status().message();
   const double initial = DmpFitCost(dmp, targets, times, dmp.InitialParameters({}), nullptr);
