@@ -30,8 +30,9 @@ class StepEquations {
   StepEquations(const ReducedModel& model, const EomWeights& weights, double time_step,
                 const Eigen::VectorXd& control, const Eigen::VectorXd& current,
                 const Eigen::VectorXd& previous, const std::vector<int>& contacts,
-                const Eigen::Matrix3Xd& forces)
-      : residual_(model, weights, EomFrameData{time_step, control, contacts, forces}, false),
+                const Eigen::Matrix3Xd& forces, const GeneralizedForce* external_force)
+      : residual_(model, weights,
+                  EomFrameData{time_step, control, contacts, forces, external_force}, false),
         current_(current),
         previous_(previous) {}
 
@@ -170,7 +171,8 @@ std::string ForwardSimulationResult::BriefReport() const {
 StatusOr<ForwardSimulator> ForwardSimulator::Create(const ReducedModel& model,
                                                     const Environment& environment,
                                                     const ForwardSimulationOptions& options,
-                                                    std::vector<int> contact_candidates) {
+                                                    std::vector<int> contact_candidates,
+                                                    const GeneralizedForce* external_force) {
   std::string why;
   if (!options.IsValid(&why)) return Status::Error(why);
   for (int v : contact_candidates)
@@ -178,14 +180,17 @@ StatusOr<ForwardSimulator> ForwardSimulator::Create(const ReducedModel& model,
       return Status::Error("ForwardSimulator: contact candidate " + std::to_string(v) +
                            " is not a vertex index in [0, " + std::to_string(model.num_vertices()) +
                            ")");
-  return ForwardSimulator(model, environment, options, std::move(contact_candidates));
+  return ForwardSimulator(model, environment, options, std::move(contact_candidates),
+                          external_force);
 }
 
 ForwardSimulator::ForwardSimulator(const ReducedModel& model, const Environment& environment,
                                    const ForwardSimulationOptions& options,
-                                   std::vector<int> contact_candidates)
+                                   std::vector<int> contact_candidates,
+                                   const GeneralizedForce* external_force)
     : model_(&model),
       environment_(&environment),
+      external_force_(external_force),
       options_(options),
       candidates_(std::move(contact_candidates)) {
   weights_.eom = 1.0;
@@ -253,7 +258,7 @@ SimulationStep ForwardSimulator::Step(const StepInput& input, Eigen::VectorXd* p
   SimulationStep step;
   auto equations = [&](const std::vector<int>& contacts, const Eigen::Matrix3Xd& forces) {
     return StepEquations(*model_, weights_, options_.time_step, input.control, input.current,
-                         input.previous, contacts, forces);
+                         input.previous, contacts, forces, external_force_);
   };
 
   // Free motion first, from the constant-velocity guess.

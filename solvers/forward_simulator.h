@@ -1,6 +1,7 @@
 // Open-loop forward simulation of the reduced dynamics (method.md §4: "forward simulation with
 // q(t) = D(t) runs in real time on the reduced model"): replays a controller step by step, with
-// Coulomb friction contact against the static environment.
+// Coulomb friction contact against the static environment and an optional trajectory-dependent
+// external force such as fluid drag.
 #ifndef DEFORMPLAN_SOLVERS_FORWARD_SIMULATOR_H_
 #define DEFORMPLAN_SOLVERS_FORWARD_SIMULATOR_H_
 
@@ -11,6 +12,7 @@
 
 #include "core/dmp.h"
 #include "core/environment.h"
+#include "core/generalized_force.h"
 #include "core/reduced_model.h"
 #include "core/status.h"
 #include "residuals/eom_residual.h"
@@ -80,8 +82,9 @@ struct ForwardSimulationResult {
 
 // Each step finds p_{i+1} with
 //   g(p_{i+1}, f) = Σ_k m_k (∂v_k/∂p)ᵀ (v_k(p_{i+1}) − 2 v_k(p_i) + v_k(p_{i−1})) / h²
-//                   + ∇P(p_{i+1}) − [q(t_i); 0] − Σ_j (∂v_j/∂p)ᵀ f_j = 0,
-// the C_EOM equations of the frame (EomResidual with the control applied in full), and contact
+//                   + ∇P(p_{i+1}) − [q(t_i); 0] − Σ_j (∂v_j/∂p)ᵀ f_j − Q(p_{i+1}, p_i) = 0,
+// the C_EOM equations of the frame (EomResidual with the control applied in full; Q the
+// optional external force, zero without one), and contact
 // forces f_j in the friction cones of the contact vertices. Minimizing |g|² over f alone would
 // not produce friction (for a sliding block f_t = 0 already gives g = 0 at the free-sliding
 // p_{i+1}), so the forces come from the Gauss principle instead: with H = ∂g/∂p and
@@ -96,16 +99,20 @@ struct ForwardSimulationResult {
 // discretization is implicit (backward) Euler: contacts are inelastic and elastic vibrations
 // are damped numerically.
 //
-// Holds pointers to `model` and `environment`, which must outlive it. Run is const and keeps
+// Holds pointers to `model`, `environment` and the external force, which must outlive it. Run is const and keeps
 // its scratch local, so one instance may run several simulations concurrently.
 class ForwardSimulator {
  public:
   // `contact_candidates`: the vertices that may touch the environment (e.g. the surface
-  // vertices); empty = every model vertex. Errors on invalid options or candidates.
+  // vertices); empty = every model vertex. `external_force`: Q(p_{i+1}, p_i) added to every
+  // step, e.g. a FluidDrag built with the same time step (a swimmer: pair it with an empty
+  // Environment, which never makes contacts); null for none. Not owned. Errors on invalid
+  // options or candidates.
   static StatusOr<ForwardSimulator> Create(const ReducedModel& model,
                                            const Environment& environment,
                                            const ForwardSimulationOptions& options,
-                                           std::vector<int> contact_candidates = {});
+                                           std::vector<int> contact_candidates = {},
+                                           const GeneralizedForce* external_force = nullptr);
 
   // Simulates `num_steps` steps from p_0 (n) with p_{−1} = `p_previous` (n); a body starting
   // at rest has p_previous = p_0, one moving at velocity v has p_previous ≈ p_0 − h v. The
@@ -119,13 +126,15 @@ class ForwardSimulator {
 
  private:
   ForwardSimulator(const ReducedModel& model, const Environment& environment,
-                   const ForwardSimulationOptions& options, std::vector<int> contact_candidates);
+                   const ForwardSimulationOptions& options, std::vector<int> contact_candidates,
+                   const GeneralizedForce* external_force);
 
   struct StepInput;
   SimulationStep Step(const StepInput& input, Eigen::VectorXd* p_next) const;
 
   const ReducedModel* model_;
   const Environment* environment_;
+  const GeneralizedForce* external_force_;  // Null for none.
   ForwardSimulationOptions options_;
   std::vector<int> candidates_;
   EomWeights weights_;  // λ_EOM = 1, λ_DMP ≫ 1; kinetic sum over all vertices, unit weights.
