@@ -12,7 +12,11 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <gflags/gflags.h>
 #include <glog/logging.h>
@@ -27,6 +31,7 @@
 #include "core/precompute.h"
 #include "core/scene.h"
 #include "core/scene_schema.h"
+#include "solvers/controller_replay.h"
 #include "solvers/hybrid_optimizer.h"
 #include "solvers/initial_guess.h"
 #include "solvers/lbfgs_baseline.h"
@@ -50,6 +55,12 @@ DEFINE_int32(patience, 5, "Outer iterations over which --relative_tolerance is m
 DEFINE_string(initial_trajectory, "",
               "Start from this trajectory.csv (an earlier run's, or a hand-made guess) instead of "
               "the scene's initial.guess.");
+DEFINE_bool(replay, false,
+            "After optimizing, replay the controller open loop (forward simulation from p_0 "
+            "driven by the DMP, with the scene's contact or drag) and report in summary.json "
+            "how far it stays from the plan; writes replay.csv when every step completes. "
+            "Experimental: on the shipped RS scenes the simulator's Newton fails after a few "
+            "steps (README).");
 DEFINE_int32(lbfgs_iterations, 1000, "--solver=lbfgs: L-BFGS iterations in all (> 0).");
 DEFINE_int32(lbfgs_run, 25, "--solver=lbfgs: L-BFGS iterations between contact-set updates, "
                             "each of which restarts L-BFGS (> 0).");
@@ -197,8 +208,10 @@ std::string ControllerJson(const PlanProblem& plan, const PlanResult& result) {
   return json.dump(2) + "\n";
 }
 
+// `replay`: null when --replay=false.
 std::string SummaryJson(const ScenePlan& scene_plan, const Body& body, const RunStatus& run,
-                        const PlanResult& result, const PlanMetrics& metrics) {
+                        const PlanResult& result, const PlanMetrics& metrics,
+                        const ControllerReplay* replay) {
   const PlanProblem& plan = scene_plan.plan;
   nlohmann::ordered_json json;
   json["solver"] = run.solver;
@@ -228,6 +241,14 @@ std::string SummaryJson(const ScenePlan& scene_plan, const Body& body, const Run
   if (plan.environment != nullptr) json["longest_flight_frames"] = metrics.longest_flight;
   json["tau"] = result.tau;
   if (!run.details.empty()) json[run.solver] = run.details;
+  if (replay != nullptr) {
+    json["replay"] = {{"steps", replay->frames.cols() - 1},
+                      {"all_converged", replay->all_converged},
+                      {"final_com_gap", replay->final_com_gap},
+                      {"max_com_gap", replay->max_com_gap},
+                      {"replay_travel", replay->replay_travel},
+                      {"plan_travel", replay->plan_travel}};
+  }
   return json.dump(2) + "\n";
 }
 
@@ -326,16 +347,29 @@ int Run() {
     result = std::move(run).value();
   }
   const PlanMetrics metrics = ComputePlanMetrics(plan, result.frames, result.state);
+  std::optional<ControllerReplay> replay;
+  if (FLAGS_replay) {
+    StatusOr<ControllerReplay> run = ReplayController(plan, result.dmp_parameters, result.frames);
+    if (!run.ok()) return Fail("--replay: " + run.status().message());
+    replay = std::move(run).value();
+    std::printf("replay: %s; centre of mass %.4f m from the plan's at the end (max %.4f m), "
+                "travel %.4f m (plan %.4f m)\n",
+                replay->report.c_str(), replay->final_com_gap, replay->max_com_gap,
+                replay->replay_travel, replay->plan_travel);
+  }
 
-  const std::string summary =
-      SummaryJson(*scene_plan.value(), body.value(), run_status, result, metrics);
-  const Status written = WriteFilesAtomically({
+  const std::string summary = SummaryJson(*scene_plan.value(), body.value(), run_status, result,
+                                          metrics, replay ? &*replay : nullptr);
+  std::vector<std::pair<std::string, std::string>> files = {
       {FLAGS_out + "/trajectory.csv", TrajectoryToCsv(plan, result.frames, metrics.clearance)},
       {FLAGS_out + "/start.csv", TrajectoryToCsv(plan, start, {})},
       {FLAGS_out + "/controller.json", ControllerJson(plan, result)},
       {FLAGS_out + "/log.csv", LogCsv(result.log, /*phases=*/!lbfgs)},
       {FLAGS_out + "/summary.json", summary},
-  });
+  };
+  if (replay && replay->frames.cols() == plan.num_frames + 1)
+    files.push_back({FLAGS_out + "/replay.csv", TrajectoryToCsv(plan, replay->frames, {})});
+  const Status written = WriteFilesAtomically(files);
   if (!written.ok()) return Fail(written.message());
   std::printf("%s: %s (%s) after %zu iterations, %.1f s\n%s", FLAGS_out.c_str(),
               run_status.status.c_str(), run_status.solver.c_str(), result.log.size(),
