@@ -70,6 +70,7 @@ class PeriodMultiStart {
   // targets.
   Status Step(int outer_iteration, const Eigen::MatrixXd& targets, const Eigen::VectorXd& times);
 
+  // The best candidate's W and C_DMP (before the first Step: the first grid candidate, cost ∞).
   const Eigen::VectorXd& best() const { return candidates_.front().w; }
   double best_cost() const { return candidates_.front().cost; }
   int num_candidates() const { return static_cast<int>(candidates_.size()); }
