@@ -1,4 +1,6 @@
-# One gtest executable per test file; test/<folder>/<unit>_test.cc tests <folder>/<unit>.{h,cc}.
+# One gtest executable per source folder: test/<folder>/<unit>_test.cc tests <folder>/<unit>.{h,cc}
+# and is linked into <folder>'s binary (core's sub-folders each have their own, e.g.
+# core_mesh_tests); gtest_discover_tests lists every case to ctest as <folder>/<Suite>.<Case>.
 include(GoogleTest)
 add_library(deformplan_test_main STATIC test_main.cc)
 target_link_libraries(deformplan_test_main PUBLIC GTest::gtest GTest::gmock glog::glog)
@@ -6,25 +8,6 @@ target_link_libraries(deformplan_test_main PUBLIC GTest::gtest GTest::gmock glog
 # Test data: assimp-testmodels' folder and the project's own source tree.
 set(DEFORMPLAN_ASSIMP_MODELS "/usr/share/assimp/models" CACHE PATH "assimp-testmodels folder")
 
-function(add_project_test source)
-  get_filename_component(name ${source} NAME_WE)
-  get_filename_component(dir ${source} DIRECTORY)
-  get_filename_component(folder ${dir} NAME)
-  set(target ${folder}_${name})
-  add_executable(${target} ${source})
-  target_link_libraries(${target} PRIVATE deformplan_test_main deformplan_solvers deformplan_warnings)
-  target_compile_definitions(${target} PRIVATE
-    DEFORMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    DEFORMPLAN_BINARY_DIR="${PROJECT_BINARY_DIR}"
-    DEFORMPLAN_ASSIMP_MODELS="${DEFORMPLAN_ASSIMP_MODELS}")
-  gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST TEST_PREFIX "${folder}/" PROPERTIES TIMEOUT 600)
-endfunction()
-
-file(GLOB DEFORMPLAN_TEST_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cc
-     ${CMAKE_CURRENT_SOURCE_DIR}/residuals/*_test.cc
-     ${CMAKE_CURRENT_SOURCE_DIR}/solvers/*_test.cc
-     ${CMAKE_CURRENT_SOURCE_DIR}/tools/*_test.cc)
 # Tests named *_ipopt_test.cc compare against Ipopt (test-only dependency, pkg-config `ipopt`);
 # they are skipped when Ipopt is not installed.
 find_package(PkgConfig QUIET)
@@ -33,14 +16,36 @@ if(PkgConfig_FOUND)
 endif()
 if(NOT TARGET PkgConfig::IPOPT)
   message(STATUS "deformplan: Ipopt not found; skipping the *_ipopt_test.cc reference tests")
-  list(FILTER DEFORMPLAN_TEST_SOURCES EXCLUDE REGEX "_ipopt_test\\.cc$")
 endif()
-foreach(source ${DEFORMPLAN_TEST_SOURCES})
-  add_project_test(${source})
-  if(source MATCHES "_ipopt_test\\.cc$")
-    get_filename_component(name ${source} NAME_WE)
-    get_filename_component(dir ${source} DIRECTORY)
-    get_filename_component(folder ${dir} NAME)
-    target_link_libraries(${folder}_${name} PRIVATE PkgConfig::IPOPT)
+
+# deformplan_add_tests(<folder relative to test/> <library>)
+function(deformplan_add_tests folder library)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
+  if(NOT TARGET PkgConfig::IPOPT)
+    list(FILTER sources EXCLUDE REGEX "_ipopt_test\\.cc$")
   endif()
+  if(NOT sources)
+    return()
+  endif()
+  string(REPLACE "/" "_" target "${folder}_tests")
+  add_executable(${target} ${sources})
+  target_link_libraries(${target} PRIVATE deformplan_test_main ${library} deformplan_warnings)
+  if(TARGET PkgConfig::IPOPT AND sources MATCHES "_ipopt_test\\.cc")
+    target_link_libraries(${target} PRIVATE PkgConfig::IPOPT)
+  endif()
+  target_compile_definitions(${target} PRIVATE
+    DEFORMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    DEFORMPLAN_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    DEFORMPLAN_ASSIMP_MODELS="${DEFORMPLAN_ASSIMP_MODELS}")
+  gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST TEST_PREFIX "${folder}/"
+                       PROPERTIES TIMEOUT 600)
+endfunction()
+
+# Core's tests link the whole of core: fixtures in test/testing/ build bodies end to end.
+foreach(folder base math control mesh fem model world cubature body scene)
+  deformplan_add_tests(core/${folder} deformplan_core)
 endforeach()
+deformplan_add_tests(residuals deformplan_residuals)
+deformplan_add_tests(solvers deformplan_solvers)
+deformplan_add_tests(tools deformplan_solvers)
+deformplan_add_tests(layering deformplan_core_base)

@@ -18,8 +18,8 @@
 #include <utility>
 #include <vector>
 
-#include "core/box_tet_mesh.h"
-#include "core/cubature.h"
+#include "core/mesh/box_tet_mesh.h"
+#include "core/cubature/cubature.h"
 #include "test/testing/benchmark_main.h"
 
 namespace deformplan {

@@ -4,7 +4,7 @@
 // setup is in the name and label. Run:
 //   build/test/benchmarks/deformplan_cubature_sizes_benchmark
 //
-// Both bodies go through the precompute pipeline (core/precompute.h: FEM with linear tets,
+// Both bodies go through the precompute pipeline (core/body/precompute.h: FEM with linear tets,
 // r linear modes, 20 modal derivatives in the fast path's basis, the "reconstruction" element
 // set) and are evaluated by the RS model on that set (RsModel::CreateFast), as the optimizer
 // evaluates them. Trainer: greedy NNLS scoring 1000 random candidates per step (the body
@@ -19,7 +19,7 @@
 // material, r = 12. Kinetic set: items are vertices (the kinetic term Σ_j m_j J_jᵀ A_j is a
 // vertex sum), trained on frame triples from BodyKineticFrameSampling.
 //
-// Fish: core/fish_surface.h (0.6 m), TetGen (quality 1.414) when available, else voxel;
+// Fish: core/mesh/fish_surface.h (0.6 m), TetGen (quality 1.414) when available, else voxel;
 // E = 2e4 Pa, ν = 0.45, ρ = 1000 kg/m³ (scenes/swimmer.json), r = 8, no gravity. Drag set:
 // items are the tet mesh's boundary faces, trained on SampleDragPosePairs steps (modal_scale
 // 0.2, modal_rate 1, rotation 1 rad, 0.3 m/s, 1 rad/s, h = 0.05 s) as in drag_benchmark.cc.
@@ -37,15 +37,15 @@
 #include <utility>
 #include <vector>
 
-#include "core/body_cubature.h"
-#include "core/drag_cubature.h"
-#include "core/fish_surface.h"
-#include "core/fluid_drag.h"
-#include "core/kinetic_cubature.h"
-#include "core/mesh_import.h"
-#include "core/precompute.h"
-#include "core/rs_model.h"
-#include "core/surface_patches.h"
+#include "core/body/body_cubature.h"
+#include "core/cubature/drag_cubature.h"
+#include "core/mesh/fish_surface.h"
+#include "core/world/fluid_drag.h"
+#include "core/cubature/kinetic_cubature.h"
+#include "core/mesh/mesh_import.h"
+#include "core/body/precompute.h"
+#include "core/model/rs_model.h"
+#include "core/mesh/surface_patches.h"
 #include "test/testing/benchmark_main.h"
 
 namespace deformplan {

@@ -16,7 +16,7 @@
 #include <memory>
 #include <string>
 
-#include "core/drag_cubature.h"
+#include "core/cubature/drag_cubature.h"
 #include "test/testing/benchmark_main.h"
 #include "test/testing/box_swimmer.h"
 

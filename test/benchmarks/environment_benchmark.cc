@@ -5,10 +5,10 @@
 
 #include <benchmark/benchmark.h>
 
-#include "core/deforming_surface.h"
-#include "core/environment.h"
-#include "core/triangle_distance.h"
-#include "test/core/test_meshes.h"
+#include "core/world/deforming_surface.h"
+#include "core/world/environment.h"
+#include "core/math/triangle_distance.h"
+#include "test/testing/test_meshes.h"
 #include "test/testing/benchmark_main.h"
 
 namespace deformplan {

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "core/mesh_import.h"
+#include "core/mesh/mesh_import.h"
 #include "test/testing/benchmark_main.h"
 
 namespace deformplan {

@@ -12,11 +12,11 @@
 #include <benchmark/benchmark.h>
 #include <glog/logging.h>
 
-#include "core/box_tet_mesh.h"
-#include "core/fem.h"
-#include "core/modal_analysis.h"
-#include "core/modal_derivatives.h"
-#include "core/sparse_spd_solver.h"
+#include "core/mesh/box_tet_mesh.h"
+#include "core/fem/fem.h"
+#include "core/fem/modal_analysis.h"
+#include "core/fem/modal_derivatives.h"
+#include "core/math/sparse_spd_solver.h"
 #include "test/testing/benchmark_main.h"
 
 namespace deformplan {

@@ -19,9 +19,9 @@
 #include <string>
 #include <vector>
 
-#include "core/box_tet_mesh.h"
-#include "core/fem.h"
-#include "core/rs_model.h"
+#include "core/mesh/box_tet_mesh.h"
+#include "core/fem/fem.h"
+#include "core/model/rs_model.h"
 #include "solvers/levenberg_marquardt.h"
 #include "solvers/plan_objective.h"
 #include "test/testing/benchmark_main.h"

@@ -1,4 +1,4 @@
-// The whole precompute pipeline (core/precompute.h) on a real asset at the target size:
+// The whole precompute pipeline (core/body/precompute.h) on a real asset at the target size:
 // /usr/share/assimp/models/3DS/fels.3ds (a rock, 768 triangles) voxelized to about 30k tets,
 // 20 modes, all modal derivatives and the extended basis (the target: < 30 s in total
 // on the 2-core machine); then the same with both cubature sets on a basis of 20 derivatives
@@ -15,7 +15,7 @@
 #include <cstdio>
 #include <string>
 
-#include "core/precompute.h"
+#include "core/body/precompute.h"
 #include "test/testing/benchmark_main.h"
 
 namespace deformplan {

@@ -11,9 +11,9 @@
 #include <benchmark/benchmark.h>
 #include <glog/logging.h>
 
-#include "core/box_tet_mesh.h"
-#include "core/fem.h"
-#include "core/rs_model.h"
+#include "core/mesh/box_tet_mesh.h"
+#include "core/fem/fem.h"
+#include "core/model/rs_model.h"
 #include "test/testing/benchmark_main.h"
 #include "test/testing/polynomial_fields.h"
 

@@ -2,10 +2,10 @@
 // 64 segments (1 986 vertices, 3 968 triangles).
 #include <benchmark/benchmark.h>
 
-#include "core/surface_embedding.h"
-#include "core/tetgen_tetrahedralizer.h"
-#include "core/voxel_tetrahedralizer.h"
-#include "test/core/procedural_surfaces.h"
+#include "core/mesh/surface_embedding.h"
+#include "core/mesh/tetgen_tetrahedralizer.h"
+#include "core/mesh/voxel_tetrahedralizer.h"
+#include "test/testing/procedural_surfaces.h"
 #include "test/testing/benchmark_main.h"
 
 namespace deformplan {

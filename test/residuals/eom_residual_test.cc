@@ -6,9 +6,9 @@
 
 #include <Eigen/Dense>
 
-#include "core/box_tet_mesh.h"
-#include "core/fluid_drag.h"
-#include "core/surface_patches.h"
+#include "core/mesh/box_tet_mesh.h"
+#include "core/world/fluid_drag.h"
+#include "core/mesh/surface_patches.h"
 #include "test/testing/cost_function_checker.h"
 #include "test/testing/rigid_box_body.h"
 #include "test/testing/small_linear_model.h"

@@ -8,7 +8,7 @@
 #include <map>
 #include <vector>
 
-#include "core/box_tet_mesh.h"
+#include "core/mesh/box_tet_mesh.h"
 #include "test/testing/cost_function_checker.h"
 #include "test/testing/small_linear_model.h"
 

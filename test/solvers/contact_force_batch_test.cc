@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "solvers/qcqp_solver.h"
-#include "test/solvers/contact_test_problems.h"
+#include "test/testing/contact_test_problems.h"
 
 namespace deformplan {
 namespace {

@@ -6,7 +6,7 @@
 #include <optional>
 #include <utility>
 
-#include "core/fluid_drag.h"
+#include "core/world/fluid_drag.h"
 #include "solvers/forward_simulator.h"
 #include "test/testing/rigid_box_body.h"
 

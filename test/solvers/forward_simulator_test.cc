@@ -5,7 +5,7 @@
 #include <cmath>
 #include <utility>
 
-#include "core/linear_modal_model.h"
+#include "core/model/linear_modal_model.h"
 #include "test/testing/stiff_box.h"
 
 namespace deformplan {

@@ -9,7 +9,7 @@
 
 #include "solvers/qcqp_problem.h"
 #include "solvers/qcqp_solver.h"
-#include "test/solvers/contact_test_problems.h"
+#include "test/testing/contact_test_problems.h"
 
 namespace deformplan {
 namespace {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "core/fluid_drag.h"
+#include "core/world/fluid_drag.h"
 #include "residuals/eom_residual.h"
 #include "test/testing/box_swimmer.h"
 #include "test/testing/small_linear_model.h"

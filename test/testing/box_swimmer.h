@@ -12,11 +12,11 @@
 #include <memory>
 #include <vector>
 
-#include "core/box_tet_mesh.h"
-#include "core/fem.h"
-#include "core/linear_modal_model.h"
-#include "core/modal_analysis.h"
-#include "core/surface_patches.h"
+#include "core/mesh/box_tet_mesh.h"
+#include "core/fem/fem.h"
+#include "core/model/linear_modal_model.h"
+#include "core/fem/modal_analysis.h"
+#include "core/mesh/surface_patches.h"
 
 namespace deformplan {
 namespace testing_util {

@@ -8,7 +8,7 @@
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 
-#include "core/fem.h"
+#include "core/fem/fem.h"
 
 namespace deformplan {
 namespace testing {

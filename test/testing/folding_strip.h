@@ -9,9 +9,9 @@
 
 #include <glog/logging.h>
 
-#include "core/box_tet_mesh.h"
-#include "core/linear_modal_model.h"
-#include "core/surface_patches.h"
+#include "core/mesh/box_tet_mesh.h"
+#include "core/model/linear_modal_model.h"
+#include "core/mesh/surface_patches.h"
 
 namespace deformplan {
 namespace testing_util {

@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "core/generalized_force.h"
+#include "core/model/generalized_force.h"
 
 namespace deformplan {
 namespace testing_util {

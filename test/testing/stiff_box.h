@@ -11,8 +11,8 @@
 #include <random>
 #include <utility>
 
-#include "core/box_tet_mesh.h"
-#include "core/linear_modal_model.h"
+#include "core/mesh/box_tet_mesh.h"
+#include "core/model/linear_modal_model.h"
 
 namespace deformplan {
 namespace testing_util {

@@ -7,7 +7,7 @@
 #include <memory>
 #include <utility>
 
-#include "core/environment.h"
+#include "core/world/environment.h"
 #include "solvers/plan_problem.h"
 #include "test/testing/small_linear_model.h"
 

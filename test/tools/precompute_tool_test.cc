@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "core/body_file.h"
-#include "core/tet_mesh_stats.h"
-#include "core/tetgen_tetrahedralizer.h"
+#include "core/body/body_file.h"
+#include "core/mesh/tet_mesh_stats.h"
+#include "core/mesh/tetgen_tetrahedralizer.h"
 
 namespace deformplan {
 namespace {

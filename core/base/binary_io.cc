@@ -1,0 +1,97 @@
+#include "core/base/binary_io.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+namespace deformplan {
+
+void BinaryWriter::WriteRaw(const void* data, size_t size) {
+  bytes_.append(static_cast<const char*>(data), size);
+}
+void BinaryWriter::WriteU32(uint32_t value) { WriteRaw(&value, sizeof value); }
+void BinaryWriter::WriteU64(uint64_t value) { WriteRaw(&value, sizeof value); }
+void BinaryWriter::WriteF64(double value) { WriteRaw(&value, sizeof value); }
+void BinaryWriter::WriteString(const std::string& value) {
+  WriteU64(value.size());
+  WriteRaw(value.data(), value.size());
+}
+void BinaryWriter::WriteMatrix(const Eigen::MatrixXd& m) {
+  WriteU64(static_cast<uint64_t>(m.rows()));
+  WriteU64(static_cast<uint64_t>(m.cols()));
+  WriteRaw(m.data(), sizeof(double) * static_cast<size_t>(m.size()));
+}
+void BinaryWriter::WriteIntMatrix(const Eigen::MatrixXi& m) {
+  WriteU64(static_cast<uint64_t>(m.rows()));
+  WriteU64(static_cast<uint64_t>(m.cols()));
+  WriteRaw(m.data(), sizeof(int) * static_cast<size_t>(m.size()));
+}
+
+Status BinaryReader::ReadRaw(const char* field, void* data, size_t size) {
+  if (size > remaining())
+    return Status::Error(std::string("truncated data while reading '") + field + "'");
+  std::memcpy(data, bytes_.data() + offset_, size);
+  offset_ += size;
+  return Status::Ok();
+}
+Status BinaryReader::ReadU32(const char* field, uint32_t* value) {
+  return ReadRaw(field, value, sizeof *value);
+}
+Status BinaryReader::ReadU64(const char* field, uint64_t* value) {
+  return ReadRaw(field, value, sizeof *value);
+}
+Status BinaryReader::ReadF64(const char* field, double* value) {
+  return ReadRaw(field, value, sizeof *value);
+}
+Status BinaryReader::ReadString(const char* field, std::string* value) {
+  uint64_t size = 0;
+  if (Status s = ReadU64(field, &size); !s.ok()) return s;
+  if (size > remaining())
+    return Status::Error(std::string("truncated data while reading '") + field + "'");
+  value->assign(bytes_.data() + offset_, size);
+  offset_ += size;
+  return Status::Ok();
+}
+Status BinaryReader::ReadShape(const char* field, size_t element_size, uint64_t* rows,
+                               uint64_t* cols) {
+  if (Status s = ReadU64(field, rows); !s.ok()) return s;
+  if (Status s = ReadU64(field, cols); !s.ok()) return s;
+  // Divide instead of multiplying so that corrupt, huge sizes cannot overflow the check.
+  if (*rows != 0 && *cols > remaining() / element_size / *rows)
+    return Status::Error(std::string("truncated or corrupt matrix '") + field + "' (" +
+                         std::to_string(*rows) + " x " + std::to_string(*cols) + ")");
+  return Status::Ok();
+}
+Status BinaryReader::ReadMatrix(const char* field, Eigen::MatrixXd* m) {
+  uint64_t rows = 0, cols = 0;
+  if (Status s = ReadShape(field, sizeof(double), &rows, &cols); !s.ok()) return s;
+  m->resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
+  return ReadRaw(field, m->data(), sizeof(double) * rows * cols);
+}
+Status BinaryReader::ReadIntMatrix(const char* field, Eigen::MatrixXi* m) {
+  uint64_t rows = 0, cols = 0;
+  if (Status s = ReadShape(field, sizeof(int), &rows, &cols); !s.ok()) return s;
+  m->resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
+  return ReadRaw(field, m->data(), sizeof(int) * rows * cols);
+}
+
+uint64_t Fnv1a64(const char* data, size_t size) {
+  uint64_t hash = 0xcbf29ce484222325ull;
+  for (size_t i = 0; i < size; ++i) {
+    hash ^= static_cast<unsigned char>(data[i]);
+    hash *= 0x100000001b3ull;
+  }
+  return hash;
+}
+
+StatusOr<std::string> ReadWholeFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Status::Error(path + ": cannot open: " + std::strerror(errno));
+  std::ostringstream contents;
+  contents << in.rdbuf();
+  if (in.bad()) return Status::Error(path + ": read failed");
+  return contents.str();
+}
+
+}  // namespace deformplan

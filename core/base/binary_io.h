@@ -1,0 +1,64 @@
+// Little-endian binary serialization with bounds-checked reads, for the body file.
+#ifndef DEFORMPLAN_CORE_BASE_BINARY_IO_H_
+#define DEFORMPLAN_CORE_BASE_BINARY_IO_H_
+
+#include <cstdint>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "core/base/status.h"
+
+namespace deformplan {
+
+// Appends values to an in-memory byte buffer.
+class BinaryWriter {
+ public:
+  void WriteU32(uint32_t value);
+  void WriteU64(uint64_t value);
+  void WriteF64(double value);
+  void WriteString(const std::string& value);
+  // Rows, columns, then the column-major entries.
+  void WriteMatrix(const Eigen::MatrixXd& m);
+  void WriteIntMatrix(const Eigen::MatrixXi& m);
+
+  const std::string& bytes() const { return bytes_; }
+
+ private:
+  void WriteRaw(const void* data, size_t size);
+  std::string bytes_;
+};
+
+// Reads values back; every read fails cleanly (with the field name) past the end of the data
+// or on an implausible size, instead of reading out of bounds.
+class BinaryReader {
+ public:
+  // `bytes` must outlive the reader.
+  explicit BinaryReader(const std::string& bytes) : bytes_(bytes) {}
+  BinaryReader(std::string&&) = delete;  // A temporary would dangle.
+
+  Status ReadU32(const char* field, uint32_t* value);
+  Status ReadU64(const char* field, uint64_t* value);
+  Status ReadF64(const char* field, double* value);
+  Status ReadString(const char* field, std::string* value);
+  Status ReadMatrix(const char* field, Eigen::MatrixXd* m);
+  Status ReadIntMatrix(const char* field, Eigen::MatrixXi* m);
+
+  size_t remaining() const { return bytes_.size() - offset_; }
+
+ private:
+  Status ReadRaw(const char* field, void* data, size_t size);
+  Status ReadShape(const char* field, size_t element_size, uint64_t* rows, uint64_t* cols);
+  const std::string& bytes_;
+  size_t offset_ = 0;
+};
+
+// FNV-1a 64-bit hash: detects corruption and truncation of a file's payload.
+uint64_t Fnv1a64(const char* data, size_t size);
+
+// Reads a whole file; the error names the file.
+StatusOr<std::string> ReadWholeFile(const std::string& path);
+
+}  // namespace deformplan
+
+#endif  // DEFORMPLAN_CORE_BASE_BINARY_IO_H_

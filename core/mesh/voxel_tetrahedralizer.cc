@@ -1,0 +1,288 @@
+#include "core/mesh/voxel_tetrahedralizer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include <glog/logging.h>
+
+#include "core/mesh/box_tet_mesh.h"
+#include "core/mesh/surface_mesh_validation.h"
+#include "core/math/triangle_box_overlap.h"
+#include "core/mesh/winding_number.h"
+
+namespace deformplan {
+namespace {
+
+// The regular grid: cell (i, j, k) spans origin + h [i, i+1] × [j, j+1] × [k, k+1] and has
+// index i + nx (j + ny k).
+struct Grid {
+  Eigen::Vector3i n;
+  Eigen::Vector3d origin;
+  double h;
+
+  int size() const { return n.prod(); }
+  int Index(int i, int j, int k) const { return i + n.x() * (j + n.y() * k); }
+  Eigen::Vector3i Coordinates(int index) const {
+    return {index % n.x(), (index / n.x()) % n.y(), index / (n.x() * n.y())};
+  }
+  // The cell holding x, clamped into the grid.
+  Eigen::Vector3i CellOf(const Eigen::Vector3d& x) const {
+    const Eigen::Array3i c = ((x - origin) / h).array().floor().cast<int>();
+    return c.max(0).min(n.array() - 1).matrix();
+  }
+  Eigen::Vector3d Center(int index) const {
+    return origin + h * (Coordinates(index).cast<double>().array() + 0.5).matrix();
+  }
+  // Calls visit(neighbour) for each face neighbour of cell `index` inside the grid.
+  template <typename Visit>
+  void ForEachFaceNeighbour(int index, Visit visit) const {
+    const Eigen::Vector3i c = Coordinates(index);
+    const int stride[3] = {1, n.x(), n.x() * n.y()};
+    for (int axis = 0; axis < 3; ++axis) {
+      if (c[axis] > 0) visit(index - stride[axis]);
+      if (c[axis] + 1 < n[axis]) visit(index + stride[axis]);
+    }
+  }
+};
+
+enum CellState : uint8_t { kEmpty = 0, kSurface, kWinding, kBridge };
+
+StatusOr<Grid> MakeGrid(const SurfaceMesh& surface, const VoxelTetrahedralizerOptions& options) {
+  const Eigen::Vector3d lo = surface.vertices.rowwise().minCoeff();
+  const Eigen::Vector3d extent = surface.vertices.rowwise().maxCoeff() - lo;
+  if (!(extent.maxCoeff() > 0)) return Status::Error("surface bounding box has zero extent");
+  Grid grid;
+  grid.h = options.voxel_size > 0 ? options.voxel_size : extent.maxCoeff() / options.resolution;
+  const Eigen::Array3d cells = (extent / grid.h).array().floor() + 1.0;
+  if (cells.prod() > options.max_cells) {
+    return Status::Error("VoxelTetrahedralizerOptions: grid of " + std::to_string(cells.prod()) +
+                         " cells exceeds max_cells = " + std::to_string(options.max_cells));
+  }
+  grid.n = cells.cast<int>().matrix();
+  // Center the body so the spare cell splits into half a cell of margin on each side.
+  grid.origin = lo - 0.5 * (grid.h * cells.matrix() - extent);
+  return grid;
+}
+
+// Marks the cells whose closed box meets a triangle; returns how many.
+int MarkSurfaceCells(const SurfaceMesh& surface, const Grid& grid, std::vector<uint8_t>* state) {
+  const Eigen::Vector3d half(0.5 * grid.h, 0.5 * grid.h, 0.5 * grid.h);
+  int count = 0;
+  for (int f = 0; f < surface.num_triangles(); ++f) {
+    Eigen::Matrix3d triangle;
+    for (int c = 0; c < 3; ++c) triangle.col(c) = surface.vertices.col(surface.triangles(c, f));
+    const Eigen::Vector3i lo = grid.CellOf(triangle.rowwise().minCoeff());
+    const Eigen::Vector3i hi = grid.CellOf(triangle.rowwise().maxCoeff());
+    for (int k = lo.z(); k <= hi.z(); ++k)
+      for (int j = lo.y(); j <= hi.y(); ++j)
+        for (int i = lo.x(); i <= hi.x(); ++i) {
+          const int cell = grid.Index(i, j, k);
+          if ((*state)[cell] == kSurface) continue;
+          if (TriangleOverlapsBox(triangle, grid.Center(cell), half)) {
+            (*state)[cell] = kSurface;
+            ++count;
+          }
+        }
+  }
+  return count;
+}
+
+// Marks the remaining cells whose center has |w| ≥ threshold; returns how many.
+int MarkWindingCells(const SurfaceMesh& surface, const Grid& grid, double threshold,
+                     std::vector<uint8_t>* state) {
+  std::vector<int> candidates;
+  for (int cell = 0; cell < grid.size(); ++cell)
+    if ((*state)[cell] == kEmpty) candidates.push_back(cell);
+  Eigen::Matrix3Xd centers(3, candidates.size());
+  for (size_t c = 0; c < candidates.size(); ++c) centers.col(c) = grid.Center(candidates[c]);
+  const Eigen::VectorXd w = WindingNumber(surface).Evaluate(centers);
+  int count = 0;
+  for (size_t c = 0; c < candidates.size(); ++c) {
+    if (std::abs(w[c]) >= threshold) {
+      (*state)[candidates[c]] = kWinding;
+      ++count;
+    }
+  }
+  return count;
+}
+
+// Labels the face-connected pieces of non-empty cells (label -1 for empty cells); returns
+// the cell count of each piece.
+std::vector<int> LabelPieces(const Grid& grid, const std::vector<uint8_t>& state,
+                             std::vector<int>* label) {
+  label->assign(grid.size(), -1);
+  std::vector<int> sizes, queue;
+  for (int seed = 0; seed < grid.size(); ++seed) {
+    if (state[seed] == kEmpty || (*label)[seed] >= 0) continue;
+    const int piece = static_cast<int>(sizes.size());
+    queue.assign(1, seed);
+    (*label)[seed] = piece;
+    for (size_t head = 0; head < queue.size(); ++head) {
+      grid.ForEachFaceNeighbour(queue[head], [&](int nb) {
+        if (state[nb] != kEmpty && (*label)[nb] < 0) {
+          (*label)[nb] = piece;
+          queue.push_back(nb);
+        }
+      });
+    }
+    sizes.push_back(static_cast<int>(queue.size()));
+  }
+  return sizes;
+}
+
+// Fills the shortest face-connected path of empty cells from piece `main` to the nearest other
+// piece (breadth-first search from all cells of `main`); returns the number of cells filled.
+int BridgeNearestPiece(const Grid& grid, const std::vector<int>& label, int main,
+                       std::vector<uint8_t>* state) {
+  std::vector<int> parent(grid.size(), -2), queue;  // -2: unvisited, -1: in `main`.
+  for (int cell = 0; cell < grid.size(); ++cell) {
+    if (label[cell] == main) {
+      parent[cell] = -1;
+      queue.push_back(cell);
+    }
+  }
+  for (size_t head = 0; head < queue.size(); ++head) {
+    const int cell = queue[head];
+    int reached = -1;
+    grid.ForEachFaceNeighbour(cell, [&](int nb) {
+      if (reached >= 0 || parent[nb] != -2) return;
+      if (label[nb] >= 0) {
+        reached = nb;  // A cell of another piece (cells of `main` are all visited).
+      } else {
+        parent[nb] = cell;
+        queue.push_back(nb);
+      }
+    });
+    if (reached < 0) continue;
+    int filled = 0;
+    for (int c = cell; parent[c] != -1; c = parent[c]) {
+      (*state)[c] = kBridge;
+      ++filled;
+    }
+    return filled;
+  }
+  LOG(FATAL) << "no path between pieces of a grid";
+}
+
+// Joins or drops pieces until one remains; fills the piece counts of `report`.
+void MakeOnePiece(const Grid& grid, bool connect, std::vector<uint8_t>* state,
+                  VoxelTetrahedralizerReport* report) {
+  std::vector<int> label;
+  std::vector<int> sizes = LabelPieces(grid, *state, &label);
+  report->num_components = static_cast<int>(sizes.size());
+  while (sizes.size() > 1) {
+    const int main = static_cast<int>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
+    if (!connect) {
+      for (int cell = 0; cell < grid.size(); ++cell) {
+        if (label[cell] >= 0 && label[cell] != main) {
+          (*state)[cell] = kEmpty;
+          ++report->num_dropped_cells;
+        }
+      }
+      return;
+    }
+    report->num_bridge_cells += BridgeNearestPiece(grid, label, main, state);
+    sizes = LabelPieces(grid, *state, &label);
+  }
+}
+
+// Six Freudenthal tets per kept cell on the grid's corner lattice, numbering only the
+// corners in use.
+TetMesh BuildTets(const Grid& grid, const std::vector<uint8_t>& state) {
+  const Eigen::Vector3i corners = grid.n.array() + 1;
+  const auto corner_index = [&](const Eigen::Vector3i& c) {
+    return c.x() + corners.x() * (c.y() + corners.y() * c.z());
+  };
+  std::vector<int> vertex_of_corner(corners.prod(), -1);
+  std::vector<Eigen::Vector3i> used_corners;
+  int num_cells = 0;
+  for (int cell = 0; cell < grid.size(); ++cell) {
+    if (state[cell] == kEmpty) continue;
+    ++num_cells;
+    const Eigen::Vector3i base = grid.Coordinates(cell);
+    for (int corner = 0; corner < 8; ++corner) {
+      const Eigen::Vector3i c = base + Eigen::Vector3i(corner & 1, (corner >> 1) & 1, corner >> 2);
+      int& vertex = vertex_of_corner[corner_index(c)];
+      if (vertex < 0) {
+        vertex = static_cast<int>(used_corners.size());
+        used_corners.push_back(c);
+      }
+    }
+  }
+  TetMesh mesh;
+  mesh.rest.resize(3, used_corners.size());
+  for (size_t v = 0; v < used_corners.size(); ++v)
+    mesh.rest.col(v) = grid.origin + grid.h * used_corners[v].cast<double>();
+  mesh.tets.resize(4, 6 * num_cells);
+  int t = 0;
+  for (int cell = 0; cell < grid.size(); ++cell) {
+    if (state[cell] == kEmpty) continue;
+    const Eigen::Vector3i base = grid.Coordinates(cell);
+    for (const auto& cube_tet : kCubeTets) {
+      for (int k = 0; k < 4; ++k) {
+        const int corner = cube_tet[k];
+        const Eigen::Vector3i c =
+            base + Eigen::Vector3i(corner & 1, (corner >> 1) & 1, corner >> 2);
+        mesh.tets(k, t) = vertex_of_corner[corner_index(c)];
+      }
+      ++t;
+    }
+  }
+  return mesh;
+}
+
+}  // namespace
+
+bool VoxelTetrahedralizerOptions::IsValid(std::string* why) const {
+  if (resolution < 1) {
+    *why = "VoxelTetrahedralizerOptions.resolution = " + std::to_string(resolution) +
+           " must be at least 1";
+    return false;
+  }
+  if (!(voxel_size >= 0) || !std::isfinite(voxel_size)) {
+    *why = "VoxelTetrahedralizerOptions.voxel_size = " + std::to_string(voxel_size) +
+           " must be finite and >= 0 (0: use resolution)";
+    return false;
+  }
+  if (!(winding_threshold > 0 && winding_threshold < 1)) {
+    *why = "VoxelTetrahedralizerOptions.winding_threshold = " + std::to_string(winding_threshold) +
+           " must lie in (0, 1)";
+    return false;
+  }
+  if (max_cells < 1) {
+    *why = "VoxelTetrahedralizerOptions.max_cells = " + std::to_string(max_cells) +
+           " must be at least 1";
+    return false;
+  }
+  return true;
+}
+
+StatusOr<TetMesh> VoxelTetrahedralize(const SurfaceMesh& surface,
+                                      const VoxelTetrahedralizerOptions& options,
+                                      VoxelTetrahedralizerReport* report) {
+  std::string why;
+  if (!options.IsValid(&why)) return Status::Error(why);
+  if (Status valid = ValidateSurfaceMesh(surface); !valid.ok()) return valid;
+  StatusOr<Grid> made = MakeGrid(surface, options);
+  if (!made.ok()) return made.status();
+  const Grid& grid = made.value();
+
+  VoxelTetrahedralizerReport local;
+  VoxelTetrahedralizerReport& r = report != nullptr ? *report : local;
+  r = VoxelTetrahedralizerReport();
+  r.voxel_size = grid.h;
+  r.cells = grid.n;
+  r.origin = grid.origin;
+
+  std::vector<uint8_t> state(grid.size(), kEmpty);
+  r.num_surface_cells = MarkSurfaceCells(surface, grid, &state);
+  r.num_winding_cells = MarkWindingCells(surface, grid, options.winding_threshold, &state);
+  MakeOnePiece(grid, options.connect_components, &state, &r);
+  TetMesh mesh = BuildTets(grid, state);
+  r.num_kept_cells = mesh.num_tets() / 6;
+  return mesh;
+}
+
+}  // namespace deformplan

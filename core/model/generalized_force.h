@@ -1,0 +1,27 @@
+// A hook for external forces in C_EOM that are functions of the trajectory rather than free
+// variables (method.md §2: for swimming, f_E follows from the body's motion through the fluid).
+#ifndef DEFORMPLAN_CORE_MODEL_GENERALIZED_FORCE_H_
+#define DEFORMPLAN_CORE_MODEL_GENERALIZED_FORCE_H_
+
+#include <Eigen/Core>
+
+namespace deformplan {
+
+// A generalized external force Q(p_{i+1}, p_i) ∈ R^n on the configuration p_{i+1} of the step
+// i → i+1 (so it may depend on the step's velocity (p_{i+1} − p_i)/h). EomResidual subtracts
+// it from g_i like the contact term Σ_j (∂v_j/∂p)ᵀ f_j. Implementations are immutable and
+// safe to evaluate from many threads at once.
+class GeneralizedForce {
+ public:
+  virtual ~GeneralizedForce() = default;
+
+  // Q (n) at p_next = p_{i+1}, p_now = p_i (n each); when non-null also ∂Q/∂p_{i+1} and
+  // ∂Q/∂p_i (n × n each). Outputs are resized.
+  virtual void Evaluate(const Eigen::VectorXd& p_next, const Eigen::VectorXd& p_now,
+                        Eigen::VectorXd* force, Eigen::MatrixXd* d_next,
+                        Eigen::MatrixXd* d_now) const = 0;
+};
+
+}  // namespace deformplan
+
+#endif  // DEFORMPLAN_CORE_MODEL_GENERALIZED_FORCE_H_

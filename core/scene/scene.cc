@@ -1,0 +1,434 @@
+#include "core/scene/scene.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <Eigen/Geometry>
+#include <glog/logging.h>
+#include <nlohmann/json.hpp>
+
+#include "core/scene/scene_schema.h"
+
+namespace deformplan {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Eigen::Vector3d Vec3(const Json& v) {
+  return Eigen::Vector3d(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
+}
+Json ToJson(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
+
+// The schema admits exactly these names.
+InitialGuess ParseGuess(const std::string& name) {
+  if (name == "ballistic") return InitialGuess::kBallistic;
+  if (name == "wave") return InitialGuess::kWave;
+  CHECK_EQ(name, "static");
+  return InitialGuess::kStatic;
+}
+
+const char* ToString(InitialGuess guess) {
+  switch (guess) {
+    case InitialGuess::kStatic: return "static";
+    case InitialGuess::kBallistic: return "ballistic";
+    case InitialGuess::kWave: return "wave";
+  }
+  return "?";
+}
+
+// Turns a validated, default-filled document into a Scene, checking the rules that involve
+// more than one key. Every error names a key path.
+class SceneBuilder {
+ public:
+  explicit SceneBuilder(const Json& doc) : doc_(doc) {}
+
+  StatusOr<Scene> Build() {
+    Scene s;
+    ReadBody(&s.body);
+    s.gravity = Vec3(doc_["gravity"]);
+    s.horizon.num_frames = doc_["horizon"]["frames"].get<int>();
+    s.horizon.time_step = doc_["horizon"]["time_step"].get<double>();
+    ReadEnvironment(&s.environment);
+    s.initial.translation = Vec3(doc_["initial"]["translation"]);
+    s.initial.rotation = Vec3(doc_["initial"]["rotation"]);
+    s.initial.guess = ParseGuess(doc_["initial"]["guess"].get<std::string>());
+    const Json& wave = doc_["initial"]["wave"];
+    s.initial.wave = {wave["frequency"].get<double>(), wave["amplitude"].get<double>(),
+                      wave["wavelength"].get<double>(), wave["ramp_time"].get<double>()};
+    ReadTask(s.horizon.num_frames, &s.task);
+    if (s.initial.guess == InitialGuess::kBallistic) {
+      if (!s.task.height) {
+        Fail("initial.guess", doc_["initial"]["guess"], "needs task.height (the arc's apex)");
+      } else if (!(s.task.height->height > -s.gravity.normalized().dot(s.initial.translation))) {
+        Fail("task.height.value", doc_["task"]["height"]["value"],
+             "must be above the initial centre of mass for initial.guess = \"ballistic\"");
+      }
+    }
+    if (s.initial.guess == InitialGuess::kWave && !s.environment.fluid)
+      Fail("initial.guess", doc_["initial"]["guess"], "needs environment.fluid (drag to swim in)");
+    s.controller.periodic = doc_["controller"]["periodic"].get<bool>();
+    s.controller.num_neurons = doc_["controller"]["neurons"].get<int>();
+    s.controller.min_frequency = doc_["controller"]["min_frequency"].get<double>();
+    s.controller.frequency_step = doc_["controller"]["frequency_step"].get<double>();
+    s.controller.period_candidates = doc_["controller"]["period_candidates"].get<int>();
+    ReadSolver(&s.solver);
+    const Json& w = doc_["weights"];
+    s.weights = {w["eom"].get<double>(),     w["dmp"].get<double>(),
+                 w["env"].get<double>(),     w["shuffle"].get<double>(),
+                 w["collision"].get<double>(), w["self_collision"].get<double>()};
+    s.regularizers.modal_amplitude = doc_["regularizers"]["modal_amplitude"].get<double>();
+    s.regularizers.modal_velocity = doc_["regularizers"]["modal_velocity"].get<double>();
+    const Json& c = doc_["contact"];
+    s.contact.contact_set.distance_threshold = c["distance_threshold"].get<double>();
+    s.contact.contact_set.force_ratio = c["force_ratio"].get<double>();
+    s.contact.collision_margin = c["collision_margin"].get<double>();
+    if (doc_.contains("planar")) {
+      const Eigen::Vector3d n = Vec3(doc_["planar"]["normal"]);
+      const double g = s.gravity.norm();
+      if (!(n.norm() > 0)) {
+        Fail("planar.normal", doc_["planar"]["normal"], "must be non-zero");
+      } else if (g > 0 && std::abs(n.normalized().dot(s.gravity / g)) > 1e-9) {
+        Fail("planar.normal", doc_["planar"]["normal"],
+             "must be perpendicular to gravity (the plane of motion is vertical)");
+      }
+      s.planar_normal = n;
+    }
+    if (!error_.empty()) return Status::Error(error_);
+    return s;
+  }
+
+ private:
+  // Records the first error only: later checks may rely on earlier values being sane.
+  void Fail(const std::string& where, const Json& value, const std::string& why) {
+    if (error_.empty()) error_ = where + " = " + value.dump() + " " + why;
+  }
+
+  int Frame(const std::string& where, const Json& value, int num_frames) {
+    const int frame = value.get<int>();
+    if (frame > num_frames) {
+      Fail(where, value, "is beyond the last frame, horizon.frames = " + std::to_string(num_frames));
+    }
+    return frame < 0 ? num_frames : frame;
+  }
+
+  FrameRange Range(const std::string& where, const Json& term, int num_frames, int min_first) {
+    FrameRange r{Frame(where + ".first_frame", term["first_frame"], num_frames),
+                 Frame(where + ".last_frame", term["last_frame"], num_frames)};
+    if (r.first < min_first) {
+      Fail(where + ".first_frame", term["first_frame"],
+           "must be >= " + std::to_string(min_first) + " (the term uses the previous frame)");
+    }
+    if (r.first > r.last) {
+      Fail(where + ".first_frame", term["first_frame"], "is after the resolved last_frame " +
+                                                            std::to_string(r.last));
+    }
+    return r;
+  }
+
+  void ReadBody(BodySettings* body) {
+    const Json& b = doc_["body"];
+    body->mesh = b["mesh"].get<std::string>();
+    body->scale = b["scale"].get<double>();
+    body->size = b["size"].get<double>();
+    if (body->size > 0 && body->scale != 1) {
+      Fail("body.size", b["size"], "conflicts with body.scale = " + b["scale"].dump() +
+                                       ": set only one of them");
+    }
+    const Json& t = b["tetrahedralization"];
+    body->tetrahedralization.method = t["method"].get<std::string>() == "tetgen"
+                                          ? TetrahedralizationMethod::kTetGen
+                                          : TetrahedralizationMethod::kVoxel;
+    body->tetrahedralization.resolution = t["resolution"].get<int>();
+    body->tetrahedralization.tetgen_quality = t["tetgen_quality"].get<double>();
+    body->tetrahedralization.tetgen_max_volume = t["tetgen_max_volume"].get<double>();
+    const Json& m = b["material"];
+    body->material.youngs_modulus = m["youngs_modulus"].get<double>();
+    body->material.poisson_ratio = m["poisson_ratio"].get<double>();
+    body->material.density = m["density"].get<double>();
+    body->num_modes = b["num_modes"].get<int>();
+    body->modal_derivatives = b["modal_derivatives"].get<bool>();
+  }
+
+  void ReadEnvironment(EnvironmentSettings* env) {
+    const Json& e = doc_["environment"];
+    const Json& g = e["ground"];
+    env->ground.reset();
+    if (g["enabled"].get<bool>()) {
+      env->ground = GroundPlane{Vec3(g["normal"]), g["height"].get<double>()};
+      if (!(env->ground->normal.norm() > 0)) {
+        Fail("environment.ground.normal", g["normal"], "must be non-zero");
+      }
+    }
+    for (size_t k = 0; k < e["obstacles"].size(); ++k) {
+      const Json& o = e["obstacles"][k];
+      const std::string where = "environment.obstacles[" + std::to_string(k) + "]";
+      ObstacleSettings obstacle;
+      obstacle.mesh = o["mesh"].get<std::string>();
+      obstacle.pose.translation = Vec3(o["translation"]);
+      obstacle.pose.scale = Vec3(o["scale"]);
+      obstacle.pose.rotation = Vec3(o["rotation"]);
+      const Eigen::Vector3d euler = Vec3(o["euler_deg"]) * (M_PI / 180);
+      if (!euler.isZero(0)) {
+        if (!obstacle.pose.rotation.isZero(0)) {
+          Fail(where + ".euler_deg", o["euler_deg"],
+               "conflicts with " + where + ".rotation = " + o["rotation"].dump() +
+                   ": set only one of them");
+        }
+        const Eigen::AngleAxisd r(Eigen::AngleAxisd(euler.z(), Eigen::Vector3d::UnitZ()) *
+                                  Eigen::AngleAxisd(euler.y(), Eigen::Vector3d::UnitY()) *
+                                  Eigen::AngleAxisd(euler.x(), Eigen::Vector3d::UnitX()));
+        obstacle.pose.rotation = r.angle() * r.axis();
+      }
+      env->obstacles.push_back(obstacle);
+    }
+    env->friction = e["friction"].get<double>();
+    if (e.contains("fluid")) {
+      env->fluid = FluidSettings{e["fluid"]["density"].get<double>(),
+                                 Vec3(e["fluid"]["velocity"])};
+      if (env->ground) {
+        Fail("environment.fluid", e["fluid"],
+             "needs environment.ground.enabled = false (a scene has a ground or a fluid)");
+      }
+    }
+  }
+
+  void ReadTask(int n, TaskSettings* task) {
+    const Json& t = doc_["task"];
+    if (t.contains("com_target")) {
+      const Json& x = t["com_target"];
+      task->com_target = ComTargetTerm{Vec3(x["point"]),
+                                       Frame("task.com_target.frame", x["frame"], n),
+                                       x["weight"].get<double>()};
+    }
+    if (t.contains("com_velocity")) {
+      const Json& x = t["com_velocity"];
+      task->com_velocity = ComVelocityTerm{Vec3(x["velocity"]), Range("task.com_velocity", x, n, 1),
+                                           x["weight"].get<double>()};
+    }
+    if (t.contains("height")) {
+      const Json& x = t["height"];
+      task->height = HeightTerm{x["value"].get<double>(), Frame("task.height.frame", x["frame"], n),
+                                x["weight"].get<double>()};
+      if (!(Vec3(doc_["gravity"]).norm() > 0)) {
+        Fail("task.height", x, "needs a non-zero gravity to define 'up'");
+      }
+    }
+    if (t.contains("clearance")) {
+      const Json& x = t["clearance"];
+      task->clearance = ClearanceTerm{x["value"].get<double>(), Range("task.clearance", x, n, 1),
+                                      x["weight"].get<double>()};
+      const Json& environment = doc_["environment"];
+      if (!environment["ground"]["enabled"].get<bool>() && environment["obstacles"].empty()) {
+        Fail("task.clearance", x, "needs a ground or obstacles to keep clear of");
+      }
+    }
+    if (t.contains("orientation")) {
+      const Json& x = t["orientation"];
+      task->orientation = OrientationTerm{Vec3(x["target"]), Range("task.orientation", x, n, 0),
+                                          x["weight"].get<double>()};
+    }
+    if (t.contains("angular_velocity")) {
+      const Json& x = t["angular_velocity"];
+      task->angular_velocity = AngularVelocityTerm{
+          Vec3(x["vector"]), Range("task.angular_velocity", x, n, 1), x["weight"].get<double>()};
+    }
+    if (t.contains("waypoints")) {
+      const Json& x = t["waypoints"];
+      WaypointsTerm term;
+      term.weight = x["weight"].get<double>();
+      for (size_t k = 0; k < x["points"].size(); ++k) {
+        const Json& p = x["points"][k];
+        term.points.push_back(
+            {Vec3(p["point"]),
+             Frame("task.waypoints.points[" + std::to_string(k) + "].frame", p["frame"], n)});
+      }
+      task->waypoints = term;
+    }
+  }
+
+  void ReadSolver(SolverSettings* solver) {
+    const Json& s = doc_["solver"];
+    solver->method = s["method"].get<std::string>() == "lbfgs" ? SolverMethod::kLbfgs
+                                                              : SolverMethod::kHybrid;
+    solver->outer_iterations = s["outer_iterations"].get<int>();
+    solver->lm_iterations = s["lm_iterations"].get<int>();
+    solver->function_tolerance = s["function_tolerance"].get<double>();
+    solver->gradient_tolerance = s["gradient_tolerance"].get<double>();
+    solver->threads = s["threads"].get<int>();
+  }
+
+  const Json& doc_;
+  std::string error_;
+};
+
+Json RangeJson(Json term, const FrameRange& r) {
+  term["first_frame"] = r.first;
+  term["last_frame"] = r.last;
+  return term;
+}
+
+const char* MethodName(TetrahedralizationMethod m) {
+  switch (m) {
+    case TetrahedralizationMethod::kVoxel: return "voxel";
+    case TetrahedralizationMethod::kTetGen: return "tetgen";
+  }
+  LOG(FATAL) << "unhandled TetrahedralizationMethod " << static_cast<int>(m);
+  return "";
+}
+
+const char* MethodName(SolverMethod m) {
+  switch (m) {
+    case SolverMethod::kHybrid: return "hybrid";
+    case SolverMethod::kLbfgs: return "lbfgs";
+  }
+  LOG(FATAL) << "unhandled SolverMethod " << static_cast<int>(m);
+  return "";
+}
+
+}  // namespace
+
+StatusOr<Scene> ParseScene(const std::string& json_text, const std::string& base_dir,
+                           const std::string& source) {
+  Json doc;
+  try {
+    doc = Json::parse(json_text);
+  } catch (const Json::parse_error& e) {
+    return Status::Error(source + ": malformed JSON: " + e.what());
+  }
+  const Status status = ValidateAndFillScene(&doc, base_dir);
+  if (!status.ok()) return Status::Error(source + ": " + status.message());
+  StatusOr<Scene> scene = SceneBuilder(doc).Build();
+  if (!scene.ok()) return Status::Error(source + ": " + scene.status().message());
+  return scene;
+}
+
+StatusOr<Scene> LoadScene(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) return Status::Error(path + ": cannot open the scene file");
+  std::ostringstream text;
+  text << file.rdbuf();
+  const std::filesystem::path folder = std::filesystem::absolute(path).parent_path();
+  return ParseScene(text.str(), folder.string(), path);
+}
+
+std::string SceneToJson(const Scene& s) {
+  Json doc;
+  const BodySettings& b = s.body;
+  doc["body"] = {
+      {"mesh", b.mesh},
+      {"scale", b.scale},
+      {"size", b.size},
+      {"tetrahedralization",
+       {{"method", MethodName(b.tetrahedralization.method)},
+        {"resolution", b.tetrahedralization.resolution},
+        {"tetgen_quality", b.tetrahedralization.tetgen_quality},
+        {"tetgen_max_volume", b.tetrahedralization.tetgen_max_volume}}},
+      {"material",
+       {{"youngs_modulus", b.material.youngs_modulus},
+        {"poisson_ratio", b.material.poisson_ratio},
+        {"density", b.material.density}}},
+      {"num_modes", b.num_modes},
+      {"modal_derivatives", b.modal_derivatives}};
+  const EnvironmentSettings& e = s.environment;
+  Json ground = {{"enabled", e.ground.has_value()}};
+  if (e.ground) {
+    ground["height"] = e.ground->height;
+    ground["normal"] = ToJson(e.ground->normal);
+  }
+  Json obstacles = Json::array();
+  for (const ObstacleSettings& o : e.obstacles) {
+    obstacles.push_back({{"mesh", o.mesh},
+                         {"translation", ToJson(o.pose.translation)},
+                         {"rotation", ToJson(o.pose.rotation)},
+                         {"scale", ToJson(o.pose.scale)}});
+  }
+  doc["environment"] = {{"ground", ground}, {"obstacles", obstacles}, {"friction", e.friction}};
+  if (e.fluid) {
+    doc["environment"]["fluid"] = {{"density", e.fluid->density},
+                                   {"velocity", ToJson(e.fluid->velocity)}};
+  }
+  doc["gravity"] = ToJson(s.gravity);
+  doc["horizon"] = {{"frames", s.horizon.num_frames}, {"time_step", s.horizon.time_step}};
+  doc["initial"] = {{"translation", ToJson(s.initial.translation)},
+                    {"rotation", ToJson(s.initial.rotation)},
+                    {"guess", ToString(s.initial.guess)},
+                    {"wave", {{"frequency", s.initial.wave.frequency},
+                              {"amplitude", s.initial.wave.amplitude},
+                              {"wavelength", s.initial.wave.wavelength},
+                              {"ramp_time", s.initial.wave.ramp_time}}}};
+  Json task = Json::object();
+  const TaskSettings& t = s.task;
+  if (t.com_target) {
+    task["com_target"] = {{"point", ToJson(t.com_target->point)},
+                          {"frame", t.com_target->frame},
+                          {"weight", t.com_target->weight}};
+  }
+  if (t.com_velocity) {
+    task["com_velocity"] = RangeJson({{"velocity", ToJson(t.com_velocity->velocity)},
+                                      {"weight", t.com_velocity->weight}},
+                                     t.com_velocity->frames);
+  }
+  if (t.height) {
+    task["height"] = {{"value", t.height->height},
+                      {"frame", t.height->frame},
+                      {"weight", t.height->weight}};
+  }
+  if (t.clearance) {
+    task["clearance"] = RangeJson(
+        {{"value", t.clearance->clearance}, {"weight", t.clearance->weight}}, t.clearance->frames);
+  }
+  if (t.orientation) {
+    task["orientation"] = RangeJson(
+        {{"target", ToJson(t.orientation->target)}, {"weight", t.orientation->weight}},
+        t.orientation->frames);
+  }
+  if (t.angular_velocity) {
+    task["angular_velocity"] = RangeJson({{"vector", ToJson(t.angular_velocity->angular_velocity)},
+                                          {"weight", t.angular_velocity->weight}},
+                                         t.angular_velocity->frames);
+  }
+  if (t.waypoints) {
+    Json points = Json::array();
+    for (const Waypoint& w : t.waypoints->points) {
+      points.push_back({{"point", ToJson(w.point)}, {"frame", w.frame}});
+    }
+    task["waypoints"] = {{"weight", t.waypoints->weight}, {"points", points}};
+  }
+  doc["task"] = task;
+  doc["controller"] = {{"periodic", s.controller.periodic},
+                       {"neurons", s.controller.num_neurons},
+                       {"min_frequency", s.controller.min_frequency},
+                       {"frequency_step", s.controller.frequency_step},
+                       {"period_candidates", s.controller.period_candidates}};
+  doc["solver"] = {{"method", MethodName(s.solver.method)},
+                   {"outer_iterations", s.solver.outer_iterations},
+                   {"lm_iterations", s.solver.lm_iterations},
+                   {"function_tolerance", s.solver.function_tolerance},
+                   {"gradient_tolerance", s.solver.gradient_tolerance},
+                   {"threads", s.solver.threads}};
+  doc["weights"] = {{"eom", s.weights.eom},
+                    {"dmp", s.weights.dmp},
+                    {"env", s.weights.env},
+                    {"shuffle", s.weights.shuffle},
+                    {"collision", s.weights.collision},
+                    {"self_collision", s.weights.self_collision}};
+  doc["regularizers"] = {{"modal_amplitude", s.regularizers.modal_amplitude},
+                         {"modal_velocity", s.regularizers.modal_velocity}};
+  doc["contact"] = {{"distance_threshold", s.contact.contact_set.distance_threshold},
+                    {"force_ratio", s.contact.contact_set.force_ratio},
+                    {"collision_margin", s.contact.collision_margin}};
+  if (s.planar_normal) doc["planar"] = {{"normal", ToJson(*s.planar_normal)}};
+  return doc.dump(2) + "\n";
+}
+
+Status SaveScene(const Scene& scene, const std::string& path) {
+  std::ofstream file(path);
+  file << SceneToJson(scene);
+  file.close();
+  if (!file) return Status::Error(path + ": cannot write the scene file");
+  return Status::Ok();
+}
+
+}  // namespace deformplan

@@ -1,0 +1,222 @@
+// A scene: everything one spacetime optimization needs to know, loaded from a JSON scene file
+// (schema in core/scene/scene_schema.h). A plain value; treat it as immutable once loaded.
+#ifndef DEFORMPLAN_CORE_SCENE_SCENE_H_
+#define DEFORMPLAN_CORE_SCENE_SCENE_H_
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/world/contact_set.h"
+#include "core/world/environment.h"
+#include "core/fem/fem.h"
+#include "core/base/status.h"
+
+namespace deformplan {
+
+enum class TetrahedralizationMethod {
+  kVoxel,   // Voxel grid with an inside test; robust to open or self-intersecting input.
+  kTetGen,  // TetGen; conforming, needs a closed manifold without self-intersections.
+};
+
+struct TetrahedralizationSettings {
+  TetrahedralizationMethod method = TetrahedralizationMethod::kVoxel;
+  int resolution = 16;             // Voxel cells along the longest bounding-box side, [2, 256].
+  double tetgen_quality = 1.414;   // TetGen radius-edge bound (q switch), (1, 10].
+  double tetgen_max_volume = 0.0;  // TetGen max tet volume (a switch), m³; 0 = unbounded.
+};
+
+struct BodySettings {
+  std::string mesh;   // Surface mesh file, resolved against the scene's folder.
+  double scale = 1.0;  // Uniform factor applied to the mesh; > 0.
+  double size = 0.0;   // If > 0: longest bounding-box side after scaling, m (replaces scale).
+  TetrahedralizationSettings tetrahedralization;
+  Material material;               // E (Pa), ν, ρ (kg/m³).
+  int num_modes = 12;              // Linear modes r, rigid modes excluded.
+  bool modal_derivatives = true;   // Enrich the Euclidean basis with modal derivatives.
+};
+
+struct ObstacleSettings {
+  std::string mesh;  // Closed, outward mesh file, resolved against the scene's folder.
+  MeshPose pose;     // Euler angles in the file are converted to pose.rotation at load.
+};
+
+struct FluidSettings {
+  double density = 1000.0;                             // kg/m³.
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // Uniform flow, m/s.
+};
+
+struct EnvironmentSettings {
+  std::optional<GroundPlane> ground = GroundPlane();  // Absent when ground.enabled is false.
+  std::vector<ObstacleSettings> obstacles;
+  double friction = 0.7;               // Coulomb μ ≥ 0.
+  std::optional<FluidSettings> fluid;  // Present for swimming scenes (then no ground).
+};
+
+struct HorizonSettings {
+  int num_frames = 40;     // T time steps; frames are i = 0..T.
+  double time_step = 0.025;  // h, s.
+};
+
+// p_0 = (u_0 = 0, c_0, w_0); the body starts at rest (p_{-1} = p_0).
+// The trajectory the optimizer starts from.
+enum class InitialGuess {
+  kStatic,     // p_0 held in every frame.
+  kBallistic,  // The rest body on a free-flight arc through the height task (see solvers/initial_guess.h).
+  kWave,       // A travelling bending wave, drifting as the drag makes it (see solvers/wave_guess.h).
+};
+// The wave of InitialGuess::kWave.
+struct WaveSettings {
+  double frequency = 2.0;   // Hz.
+  double amplitude = 0.1;   // Lateral amplitude at the tail, fraction of the body length.
+  double wavelength = 1.0;  // Multiple of the body length.
+  double ramp_time = 1.0;   // s: the amplitude eases in over [0, ramp_time].
+};
+struct InitialPose {
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();  // c_0, centre of mass, m.
+  Eigen::Vector3d rotation = Eigen::Vector3d::Zero();     // w_0, rotation vector, rad.
+  InitialGuess guess = InitialGuess::kStatic;
+  WaveSettings wave;
+};
+
+// Frame indices below are resolved: 0 ≤ frame ≤ num_frames (the file's −1 is the last frame).
+struct FrameRange {
+  int first = 0;
+  int last = 0;  // Inclusive; first ≤ last.
+};
+
+struct ComTargetTerm {  // weight · |c_frame − point|².
+  Eigen::Vector3d point;  // m.
+  int frame = 0;
+  double weight = 1.0;
+};
+struct ComVelocityTerm {  // weight · Σ_{i∈frames} |(c_i − c_{i−1})/h − velocity|².
+  Eigen::Vector3d velocity;  // m/s.
+  FrameRange frames;         // first ≥ 1 (needs c_{i−1}) — enforced at load.
+  double weight = 1.0;
+};
+struct HeightTerm {  // weight · (ĝ_up · c_frame − height)², ĝ_up = −gravity / |gravity|.
+  double height = 0.0;  // m.
+  int frame = 0;
+  double weight = 1.0;
+};
+// weight · Σ_{i∈frames} Σ_{j∈candidates} max(0, clearance − d(v_j(p_i)))², d the signed
+// distance to the world: the whole body airborne over a range of frames (a jump's flight), not
+// just its centre of mass raised (which a soft body can do by stretching with its base on the
+// ground).
+struct ClearanceTerm {
+  double clearance = 0.0;  // m, > 0.
+  FrameRange frames;
+  double weight = 1.0;
+};
+struct OrientationTerm {  // weight · Σ_{i∈frames} |R(w_i) − R(target)|²_F.
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();  // Rotation vector, rad; 0 = upright.
+  FrameRange frames;
+  double weight = 1.0;
+};
+struct AngularVelocityTerm {  // weight · Σ_{i∈frames} |ω_i − angular_velocity|².
+  Eigen::Vector3d angular_velocity;  // World frame, rad/s.
+  FrameRange frames;                 // first ≥ 1.
+  double weight = 1.0;
+};
+struct Waypoint {
+  Eigen::Vector3d point;  // m.
+  int frame = 0;
+};
+struct WaypointsTerm {  // weight · Σ_k |c_{frame_k} − point_k|².
+  std::vector<Waypoint> points;
+  double weight = 1.0;
+};
+
+// C_OBJ: every term is optional.
+struct TaskSettings {
+  std::optional<ComTargetTerm> com_target;
+  std::optional<ComVelocityTerm> com_velocity;
+  std::optional<HeightTerm> height;
+  std::optional<ClearanceTerm> clearance;
+  std::optional<OrientationTerm> orientation;
+  std::optional<AngularVelocityTerm> angular_velocity;
+  std::optional<WaypointsTerm> waypoints;
+};
+
+struct ControllerSettings {
+  bool periodic = true;  // Eq. 4.9 (periodic) or 4.10 (non-periodic) DMP.
+  int num_neurons = 10;  // N.
+  // Periodic: the W-step's period multi-start, 2π/τ = min_frequency + k frequency_step (rad/s),
+  // k = 0 … period_candidates − 1.
+  double min_frequency = 0.2;
+  double frequency_step = 0.2;
+  int period_candidates = 25;
+};
+
+enum class SolverMethod {
+  kHybrid,  // Alternating Q / W / f_E / P steps (method.md §5).
+  kLbfgs,   // Plain L-BFGS on the whole objective (baseline).
+};
+
+struct SolverSettings {
+  SolverMethod method = SolverMethod::kHybrid;
+  int outer_iterations = 100;
+  int lm_iterations = 10;  // Levenberg–Marquardt iterations per P-step.
+  double function_tolerance = 1e-8;
+  double gradient_tolerance = 1e-10;
+  int threads = 0;  // 0 = all cores.
+};
+
+struct PhysicsWeights {
+  double eom = 1.0;             // λ_EOM.
+  double dmp = 1.0;             // λ_DMP.
+  double env = 1.0;             // C_ENV.
+  double shuffle = 1.0;         // C_SHUFFLE.
+  double collision = 1.0;       // Static-obstacle penetration.
+  double self_collision = 1.0;  // C_COLL,SELF.
+};
+
+// Regularizers (each ≥ 0; 0 = off), unit-free: |u|² is measured in units of M L² (total mass
+// times body size squared), the mass-weighted mean squared modal displacement over L².
+struct RegularizerWeights {
+  double modal_amplitude = 0.0;  // λ_u: λ_u Σ_{i≥1} |u_i|² / (M L²).
+  double modal_velocity = 0.0;   // λ_du, s²: λ_du Σ_{i≥1} |(u_i − u_{i−1})/h|² / (M L²).
+};
+
+struct ContactSettings {
+  ContactSetOptions contact_set;   // ε1 (m), ε2.
+  double collision_margin = 0.01;  // δ, m.
+};
+
+struct Scene {
+  BodySettings body;
+  EnvironmentSettings environment;
+  Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);  // m/s².
+  HorizonSettings horizon;
+  InitialPose initial;
+  TaskSettings task;
+  ControllerSettings controller;
+  SolverSettings solver;
+  PhysicsWeights weights;
+  RegularizerWeights regularizers;
+  ContactSettings contact;
+  // Present in planar mode: the normal (non-zero, ⟂ gravity, normalized on use) of the
+  // vertical plane the motion is restricted to.
+  std::optional<Eigen::Vector3d> planar_normal;
+};
+
+// Loads a scene file. Fails on unreadable or malformed JSON, an unknown key, a wrong type, a
+// value out of range, a missing mesh file or inconsistent settings; the message names the file,
+// the key path (e.g. body.material.poisson_ratio) and the value. Nothing is half-loaded.
+StatusOr<Scene> LoadScene(const std::string& path);
+// The same from JSON text; relative paths resolve against `base_dir`; `source` names the
+// text in messages.
+StatusOr<Scene> ParseScene(const std::string& json_text, const std::string& base_dir,
+                           const std::string& source = "<string>");
+
+// The scene as a complete JSON document (every key explicit, paths absolute); parsing it gives
+// back an equal scene.
+std::string SceneToJson(const Scene& scene);
+Status SaveScene(const Scene& scene, const std::string& path);
+
+}  // namespace deformplan
+
+#endif  // DEFORMPLAN_CORE_SCENE_SCENE_H_
