@@ -5,7 +5,7 @@
 #include <array>
 #include <cmath>
 
-#include "core/rotation.h"
+#include "core/math/rotation.h"
 
 namespace deformplan {
 namespace {

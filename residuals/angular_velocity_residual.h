@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-#include "core/reduced_model.h"
+#include "core/model/reduced_model.h"
 
 namespace deformplan {
 

@@ -5,8 +5,8 @@
 #include <ceres/sized_cost_function.h>
 #include <Eigen/Core>
 
-#include "core/environment.h"
-#include "core/reduced_model.h"
+#include "core/world/environment.h"
+#include "core/model/reduced_model.h"
 
 namespace deformplan {
 

@@ -7,8 +7,8 @@
 #include <ceres/cost_function.h>
 #include <Eigen/Core>
 
-#include "core/generalized_force.h"
-#include "core/reduced_model.h"
+#include "core/model/generalized_force.h"
+#include "core/model/reduced_model.h"
 
 namespace deformplan {
 

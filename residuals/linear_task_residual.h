@@ -10,7 +10,7 @@
 #include <ceres/cost_function.h>
 #include <Eigen/Core>
 
-#include "core/reduced_model.h"
+#include "core/model/reduced_model.h"
 
 namespace deformplan {
 

@@ -9,7 +9,7 @@
 
 #include <ceres/cost_function.h>
 
-#include "core/reduced_model.h"
+#include "core/model/reduced_model.h"
 
 namespace deformplan {
 

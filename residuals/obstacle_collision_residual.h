@@ -4,8 +4,8 @@
 
 #include <ceres/cost_function.h>
 
-#include "core/environment.h"
-#include "core/reduced_model.h"
+#include "core/world/environment.h"
+#include "core/model/reduced_model.h"
 
 namespace deformplan {
 

@@ -8,8 +8,8 @@
 #include <memory>
 #include <vector>
 
-#include "core/deforming_surface.h"
-#include "core/reduced_model.h"
+#include "core/world/deforming_surface.h"
+#include "core/model/reduced_model.h"
 
 namespace deformplan {
 

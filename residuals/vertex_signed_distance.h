@@ -7,8 +7,8 @@
 
 #include <Eigen/Core>
 
-#include "core/environment.h"
-#include "core/reduced_model.h"
+#include "core/world/environment.h"
+#include "core/model/reduced_model.h"
 
 namespace deformplan {
 

@@ -6,7 +6,7 @@
 #include <optional>
 #include <vector>
 
-#include "core/status.h"
+#include "core/base/status.h"
 #include "solvers/qcqp_problem.h"
 #include "solvers/qcqp_settings.h"
 #include "solvers/qcqp_solver.h"

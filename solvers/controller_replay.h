@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "core/status.h"
+#include "core/base/status.h"
 #include "solvers/plan_problem.h"
 
 namespace deformplan {

@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "core/dmp.h"
+#include "core/control/dmp.h"
 #include "solvers/lbfgs_minimizer.h"
 #include "solvers/period_multistart.h"
 #include "solvers/plan_objective.h"

@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "core/dmp.h"
-#include "core/environment.h"
-#include "core/generalized_force.h"
-#include "core/reduced_model.h"
-#include "core/status.h"
+#include "core/control/dmp.h"
+#include "core/world/environment.h"
+#include "core/model/generalized_force.h"
+#include "core/model/reduced_model.h"
+#include "core/base/status.h"
 #include "residuals/eom_residual.h"
 #include "solvers/qcqp_settings.h"
 

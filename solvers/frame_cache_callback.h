@@ -8,7 +8,7 @@
 #include <ceres/evaluation_callback.h>
 #include <Eigen/Core>
 
-#include "core/frame_cache.h"
+#include "core/model/frame_cache.h"
 
 namespace deformplan {
 

@@ -4,8 +4,8 @@
 
 #include <glog/logging.h>
 
-#include "core/contact_set.h"
-#include "core/frame_rotations.h"
+#include "core/world/contact_set.h"
+#include "core/model/frame_rotations.h"
 #include "solvers/contact_force_step.h"
 
 namespace deformplan {
@@ -83,7 +83,7 @@ StatusOr<HybridResult> RunHybridOptimizer(
     entry.iteration = k;
     const auto iteration_start = std::chrono::steady_clock::now();
     // Outside the P-step's solve only: frames rolled near a full turn (initial guess or last
-    // P-step) get back a well-conditioned w (core/frame_rotations.h).
+    // P-step) get back a well-conditioned w (core/model/frame_rotations.h).
     ReanchorFrameRotations(plan.model->layout(), 1, &result.frames);
 
     // Q and W.
@@ -156,7 +156,7 @@ StatusOr<HybridResult> RunHybridOptimizer(
     }
     result.status = HybridStatus::kMaxIterations;
   }
-  // The user's trajectory is continuous in w (core/frame_rotations.h).
+  // The user's trajectory is continuous in w (core/model/frame_rotations.h).
   UnwrapFrameRotations(plan.model->layout(), &result.frames);
   result.dmp_parameters = controller.parameters();
   result.tau = controller.tau();

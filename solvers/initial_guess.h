@@ -8,7 +8,7 @@
 #ifndef DEFORMPLAN_SOLVERS_INITIAL_GUESS_H_
 #define DEFORMPLAN_SOLVERS_INITIAL_GUESS_H_
 
-#include "core/status.h"
+#include "core/base/status.h"
 #include "solvers/plan_problem.h"
 
 namespace deformplan {

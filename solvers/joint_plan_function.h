@@ -12,7 +12,7 @@
 #include <map>
 #include <vector>
 
-#include "core/dmp.h"
+#include "core/control/dmp.h"
 #include "solvers/cone_force_parameterization.h"
 #include "solvers/plan_objective.h"
 

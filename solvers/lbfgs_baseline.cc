@@ -6,7 +6,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "core/contact_set.h"
+#include "core/world/contact_set.h"
 #include "solvers/joint_plan_function.h"
 
 namespace deformplan {

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "core/dmp.h"
-#include "core/status.h"
+#include "core/control/dmp.h"
+#include "core/base/status.h"
 #include "solvers/lbfgs_minimizer.h"
 #include "solvers/plan_objective.h"
 #include "solvers/plan_result.h"

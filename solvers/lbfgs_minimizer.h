@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 #include <ceres/first_order_function.h>
 
-#include "core/status.h"
+#include "core/base/status.h"
 #include "solvers/minimizer_options.h"
 #include "solvers/minimizer_summary.h"
 

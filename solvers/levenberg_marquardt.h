@@ -7,7 +7,7 @@
 
 #include <ceres/types.h>
 
-#include "core/status.h"
+#include "core/base/status.h"
 #include "solvers/minimizer_options.h"
 #include "solvers/minimizer_summary.h"
 

@@ -10,8 +10,8 @@
 
 #include <Eigen/Core>
 
-#include "core/dmp.h"
-#include "core/status.h"
+#include "core/control/dmp.h"
+#include "core/base/status.h"
 #include "solvers/lbfgs_minimizer.h"
 
 namespace deformplan {

@@ -6,7 +6,7 @@
 
 #include <glog/logging.h>
 
-#include "core/rotation.h"
+#include "core/math/rotation.h"
 
 namespace deformplan {
 namespace {

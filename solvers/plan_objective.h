@@ -11,10 +11,10 @@
 
 #include <Eigen/Core>
 
-#include "core/cached_reduced_model.h"
-#include "core/frame_cache.h"
+#include "core/model/cached_reduced_model.h"
+#include "core/model/frame_cache.h"
 #include "solvers/frame_cache_callback.h"
-#include "core/self_contact_set.h"
+#include "core/world/self_contact_set.h"
 #include "solvers/plan_problem.h"
 
 #include <ceres/problem.h>

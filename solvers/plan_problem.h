@@ -9,13 +9,13 @@
 
 #include <Eigen/Core>
 
-#include "core/contact_set.h"
-#include "core/dmp.h"
-#include "core/environment.h"
-#include "core/generalized_force.h"
-#include "core/reduced_model.h"
-#include "core/scene.h"
-#include "core/status.h"
+#include "core/world/contact_set.h"
+#include "core/control/dmp.h"
+#include "core/world/environment.h"
+#include "core/model/generalized_force.h"
+#include "core/model/reduced_model.h"
+#include "core/scene/scene.h"
+#include "core/base/status.h"
 #include "residuals/eom_residual.h"
 
 namespace deformplan {

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "core/status.h"
+#include "core/base/status.h"
 #include "solvers/qcqp_problem.h"
 #include "solvers/qcqp_settings.h"
 #include "solvers/qcqp_solver.h"

@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include "core/status.h"
+#include "core/base/status.h"
 
 namespace deformplan {
 

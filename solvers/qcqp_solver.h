@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "core/status.h"
+#include "core/base/status.h"
 #include "solvers/qcqp_cone_program.h"
 #include "solvers/qcqp_problem.h"
 #include "solvers/qcqp_settings.h"

@@ -5,9 +5,9 @@
 
 #include <glog/logging.h>
 
-#include "core/linear_modal_model.h"
-#include "core/rs_model.h"
-#include "core/surface_patches.h"
+#include "core/model/linear_modal_model.h"
+#include "core/model/rs_model.h"
+#include "core/mesh/surface_patches.h"
 
 namespace deformplan {
 namespace {

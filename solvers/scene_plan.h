@@ -6,12 +6,12 @@
 #include <memory>
 #include <string>
 
-#include "core/body.h"
-#include "core/fem.h"
-#include "core/fluid_drag.h"
-#include "core/reduced_model.h"
-#include "core/scene.h"
-#include "core/scene_environment.h"
+#include "core/body/body.h"
+#include "core/fem/fem.h"
+#include "core/world/fluid_drag.h"
+#include "core/model/reduced_model.h"
+#include "core/scene/scene.h"
+#include "core/scene/scene_environment.h"
 #include "solvers/plan_problem.h"
 
 namespace deformplan {

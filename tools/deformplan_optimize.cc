@@ -23,14 +23,14 @@
 #include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
 
-#include "core/atomic_file.h"
-#include "core/binary_io.h"
-#include "core/body_file.h"
-#include "core/mesh_import.h"
-#include "core/output_folder.h"
-#include "core/precompute.h"
-#include "core/scene.h"
-#include "core/scene_schema.h"
+#include "core/base/atomic_file.h"
+#include "core/base/binary_io.h"
+#include "core/body/body_file.h"
+#include "core/mesh/mesh_import.h"
+#include "core/base/output_folder.h"
+#include "core/body/precompute.h"
+#include "core/scene/scene.h"
+#include "core/scene/scene_schema.h"
 #include "solvers/controller_replay.h"
 #include "solvers/hybrid_optimizer.h"
 #include "solvers/initial_guess.h"

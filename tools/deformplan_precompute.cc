@@ -22,13 +22,13 @@
 #include <utility>
 #include <vector>
 
-#include "core/atomic_file.h"
-#include "core/body_file.h"
-#include "core/body_summary.h"
-#include "core/output_folder.h"
-#include "core/precompute.h"
-#include "core/stage_timer.h"
-#include "core/vtk_export.h"
+#include "core/base/atomic_file.h"
+#include "core/body/body_file.h"
+#include "core/body/body_summary.h"
+#include "core/base/output_folder.h"
+#include "core/body/precompute.h"
+#include "core/base/stage_timer.h"
+#include "core/mesh/vtk_export.h"
 
 DEFINE_string(mesh, "", "Surface mesh to precompute (any format assimp reads). Required.");
 DEFINE_string(out, "", "Body file to write. Required.");
