@@ -25,6 +25,7 @@ StatusOr<ControllerReplay> ReplayController(const PlanProblem& plan,
   ForwardSimulationOptions options;
   options.time_step = plan.time_step;
   options.friction = plan.friction;
+  options.contact_distance = plan.contact_set.distance_threshold;
   StatusOr<ForwardSimulator> simulator = ForwardSimulator::Create(
       *plan.model, world, options, plan.contact_candidates, plan.external_force);
   if (!simulator.ok()) return simulator.status();

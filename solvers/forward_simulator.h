@@ -15,6 +15,7 @@
 #include "core/model/generalized_force.h"
 #include "core/model/reduced_model.h"
 #include "core/base/status.h"
+#include "core/base/unset.h"
 #include "residuals/eom_residual.h"
 #include "solvers/qcqp_settings.h"
 
@@ -27,12 +28,15 @@ Controller MakeDmpController(const Dmp& dmp, Eigen::VectorXd parameters);
 // q(t) = 0 ∈ R^r: a passive body.
 Controller MakeZeroController(int num_modes);
 
+// The first three fields mirror scene keys and have no default here: ReplayController and the
+// tools set them from the plan (the scene schema holds the one default); IsValid rejects kUnset.
 struct ForwardSimulationOptions {
-  double time_step = 0.025;  // h, s; > 0.
-  double friction = 0.7;     // Coulomb μ; > 0 (a frictionless cone has no interior for the QCQP).
+  double time_step = kUnset;  // h, s; > 0 (horizon.time_step).
+  double friction = kUnset;   // Coulomb μ; > 0 (a frictionless cone has no interior for the QCQP).
   // A vertex whose signed environment distance at the current guess of p_{i+1} is at most
-  // this (or that carries a force) is a contact of the step, m; ≥ 0.
-  double contact_distance = 1e-3;
+  // this (or that carries a force) is a contact of the step, m; ≥ 0
+  // (contact.distance_threshold, the plan's ε1).
+  double contact_distance = kUnset;
   int max_contact_iterations = 30;  // Force solve ↔ Newton alternations per step; ≥ 1.
   int max_newton_iterations = 30;   // Newton iterations per p_{i+1} solve; ≥ 1.
   // Newton stops when |g(p_{i+1})|∞ ≤ this × F, F = M max(|gravity|, 1 m/s²) the force scale;

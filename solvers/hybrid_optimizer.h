@@ -15,17 +15,15 @@
 
 namespace deformplan {
 
+// outer_iterations and lm's iterations, tolerances and threads mirror scene keys (solver.*):
+// HybridOptionsFromScene sets them; outer_iterations has no default, so IsValid fails if unset.
 struct HybridOptions {
-  int outer_iterations = 100;  // ≥ 1: stop with kMaxIterations after this many.
+  int outer_iterations = 0;  // ≥ 1: stop with kMaxIterations after this many.
   // Stop with kConverged when the total cost decreased by less than this fraction over the
   // last `patience` outer iterations; ≥ 0.
   double relative_tolerance = 1e-4;
   int patience = 5;  // ≥ 1.
-  LevenbergMarquardtOptions lm = [] {
-    LevenbergMarquardtOptions few;
-    few.max_iterations = 10;
-    return few;
-  }();
+  LevenbergMarquardtOptions lm;  // The P-step; max_iterations from solver.lm_iterations.
   QcqpSettings qcqp;
   ControllerStepOptions controller;
 

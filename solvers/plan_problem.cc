@@ -1,5 +1,6 @@
 #include "solvers/plan_problem.h"
 
+#include <cmath>
 #include <sstream>
 
 namespace deformplan {
@@ -19,15 +20,24 @@ bool PlanProblem::IsValid(std::string* why) const {
     message << "PlanProblem.model is null";
   } else if (num_frames < 1) {
     message << "PlanProblem.num_frames = " << num_frames << " must be at least 1";
-  } else if (!(time_step > 0)) {
+  } else if (!(time_step > 0 && std::isfinite(time_step))) {
     message << "PlanProblem.time_step = " << time_step << " must be positive";
   } else if (initial.size() != model->dof()) {
     message << "PlanProblem.initial has " << initial.size() << " entries, expected "
             << model->dof();
   } else if (!contact_candidates.empty() && environment == nullptr) {
     message << "PlanProblem has contact candidates but no environment";
-  } else if (environment != nullptr && !(friction > 0)) {
+  } else if (!gravity.allFinite()) {
+    message << "PlanProblem.gravity = (" << gravity.transpose() << ") must be finite";
+  } else if (environment != nullptr && !(friction > 0 && std::isfinite(friction))) {
     message << "PlanProblem.friction = " << friction << " must be positive with contacts";
+  } else if (environment != nullptr && !(collision_margin >= 0 && std::isfinite(collision_margin))) {
+    message << "PlanProblem.collision_margin = " << collision_margin << " must be non-negative";
+  } else if (!(weights.env >= 0) || !(weights.shuffle >= 0) || !(weights.collision >= 0) ||
+             !(weights.self_collision >= 0)) {
+    message << "PlanProblem.weights (env " << weights.env << ", shuffle " << weights.shuffle
+            << ", collision " << weights.collision << ", self_collision "
+            << weights.self_collision << ") must be non-negative";
   } else if (!(eom.eom > 0) || !(eom.dmp > 0)) {
     message << "PlanProblem.eom weights (" << eom.eom << ", " << eom.dmp << ") must be positive";
   } else if (eom.kinetic_vertices.empty() ||

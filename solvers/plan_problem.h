@@ -16,24 +16,27 @@
 #include "core/model/reduced_model.h"
 #include "core/scene/scene.h"
 #include "core/base/status.h"
+#include "core/base/unset.h"
 #include "residuals/eom_residual.h"
 
 namespace deformplan {
 
+// Fields that mirror a scene key have no default here (kUnset, 0 or empty): BuildScenePlan sets
+// them from the scene, whose schema holds the one default; IsValid rejects a field left unset.
 struct PlanProblem {
   const ReducedModel* model = nullptr;        // Not owned; must outlive the optimizer.
   const Environment* environment = nullptr;   // Static world; null for a fluid-only scene.
   std::vector<int> contact_candidates;        // Surface vertices that may touch the world.
-  double friction = 0.7;                      // Coulomb μ > 0.
-  int num_frames = 40;                        // T: frames 0..T, p_0 given and held fixed.
-  double time_step = 0.025;                   // h, s.
+  double friction = kUnset;                   // Coulomb μ > 0 (environment.friction).
+  int num_frames = 0;                         // T ≥ 1: frames 0..T, p_0 given and fixed.
+  double time_step = kUnset;                  // h, s.
   Eigen::VectorXd initial;                    // p_0 (n); the body starts at rest.
-  Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);
+  Eigen::Vector3d gravity = Eigen::Vector3d::Constant(kUnset);  // m/s².
   double body_size = 1.0;                     // Bounding-box diagonal, m (torque scale).
   EomWeights eom;                             // λ_EOM, λ_DMP, kinetic vertex set.
-  PhysicsWeights weights;                     // env, shuffle, collision (eom/dmp from `eom`).
+  PhysicsWeights weights{};                   // env, shuffle, collision (eom/dmp from `eom`).
   ContactSetOptions contact_set;
-  double collision_margin = 0.005;            // δ, m.
+  double collision_margin = kUnset;           // δ ≥ 0, m (contact.collision_margin).
   // ≥ 0, m (∞: every candidate). A P-step penalizes obstacle collision only for candidates
   // within δ + slack of an obstacle at its start: a vertex farther away meets the hinge only
   // if LM moves it more than the slack within one P-step, and the next P-step re-decides.
@@ -41,7 +44,7 @@ struct PlanProblem {
   // The body's boundary triangles (3 × F, model vertex numbering, outward) for C_COLL,SELF;
   // empty: no self-collision term.
   Eigen::Matrix3Xi surface_triangles;
-  RegularizerWeights regularizers;            // λ_u, λ_du; 0 = off.
+  RegularizerWeights regularizers{};          // λ_u, λ_du; 0 = off.
   TaskSettings task;
   DmpShape dmp;                               // num_outputs = r; t_end = T h if non-periodic.
   std::optional<Eigen::Vector3d> planar_normal;  // Restrict motion to this vertical plane.

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -36,6 +37,7 @@
 #include "solvers/initial_guess.h"
 #include "solvers/lbfgs_baseline.h"
 #include "solvers/plan_metrics.h"
+#include "solvers/scene_options.h"
 #include "solvers/scene_plan.h"
 #include "solvers/trajectory_csv.h"
 
@@ -44,10 +46,11 @@ DEFINE_string(out, "", "Output folder (created if missing).");
 DEFINE_string(body, "", "Precomputed body file (deformplan_precompute); default: precompute "
                         "the scene's body now.");
 DEFINE_bool(helpscene, false, "Print every scene key with its type, default, range and doc.");
-DEFINE_string(solver, "", "Override solver.method: hybrid or lbfgs (the L-BFGS baseline).");
-DEFINE_int32(outer_iterations, 0, "Override solver.outer_iterations (> 0).");
-DEFINE_int32(lm_iterations, 0, "Override solver.lm_iterations (> 0).");
-DEFINE_int32(threads, -1, "Override solver.threads (0 = all cores).");
+// The four flags below override a scene key when given; the schema checks their values.
+DEFINE_string(solver, "", "Overrides solver.method: hybrid or lbfgs (the L-BFGS baseline).");
+DEFINE_int32(outer_iterations, 0, "Overrides solver.outer_iterations.");
+DEFINE_int32(lm_iterations, 0, "Overrides solver.lm_iterations.");
+DEFINE_int32(threads, 0, "Overrides solver.threads (0 = all cores).");
 DEFINE_string(model, "rs", "Reduced model: rs (rotation-strain) or linear (linear modal).");
 DEFINE_double(relative_tolerance, 1e-4,
               "Stop when the cost falls by less than this fraction over --patience iterations.");
@@ -73,67 +76,39 @@ int Fail(const std::string& message) {
   return 1;
 }
 
-// The scene's body settings as precompute options.
-PrecomputeOptions PrecomputeOptionsFromScene(const BodySettings& body) {
-  PrecomputeOptions options;
-  options.import.units.mode = MeshScaleOptions::Mode::kUniformScale;
-  options.import.units.uniform_scale = body.scale;
-  const TetrahedralizationSettings& tets = body.tetrahedralization;
-  options.tetrahedralize.method =
-      tets.method == TetrahedralizationMethod::kTetGen ? TetMethod::kTetGen : TetMethod::kVoxel;
-  options.tetrahedralize.voxel.resolution = tets.resolution;
-  options.tetrahedralize.tetgen.max_radius_edge_ratio = tets.tetgen_quality;
-  options.tetrahedralize.tetgen.max_volume = tets.tetgen_max_volume;
-  options.material = body.material;
-  options.modes.num_modes = body.num_modes;
-  options.modal_derivatives = body.modal_derivatives;
-  return options;
+// The flags given on the command line that override scene keys. A given flag is never ignored:
+// the schema validates its value like the file's, and a rejection names the flag.
+std::vector<SceneOverride> FlagOverrides() {
+  std::vector<SceneOverride> overrides;
+  const auto add = [&](const char* flag, const char* key, const std::string& json_value) {
+    if (!gflags::GetCommandLineFlagInfoOrDie(flag).is_default)
+      overrides.push_back({key, json_value, std::string("--") + flag});
+  };
+  add("solver", "solver.method", nlohmann::json(FLAGS_solver).dump());
+  add("outer_iterations", "solver.outer_iterations", std::to_string(FLAGS_outer_iterations));
+  add("lm_iterations", "solver.lm_iterations", std::to_string(FLAGS_lm_iterations));
+  add("threads", "solver.threads", std::to_string(FLAGS_threads));
+  return overrides;
 }
 
-// The body: loaded, or precomputed from the scene (scene.body.size sets the longest side).
+// The body: loaded from --body, or precomputed from the scene.
 StatusOr<Body> ObtainBody(const Scene& scene) {
   if (!FLAGS_body.empty()) return LoadBody(FLAGS_body);
-  PrecomputeOptions options = PrecomputeOptionsFromScene(scene.body);
-  if (scene.body.size <= 0) return PrecomputeFromFile(scene.body.mesh, options, nullptr);
-  options.import.units.mode = MeshScaleOptions::Mode::kKeep;
-  StatusOr<ImportedMesh> imported = ImportSurfaceMesh(scene.body.mesh, options.import);
-  if (!imported.ok()) return imported.status();
-  SurfaceMesh surface = std::move(imported).value().mesh;
-  const double longest =
-      (surface.vertices.rowwise().maxCoeff() - surface.vertices.rowwise().minCoeff()).maxCoeff();
-  if (!(longest > 0)) return Status::Error(scene.body.mesh + ": the mesh has no extent");
-  surface.vertices *= scene.body.size / longest;
-  StatusOr<Body> body = PrecomputeFromSurface(surface, options, nullptr);
-  if (body.ok()) body.value().source_mesh = scene.body.mesh;
-  return body;
+  return PrecomputeSceneBody(scene);
 }
 
-HybridOptions OptionsFromScene(const SolverSettings& solver, const ControllerSettings& controller) {
-  HybridOptions options;
-  options.controller.multistart.min_frequency = controller.min_frequency;
-  options.controller.multistart.frequency_step = controller.frequency_step;
-  options.controller.multistart.num_candidates = controller.period_candidates;
-  options.outer_iterations = solver.outer_iterations;
-  options.lm.max_iterations = solver.lm_iterations;
-  options.lm.function_tolerance = solver.function_tolerance;
-  options.lm.gradient_tolerance = solver.gradient_tolerance;
-  options.lm.num_threads = solver.threads > 0 ? solver.threads : 2;
+// The scene's options plus the tool-level knobs that are not scene keys.
+HybridOptions HybridOptionsFor(const Scene& scene) {
+  HybridOptions options = HybridOptionsFromScene(scene);
   options.relative_tolerance = FLAGS_relative_tolerance;
   options.patience = FLAGS_patience;
-  if (FLAGS_outer_iterations > 0) options.outer_iterations = FLAGS_outer_iterations;
-  if (FLAGS_lm_iterations > 0) options.lm.max_iterations = FLAGS_lm_iterations;
-  if (FLAGS_threads >= 0) options.lm.num_threads = FLAGS_threads > 0 ? FLAGS_threads : 2;
   return options;
 }
 
-LbfgsBaselineOptions LbfgsOptionsFromScene(const SolverSettings& solver) {
-  LbfgsBaselineOptions options;
+LbfgsBaselineOptions LbfgsOptionsFor(const Scene& scene) {
+  LbfgsBaselineOptions options = LbfgsOptionsFromScene(scene);
   options.max_iterations = FLAGS_lbfgs_iterations;
   options.lbfgs.max_iterations = FLAGS_lbfgs_run;
-  options.lbfgs.function_tolerance = solver.function_tolerance;
-  options.lbfgs.gradient_tolerance = solver.gradient_tolerance;
-  options.num_threads = solver.threads > 0 ? solver.threads : 2;
-  if (FLAGS_threads >= 0) options.num_threads = FLAGS_threads > 0 ? FLAGS_threads : 2;
   return options;
 }
 
@@ -266,6 +241,126 @@ void PrintProgress(const OuterIterationLog& entry, int total_iterations, double*
   std::fflush(stdout);
 }
 
+// Everything a run works on, loaded and checked before any optimization starts.
+struct RunInputs {
+  Scene scene;
+  bool lbfgs = false;  // The L-BFGS baseline instead of the hybrid optimizer.
+  HybridOptions hybrid;
+  LbfgsBaselineOptions lbfgs_options;
+  Body body;
+  std::unique_ptr<ScenePlan> scene_plan;
+  Trajectory start;
+};
+
+SurfaceMeshLoader ObstacleLoader() {
+  return [](const std::string& path) -> StatusOr<SurfaceMesh> {
+    StatusOr<ImportedMesh> mesh = ImportSurfaceMesh(path);
+    if (!mesh.ok()) return mesh.status();
+    return std::move(mesh).value().mesh;
+  };
+}
+
+// The starting trajectory: --initial_trajectory, or the scene's initial.guess.
+StatusOr<Trajectory> StartTrajectory(const Scene& scene, const PlanProblem& plan) {
+  if (FLAGS_initial_trajectory.empty()) {
+    StatusOr<Trajectory> guess = SceneGuess(scene.initial, plan);
+    if (!guess.ok()) return Status::Error(FLAGS_scene + ": initial.guess: " + guess.status().message());
+    return guess;
+  }
+  StatusOr<std::string> text = ReadWholeFile(FLAGS_initial_trajectory);
+  if (!text.ok()) return Status::Error("--initial_trajectory: " + text.status().message());
+  StatusOr<Trajectory> frames = TrajectoryFromCsv(plan, text.value(), FLAGS_initial_trajectory);
+  if (!frames.ok()) return Status::Error("--initial_trajectory: " + frames.status().message());
+  return frames;
+}
+
+// Scene, options, body, plan and start, in that order; the first failure ends the run.
+StatusOr<std::unique_ptr<RunInputs>> LoadInputs() {
+  StatusOr<ModelKind> model_kind = ParseModelKind(FLAGS_model);
+  if (!model_kind.ok()) return Status::Error("--model: " + model_kind.status().message());
+  StatusOr<Scene> scene = LoadScene(FLAGS_scene, FlagOverrides());
+  if (!scene.ok()) return scene.status();
+  auto in = std::make_unique<RunInputs>();
+  in->scene = std::move(scene).value();
+  in->lbfgs = in->scene.solver.method == SolverMethod::kLbfgs;
+  in->hybrid = HybridOptionsFor(in->scene);
+  in->lbfgs_options = LbfgsOptionsFor(in->scene);
+  std::string why;
+  if (!(in->lbfgs ? in->lbfgs_options.IsValid(&why) : in->hybrid.IsValid(&why)))
+    return Status::Error(why);
+
+  std::printf("deformplan_optimize: scene %s\n", FLAGS_scene.c_str());
+  StatusOr<Body> body = ObtainBody(in->scene);
+  if (!body.ok()) return body.status();
+  in->body = std::move(body).value();
+  StatusOr<std::unique_ptr<ScenePlan>> scene_plan =
+      BuildScenePlan(in->scene, in->body, model_kind.value(), ObstacleLoader());
+  if (!scene_plan.ok()) return scene_plan.status();
+  in->scene_plan = std::move(scene_plan).value();
+  const PlanProblem& plan = in->scene_plan->plan;
+  std::printf("body: %d vertices, %d tets, %.3f kg, r = %d (%s model), %zu contact candidates, "
+              "%zu kinetic vertices; horizon %d frames x %.3f s\n",
+              in->body.mesh.num_vertices(), in->body.mesh.num_tets(), plan.model->total_mass(),
+              plan.model->num_modes(), FLAGS_model.c_str(), plan.contact_candidates.size(),
+              plan.eom.kinetic_vertices.size(), plan.num_frames, plan.time_step);
+  StatusOr<Trajectory> start = StartTrajectory(in->scene, plan);
+  if (!start.ok()) return start.status();
+  in->start = std::move(start).value();
+  return in;
+}
+
+// Runs the chosen optimizer with one progress line per iteration.
+StatusOr<std::pair<RunStatus, PlanResult>> Optimize(const RunInputs& in) {
+  const PlanProblem& plan = in.scene_plan->plan;
+  const int threads = in.lbfgs ? in.lbfgs_options.num_threads : in.hybrid.lm.num_threads;
+  // The thread count bounds TBB too (the frame cache, contact sets), not only Ceres.
+  const tbb::global_control thread_limit(tbb::global_control::max_allowed_parallelism, threads);
+  double elapsed = 0;
+  const int total = in.lbfgs ? in.lbfgs_options.max_iterations : in.hybrid.outer_iterations;
+  const auto progress = [&](const OuterIterationLog& entry) {
+    PrintProgress(entry, total, &elapsed);
+  };
+  if (in.lbfgs) {
+    StatusOr<LbfgsBaselineResult> run = RunLbfgsBaseline(plan, in.lbfgs_options, in.start, progress);
+    if (!run.ok()) return run.status();
+    RunStatus status = StatusOf(run.value());
+    return std::make_pair(std::move(status), PlanResult(std::move(run).value()));
+  }
+  StatusOr<HybridResult> run = RunHybridOptimizer(plan, in.hybrid, in.start, progress);
+  if (!run.ok()) return run.status();
+  RunStatus status = StatusOf(run.value());
+  return std::make_pair(std::move(status), PlanResult(std::move(run).value()));
+}
+
+// --replay: the controller driven open loop from p_0, compared with the plan.
+StatusOr<ControllerReplay> Replay(const PlanProblem& plan, const PlanResult& result) {
+  StatusOr<ControllerReplay> replay = ReplayController(plan, result.dmp_parameters, result.frames);
+  if (!replay.ok()) return Status::Error("--replay: " + replay.status().message());
+  std::printf("replay: %s; centre of mass %.4f m from the plan's at the end (max %.4f m), "
+              "travel %.4f m (plan %.4f m)\n",
+              replay.value().report.c_str(), replay.value().final_com_gap,
+              replay.value().max_com_gap, replay.value().replay_travel, replay.value().plan_travel);
+  return replay;
+}
+
+// Every output file, written all together or not at all.
+Status WriteOutputs(const RunInputs& in, const RunStatus& run_status, const PlanResult& result,
+                    const PlanMetrics& metrics, const ControllerReplay* replay,
+                    std::string* summary) {
+  const PlanProblem& plan = in.scene_plan->plan;
+  *summary = SummaryJson(*in.scene_plan, in.body, run_status, result, metrics, replay);
+  std::vector<std::pair<std::string, std::string>> files = {
+      {FLAGS_out + "/trajectory.csv", TrajectoryToCsv(plan, result.frames, metrics.clearance)},
+      {FLAGS_out + "/start.csv", TrajectoryToCsv(plan, in.start, {})},
+      {FLAGS_out + "/controller.json", ControllerJson(plan, result)},
+      {FLAGS_out + "/log.csv", LogCsv(result.log, /*phases=*/!in.lbfgs)},
+      {FLAGS_out + "/summary.json", *summary},
+  };
+  if (replay != nullptr && replay->frames.cols() == plan.num_frames + 1)
+    files.push_back({FLAGS_out + "/replay.csv", TrajectoryToCsv(plan, replay->frames, {})});
+  return WriteFilesAtomically(files);
+}
+
 int Run() {
   if (FLAGS_helpscene) {
     std::cout << SceneSchemaHelp();
@@ -276,100 +371,25 @@ int Run() {
   // Before any work: a run must not end in an output folder it cannot write.
   if (Status folder = CreateOutputFolder(FLAGS_out); !folder.ok())
     return Fail("--out: " + folder.message());
-  StatusOr<ModelKind> model_kind = ParseModelKind(FLAGS_model);
-  if (!model_kind.ok()) return Fail("--model: " + model_kind.status().message());
-  StatusOr<Scene> scene = LoadScene(FLAGS_scene);
-  if (!scene.ok()) return Fail(scene.status().message());
-  SolverMethod method = scene.value().solver.method;
-  if (FLAGS_solver == "hybrid") {
-    method = SolverMethod::kHybrid;
-  } else if (FLAGS_solver == "lbfgs") {
-    method = SolverMethod::kLbfgs;
-  } else if (!FLAGS_solver.empty()) {
-    return Fail("--solver=" + FLAGS_solver + " is not one of: hybrid, lbfgs");
-  }
-  const bool lbfgs = method == SolverMethod::kLbfgs;
-  const HybridOptions options = OptionsFromScene(scene.value().solver, scene.value().controller);
-  const LbfgsBaselineOptions lbfgs_options = LbfgsOptionsFromScene(scene.value().solver);
-  std::string why;
-  if (!(lbfgs ? lbfgs_options.IsValid(&why) : options.IsValid(&why))) return Fail(why);
+  StatusOr<std::unique_ptr<RunInputs>> inputs = LoadInputs();
+  if (!inputs.ok()) return Fail(inputs.status().message());
+  const RunInputs& in = *inputs.value();
+  const PlanProblem& plan = in.scene_plan->plan;
 
-  std::printf("deformplan_optimize: scene %s\n", FLAGS_scene.c_str());
-  StatusOr<Body> body = ObtainBody(scene.value());
-  if (!body.ok()) return Fail(body.status().message());
-  const SurfaceMeshLoader load = [](const std::string& path) -> StatusOr<SurfaceMesh> {
-    StatusOr<ImportedMesh> mesh = ImportSurfaceMesh(path);
-    if (!mesh.ok()) return mesh.status();
-    return std::move(mesh).value().mesh;
-  };
-  StatusOr<std::unique_ptr<ScenePlan>> scene_plan =
-      BuildScenePlan(scene.value(), body.value(), model_kind.value(), load);
-  if (!scene_plan.ok()) return Fail(scene_plan.status().message());
-  const PlanProblem& plan = scene_plan.value()->plan;
-  std::printf("body: %d vertices, %d tets, %.3f kg, r = %d (%s model), %zu contact candidates, "
-              "%zu kinetic vertices; horizon %d frames x %.3f s\n",
-              body.value().mesh.num_vertices(), body.value().mesh.num_tets(),
-              plan.model->total_mass(), plan.model->num_modes(), FLAGS_model.c_str(),
-              plan.contact_candidates.size(), plan.eom.kinetic_vertices.size(), plan.num_frames,
-              plan.time_step);
-
-  Trajectory start;
-  if (FLAGS_initial_trajectory.empty()) {
-    StatusOr<Trajectory> guess = SceneGuess(scene.value().initial, plan);
-    if (!guess.ok()) return Fail(FLAGS_scene + ": initial.guess: " + guess.status().message());
-    start = std::move(guess).value();
-  } else {
-    StatusOr<std::string> text = ReadWholeFile(FLAGS_initial_trajectory);
-    if (!text.ok()) return Fail("--initial_trajectory: " + text.status().message());
-    StatusOr<Trajectory> frames = TrajectoryFromCsv(plan, text.value(), FLAGS_initial_trajectory);
-    if (!frames.ok()) return Fail("--initial_trajectory: " + frames.status().message());
-    start = std::move(frames).value();
-  }
-  // The thread count bounds TBB too (the frame cache, contact sets), not only Ceres.
-  const tbb::global_control thread_limit(tbb::global_control::max_allowed_parallelism,
-                                         options.lm.num_threads);
-  double elapsed = 0;
-  const int total_iterations = lbfgs ? lbfgs_options.max_iterations : options.outer_iterations;
-  const auto progress = [&](const OuterIterationLog& entry) {
-    PrintProgress(entry, total_iterations, &elapsed);
-  };
-  RunStatus run_status;
-  PlanResult result;  // The shared part of either optimizer's result.
-  if (lbfgs) {
-    StatusOr<LbfgsBaselineResult> run = RunLbfgsBaseline(plan, lbfgs_options, start, progress);
-    if (!run.ok()) return Fail(run.status().message());
-    run_status = StatusOf(run.value());
-    result = std::move(run).value();
-  } else {
-    StatusOr<HybridResult> run = RunHybridOptimizer(plan, options, start, progress);
-    if (!run.ok()) return Fail(run.status().message());
-    run_status = StatusOf(run.value());
-    result = std::move(run).value();
-  }
+  StatusOr<std::pair<RunStatus, PlanResult>> optimized = Optimize(in);
+  if (!optimized.ok()) return Fail(optimized.status().message());
+  const auto& [run_status, result] = optimized.value();
   const PlanMetrics metrics = ComputePlanMetrics(plan, result.frames, result.state);
   std::optional<ControllerReplay> replay;
   if (FLAGS_replay) {
-    StatusOr<ControllerReplay> run = ReplayController(plan, result.dmp_parameters, result.frames);
-    if (!run.ok()) return Fail("--replay: " + run.status().message());
+    StatusOr<ControllerReplay> run = Replay(plan, result);
+    if (!run.ok()) return Fail(run.status().message());
     replay = std::move(run).value();
-    std::printf("replay: %s; centre of mass %.4f m from the plan's at the end (max %.4f m), "
-                "travel %.4f m (plan %.4f m)\n",
-                replay->report.c_str(), replay->final_com_gap, replay->max_com_gap,
-                replay->replay_travel, replay->plan_travel);
   }
 
-  const std::string summary = SummaryJson(*scene_plan.value(), body.value(), run_status, result,
-                                          metrics, replay ? &*replay : nullptr);
-  std::vector<std::pair<std::string, std::string>> files = {
-      {FLAGS_out + "/trajectory.csv", TrajectoryToCsv(plan, result.frames, metrics.clearance)},
-      {FLAGS_out + "/start.csv", TrajectoryToCsv(plan, start, {})},
-      {FLAGS_out + "/controller.json", ControllerJson(plan, result)},
-      {FLAGS_out + "/log.csv", LogCsv(result.log, /*phases=*/!lbfgs)},
-      {FLAGS_out + "/summary.json", summary},
-  };
-  if (replay && replay->frames.cols() == plan.num_frames + 1)
-    files.push_back({FLAGS_out + "/replay.csv", TrajectoryToCsv(plan, replay->frames, {})});
-  const Status written = WriteFilesAtomically(files);
+  std::string summary;
+  const Status written =
+      WriteOutputs(in, run_status, result, metrics, replay ? &*replay : nullptr, &summary);
   if (!written.ok()) return Fail(written.message());
   std::printf("%s: %s (%s) after %zu iterations, %.1f s\n%s", FLAGS_out.c_str(),
               run_status.status.c_str(), run_status.solver.c_str(), result.log.size(),
@@ -383,6 +403,11 @@ int Run() {
 int main(int argc, char** argv) {
   gflags::SetUsageMessage("deformplan_optimize --scene=FILE --out=DIR [flags]");
   gflags::ParseCommandLineFlags(&argc, &argv, true);
+  if (argc > 1) {
+    std::cerr << "deformplan_optimize: unexpected argument '" << argv[1]
+              << "' (flags are --name=value; see --help)\n";
+    return 1;
+  }
   FLAGS_logtostderr = true;
   google::InitGoogleLogging(argv[0]);
   return deformplan::Run();

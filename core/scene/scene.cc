@@ -1,5 +1,6 @@
 #include "core/scene/scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -45,7 +46,7 @@ class SceneBuilder {
   explicit SceneBuilder(const Json& doc) : doc_(doc) {}
 
   StatusOr<Scene> Build() {
-    Scene s;
+    Scene s{};  // Every field is read from the default-filled document below.
     ReadBody(&s.body);
     s.gravity = Vec3(doc_["gravity"]);
     s.horizon.num_frames = doc_["horizon"]["frames"].get<int>();
@@ -287,30 +288,68 @@ const char* MethodName(SolverMethod m) {
   return "";
 }
 
+// Writes each override's value into `doc` at its key path (creating the groups on the way).
+Status ApplyOverrides(const std::vector<SceneOverride>& overrides, Json* doc) {
+  for (const SceneOverride& o : overrides) {
+    const std::vector<SchemaEntry>& schema = SceneSchema();
+    const bool known = std::any_of(schema.begin(), schema.end(), [&](const SchemaEntry& e) {
+      return o.key == e.path && e.type != SchemaType::kObject &&
+             e.type != SchemaType::kOptionalObject && e.type != SchemaType::kObjectArray;
+    });
+    if (!known) return Status::Error(o.origin + ": " + o.key + " is not a scene value key");
+    Json value;
+    try {
+      value = Json::parse(o.value);
+    } catch (const Json::parse_error&) {
+      return Status::Error(o.origin + ": '" + o.value + "' is not a JSON value");
+    }
+    Json* node = doc;
+    std::istringstream path(o.key);
+    for (std::string part; std::getline(path, part, '.');) {
+      if (node->is_null()) *node = Json::object();  // A group the file leaves to its defaults.
+      if (!node->is_object())
+        return Status::Error(o.origin + ": " + o.key + ": the file's value on the way is not an object");
+      node = &(*node)[part];
+    }
+    *node = std::move(value);
+  }
+  return Status::Ok();
+}
+
+// A schema message about an overridden key, attributed to where the value came from.
+std::string Attribute(const std::vector<SceneOverride>& overrides, const std::string& message) {
+  for (const SceneOverride& o : overrides)
+    if (message.rfind(o.key + " ", 0) == 0) return o.origin + ": " + message;
+  return message;
+}
+
 }  // namespace
 
 StatusOr<Scene> ParseScene(const std::string& json_text, const std::string& base_dir,
-                           const std::string& source) {
+                           const std::string& source, const std::vector<SceneOverride>& overrides) {
   Json doc;
   try {
     doc = Json::parse(json_text);
   } catch (const Json::parse_error& e) {
     return Status::Error(source + ": malformed JSON: " + e.what());
   }
+  if (!doc.is_object()) return Status::Error(source + ": a scene is a JSON object");
+  if (Status applied = ApplyOverrides(overrides, &doc); !applied.ok()) return applied;
   const Status status = ValidateAndFillScene(&doc, base_dir);
-  if (!status.ok()) return Status::Error(source + ": " + status.message());
+  if (!status.ok()) return Status::Error(source + ": " + Attribute(overrides, status.message()));
   StatusOr<Scene> scene = SceneBuilder(doc).Build();
-  if (!scene.ok()) return Status::Error(source + ": " + scene.status().message());
+  if (!scene.ok())
+    return Status::Error(source + ": " + Attribute(overrides, scene.status().message()));
   return scene;
 }
 
-StatusOr<Scene> LoadScene(const std::string& path) {
+StatusOr<Scene> LoadScene(const std::string& path, const std::vector<SceneOverride>& overrides) {
   std::ifstream file(path);
   if (!file) return Status::Error(path + ": cannot open the scene file");
   std::ostringstream text;
   text << file.rdbuf();
   const std::filesystem::path folder = std::filesystem::absolute(path).parent_path();
-  return ParseScene(text.str(), folder.string(), path);
+  return ParseScene(text.str(), folder.string(), path, overrides);
 }
 
 std::string SceneToJson(const Scene& s) {

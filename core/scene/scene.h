@@ -22,20 +22,20 @@ enum class TetrahedralizationMethod {
 };
 
 struct TetrahedralizationSettings {
-  TetrahedralizationMethod method = TetrahedralizationMethod::kVoxel;
-  int resolution = 16;             // Voxel cells along the longest bounding-box side, [2, 256].
-  double tetgen_quality = 1.414;   // TetGen radius-edge bound (q switch), (1, 10].
-  double tetgen_max_volume = 0.0;  // TetGen max tet volume (a switch), m³; 0 = unbounded.
+  TetrahedralizationMethod method;
+  int resolution;             // Voxel cells along the longest bounding-box side, [2, 256].
+  double tetgen_quality;   // TetGen radius-edge bound (q switch), (1, 10].
+  double tetgen_max_volume;  // TetGen max tet volume (a switch), m³; 0 = unbounded.
 };
 
 struct BodySettings {
   std::string mesh;   // Surface mesh file, resolved against the scene's folder.
-  double scale = 1.0;  // Uniform factor applied to the mesh; > 0.
-  double size = 0.0;   // If > 0: longest bounding-box side after scaling, m (replaces scale).
+  double scale;  // Uniform factor applied to the mesh; > 0.
+  double size;   // If > 0: longest bounding-box side after scaling, m (replaces scale).
   TetrahedralizationSettings tetrahedralization;
   Material material;               // E (Pa), ν, ρ (kg/m³).
-  int num_modes = 12;              // Linear modes r, rigid modes excluded.
-  bool modal_derivatives = true;   // Enrich the Euclidean basis with modal derivatives.
+  int num_modes;              // Linear modes r, rigid modes excluded.
+  bool modal_derivatives;   // Enrich the Euclidean basis with modal derivatives.
 };
 
 struct ObstacleSettings {
@@ -44,20 +44,20 @@ struct ObstacleSettings {
 };
 
 struct FluidSettings {
-  double density = 1000.0;                             // kg/m³.
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // Uniform flow, m/s.
+  double density;                             // kg/m³.
+  Eigen::Vector3d velocity;  // Uniform flow, m/s.
 };
 
 struct EnvironmentSettings {
-  std::optional<GroundPlane> ground = GroundPlane();  // Absent when ground.enabled is false.
+  std::optional<GroundPlane> ground;  // Absent when ground.enabled is false.
   std::vector<ObstacleSettings> obstacles;
-  double friction = 0.7;               // Coulomb μ ≥ 0.
+  double friction;               // Coulomb μ ≥ 0.
   std::optional<FluidSettings> fluid;  // Present for swimming scenes (then no ground).
 };
 
 struct HorizonSettings {
-  int num_frames = 40;     // T time steps; frames are i = 0..T.
-  double time_step = 0.025;  // h, s.
+  int num_frames;     // T time steps; frames are i = 0..T.
+  double time_step;  // h, s.
 };
 
 // p_0 = (u_0 = 0, c_0, w_0); the body starts at rest (p_{-1} = p_0).
@@ -69,65 +69,65 @@ enum class InitialGuess {
 };
 // The wave of InitialGuess::kWave.
 struct WaveSettings {
-  double frequency = 2.0;   // Hz.
-  double amplitude = 0.1;   // Lateral amplitude at the tail, fraction of the body length.
-  double wavelength = 1.0;  // Multiple of the body length.
-  double ramp_time = 1.0;   // s: the amplitude eases in over [0, ramp_time].
+  double frequency;   // Hz.
+  double amplitude;   // Lateral amplitude at the tail, fraction of the body length.
+  double wavelength;  // Multiple of the body length.
+  double ramp_time;   // s: the amplitude eases in over [0, ramp_time].
 };
 struct InitialPose {
-  Eigen::Vector3d translation = Eigen::Vector3d::Zero();  // c_0, centre of mass, m.
-  Eigen::Vector3d rotation = Eigen::Vector3d::Zero();     // w_0, rotation vector, rad.
-  InitialGuess guess = InitialGuess::kStatic;
+  Eigen::Vector3d translation;  // c_0, centre of mass, m.
+  Eigen::Vector3d rotation;     // w_0, rotation vector, rad.
+  InitialGuess guess;
   WaveSettings wave;
 };
 
 // Frame indices below are resolved: 0 ≤ frame ≤ num_frames (the file's −1 is the last frame).
 struct FrameRange {
-  int first = 0;
-  int last = 0;  // Inclusive; first ≤ last.
+  int first;
+  int last;  // Inclusive; first ≤ last.
 };
 
 struct ComTargetTerm {  // weight · |c_frame − point|².
   Eigen::Vector3d point;  // m.
-  int frame = 0;
-  double weight = 1.0;
+  int frame;
+  double weight;
 };
 struct ComVelocityTerm {  // weight · Σ_{i∈frames} |(c_i − c_{i−1})/h − velocity|².
   Eigen::Vector3d velocity;  // m/s.
   FrameRange frames;         // first ≥ 1 (needs c_{i−1}) — enforced at load.
-  double weight = 1.0;
+  double weight;
 };
 struct HeightTerm {  // weight · (ĝ_up · c_frame − height)², ĝ_up = −gravity / |gravity|.
-  double height = 0.0;  // m.
-  int frame = 0;
-  double weight = 1.0;
+  double height;  // m.
+  int frame;
+  double weight;
 };
 // weight · Σ_{i∈frames} Σ_{j∈candidates} max(0, clearance − d(v_j(p_i)))², d the signed
 // distance to the world: the whole body airborne over a range of frames (a jump's flight), not
 // just its centre of mass raised (which a soft body can do by stretching with its base on the
 // ground).
 struct ClearanceTerm {
-  double clearance = 0.0;  // m, > 0.
+  double clearance;  // m, > 0.
   FrameRange frames;
-  double weight = 1.0;
+  double weight;
 };
 struct OrientationTerm {  // weight · Σ_{i∈frames} |R(w_i) − R(target)|²_F.
-  Eigen::Vector3d target = Eigen::Vector3d::Zero();  // Rotation vector, rad; 0 = upright.
+  Eigen::Vector3d target;  // Rotation vector, rad; 0 = upright.
   FrameRange frames;
-  double weight = 1.0;
+  double weight;
 };
 struct AngularVelocityTerm {  // weight · Σ_{i∈frames} |ω_i − angular_velocity|².
   Eigen::Vector3d angular_velocity;  // World frame, rad/s.
   FrameRange frames;                 // first ≥ 1.
-  double weight = 1.0;
+  double weight;
 };
 struct Waypoint {
   Eigen::Vector3d point;  // m.
-  int frame = 0;
+  int frame;
 };
 struct WaypointsTerm {  // weight · Σ_k |c_{frame_k} − point_k|².
   std::vector<Waypoint> points;
-  double weight = 1.0;
+  double weight;
 };
 
 // C_OBJ: every term is optional.
@@ -142,13 +142,13 @@ struct TaskSettings {
 };
 
 struct ControllerSettings {
-  bool periodic = true;  // Eq. 4.9 (periodic) or 4.10 (non-periodic) DMP.
-  int num_neurons = 10;  // N.
+  bool periodic;  // Eq. 4.9 (periodic) or 4.10 (non-periodic) DMP.
+  int num_neurons;  // N.
   // Periodic: the W-step's period multi-start, 2π/τ = min_frequency + k frequency_step (rad/s),
   // k = 0 … period_candidates − 1.
-  double min_frequency = 0.2;
-  double frequency_step = 0.2;
-  int period_candidates = 25;
+  double min_frequency;
+  double frequency_step;
+  int period_candidates;
 };
 
 enum class SolverMethod {
@@ -157,39 +157,39 @@ enum class SolverMethod {
 };
 
 struct SolverSettings {
-  SolverMethod method = SolverMethod::kHybrid;
-  int outer_iterations = 100;
-  int lm_iterations = 10;  // Levenberg–Marquardt iterations per P-step.
-  double function_tolerance = 1e-8;
-  double gradient_tolerance = 1e-10;
-  int threads = 0;  // 0 = all cores.
+  SolverMethod method;
+  int outer_iterations;
+  int lm_iterations;  // Levenberg–Marquardt iterations per P-step.
+  double function_tolerance;
+  double gradient_tolerance;
+  int threads;  // 0 = all cores.
 };
 
 struct PhysicsWeights {
-  double eom = 1.0;             // λ_EOM.
-  double dmp = 1.0;             // λ_DMP.
-  double env = 1.0;             // C_ENV.
-  double shuffle = 1.0;         // C_SHUFFLE.
-  double collision = 1.0;       // Static-obstacle penetration.
-  double self_collision = 1.0;  // C_COLL,SELF.
+  double eom;             // λ_EOM.
+  double dmp;             // λ_DMP.
+  double env;             // C_ENV.
+  double shuffle;         // C_SHUFFLE.
+  double collision;       // Static-obstacle penetration.
+  double self_collision;  // C_COLL,SELF.
 };
 
 // Regularizers (each ≥ 0; 0 = off), unit-free: |u|² is measured in units of M L² (total mass
 // times body size squared), the mass-weighted mean squared modal displacement over L².
 struct RegularizerWeights {
-  double modal_amplitude = 0.0;  // λ_u: λ_u Σ_{i≥1} |u_i|² / (M L²).
-  double modal_velocity = 0.0;   // λ_du, s²: λ_du Σ_{i≥1} |(u_i − u_{i−1})/h|² / (M L²).
+  double modal_amplitude;  // λ_u: λ_u Σ_{i≥1} |u_i|² / (M L²).
+  double modal_velocity;   // λ_du, s²: λ_du Σ_{i≥1} |(u_i − u_{i−1})/h|² / (M L²).
 };
 
 struct ContactSettings {
   ContactSetOptions contact_set;   // ε1 (m), ε2.
-  double collision_margin = 0.01;  // δ, m.
+  double collision_margin;  // δ, m.
 };
 
 struct Scene {
   BodySettings body;
   EnvironmentSettings environment;
-  Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);  // m/s².
+  Eigen::Vector3d gravity;  // m/s².
   HorizonSettings horizon;
   InitialPose initial;
   TaskSettings task;
@@ -203,14 +203,26 @@ struct Scene {
   std::optional<Eigen::Vector3d> planar_normal;
 };
 
+// A value given for one scene key outside the file, e.g. by a command-line flag
+// (--outer_iterations for solver.outer_iterations). It replaces the file's value before
+// validation, so the schema checks it like any other; a rejection names `origin`.
+struct SceneOverride {
+  std::string key;     // Dotted key path of a schema value, e.g. "solver.outer_iterations".
+  std::string value;   // JSON text: "50", "\"lbfgs\"", "[0, 0, 1]".
+  std::string origin;  // For messages, e.g. "--outer_iterations".
+};
+
 // Loads a scene file. Fails on unreadable or malformed JSON, an unknown key, a wrong type, a
 // value out of range, a missing mesh file or inconsistent settings; the message names the file,
-// the key path (e.g. body.material.poisson_ratio) and the value. Nothing is half-loaded.
-StatusOr<Scene> LoadScene(const std::string& path);
+// the key path (e.g. body.material.poisson_ratio) and the value. Nothing is half-loaded. The
+// schema (core/scene/scene_schema.cc) holds the one default of every key: the structs above
+// have none, and a Scene comes only from here.
+StatusOr<Scene> LoadScene(const std::string& path, const std::vector<SceneOverride>& overrides = {});
 // The same from JSON text; relative paths resolve against `base_dir`; `source` names the
 // text in messages.
 StatusOr<Scene> ParseScene(const std::string& json_text, const std::string& base_dir,
-                           const std::string& source = "<string>");
+                           const std::string& source = "<string>",
+                           const std::vector<SceneOverride>& overrides = {});
 
 // The scene as a complete JSON document (every key explicit, paths absolute); parsing it gives
 // back an equal scene.

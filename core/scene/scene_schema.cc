@@ -76,8 +76,9 @@ const std::vector<SchemaEntry>& Table() {
        "deg", "Alternative to rotation: angles about x, y, z applied in that order (R = Rz Ry Rx)."},
       {"environment.obstacles[].scale", T::kVector3, "[1, 1, 1]", Positive(), nullptr, "",
        "Per-axis scale of the mesh."},
-      {"environment.friction", T::kNumber, "0.7", AtLeast(0), nullptr, "",
-       "Coulomb friction coefficient mu of every contact."},
+      {"environment.friction", T::kNumber, "0.7", Positive(), nullptr, "",
+       "Coulomb friction coefficient mu of every contact (> 0: a frictionless cone has no "
+       "interior for the contact-force solver)."},
       {"environment.fluid", T::kOptionalObject, nullptr, Any(), nullptr, "",
        "A fluid around the body (swimming): drag replaces free contact forces."},
       {"environment.fluid.density", T::kNumber, "1000", Positive(), nullptr, "kg/m^3",
@@ -187,8 +188,8 @@ const std::vector<SchemaEntry>& Table() {
        "Worker threads; 0: all cores."},
 
       {"weights", T::kObject, nullptr, Any(), nullptr, "", "Weights of the physics terms."},
-      {"weights.eom", T::kNumber, "1", AtLeast(0), nullptr, "", "lambda_EOM, physics violation."},
-      {"weights.dmp", T::kNumber, "1", AtLeast(0), nullptr, "", "lambda_DMP, controller fit."},
+      {"weights.eom", T::kNumber, "1", Positive(), nullptr, "", "lambda_EOM, physics violation."},
+      {"weights.dmp", T::kNumber, "1", Positive(), nullptr, "", "lambda_DMP, controller fit."},
       {"weights.env", T::kNumber, "1", AtLeast(0), nullptr, "", "C_ENV, contact integrity."},
       {"weights.shuffle", T::kNumber, "1", AtLeast(0), nullptr, "", "C_SHUFFLE, contact sliding."},
       {"weights.collision", T::kNumber, "1", AtLeast(0), nullptr, "",

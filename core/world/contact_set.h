@@ -8,13 +8,16 @@
 
 #include <Eigen/Core>
 
+#include "core/base/unset.h"
 #include "core/world/environment.h"
 
 namespace deformplan {
 
+// Both fields mirror scene keys (contact.distance_threshold, contact.force_ratio) and have no
+// default here; IsValid rejects kUnset.
 struct ContactSetOptions {
-  double distance_threshold = 0.01;  // ε1, m: a vertex this close (or penetrating) is a contact; > 0.
-  double force_ratio = 0.01;         // ε2: a contact leaves when |f| < ε2 · max|f|; in [0, 1].
+  double distance_threshold = kUnset;  // ε1, m: a vertex this close (or penetrating) is a contact; > 0.
+  double force_ratio = kUnset;         // ε2: a contact leaves when |f| < ε2 · max|f|; in [0, 1].
 
   bool IsValid(std::string* why) const;
 };

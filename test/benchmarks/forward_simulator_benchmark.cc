@@ -31,6 +31,7 @@ void BM_ForwardSimulation(benchmark::State& state) {
   ForwardSimulationOptions options;
   options.time_step = kStep;
   options.friction = 0.4;
+  options.contact_distance = 1e-3;
   const ForwardSimulator simulator =
       std::move(ForwardSimulator::Create(*model, environment, options).value());
   Eigen::VectorXd p_0 = Eigen::VectorXd::Zero(model->dof());

@@ -34,6 +34,7 @@ void BM_Hybrid(benchmark::State& state) {
   TinyContactPlan scene;
   HybridOptions options;
   options.outer_iterations = static_cast<int>(state.range(0));
+  options.lm.max_iterations = 10;
   options.relative_tolerance = 0;  // Run every iteration asked for.
   options.lm.num_threads = 1;
   for (auto _ : state) {

@@ -69,6 +69,10 @@ Setup& GetSetup() {
     plan.model = s->model.get();
     plan.num_frames = kFrames;
     plan.time_step = kTimeStep;
+    plan.gravity = Eigen::Vector3d(0, 0, -9.81);
+    plan.contact_set = {0.01, 0.01};
+    plan.collision_margin = 0.005;
+    plan.weights = {1, 1, 1, 1, 1, 1};
     plan.eom.kinetic_vertices.resize(m.num_vertices());
     for (int j = 0; j < m.num_vertices(); ++j) plan.eom.kinetic_vertices[j] = j;
     plan.eom.kinetic_weights = Eigen::VectorXd::Ones(m.num_vertices());

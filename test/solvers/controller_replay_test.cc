@@ -25,6 +25,7 @@ TEST(ControllerReplay, ReproducesAPlanThatIsTheControllersOwnSimulation) {
   ForwardSimulationOptions options;
   options.time_step = plan.time_step;
   options.friction = plan.friction;
+  options.contact_distance = plan.contact_set.distance_threshold;  // As ReplayController does.
   StatusOr<ForwardSimulator> simulator =
       ForwardSimulator::Create(*plan.model, *plan.environment, options, plan.contact_candidates);
   ASSERT_TRUE(simulator.ok()) << simulator.status().message();

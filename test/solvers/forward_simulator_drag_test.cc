@@ -35,6 +35,8 @@ Eigen::Matrix3Xd CoastingVelocities(const RigidBoxBody& box, double time_step,
   const ReducedModel& model = *box.model;
   ForwardSimulationOptions options;
   options.time_step = time_step;
+  options.friction = 0.7;  // Unused: no obstacles.
+  options.contact_distance = 1e-3;
   const Environment environment = NoObstacles();
   StatusOr<ForwardSimulator> simulator =
       ForwardSimulator::Create(model, environment, options, {}, drag);

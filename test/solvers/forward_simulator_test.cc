@@ -44,6 +44,7 @@ ForwardSimulationOptions Options(double friction = 0.5) {
   ForwardSimulationOptions options;
   options.time_step = kStep;
   options.friction = friction;
+  options.contact_distance = 1e-3;
   return options;
 }
 
@@ -174,36 +175,39 @@ TEST(ForwardSimulator, RejectsBadInput) {
   const auto model = MakeStiffBox();
   const Environment ground = Ground();
   std::string why;
-  ForwardSimulationOptions options;
+  ASSERT_TRUE(Options().IsValid(&why)) << why;
+  EXPECT_FALSE(ForwardSimulationOptions().IsValid(&why)) << "unset scene-level fields must not pass";
+  EXPECT_NE(why.find("time_step"), std::string::npos);
+  ForwardSimulationOptions options = Options();
   options.friction = 0.0;
   EXPECT_FALSE(options.IsValid(&why));
   EXPECT_NE(why.find("friction"), std::string::npos);
-  options = ForwardSimulationOptions();
+  options = Options();
   options.time_step = -1;
   EXPECT_FALSE(ForwardSimulator::Create(*model, ground, options).ok());
-  options = ForwardSimulationOptions();
+  options = Options();
   options.contact_distance = -1e-3;
   EXPECT_FALSE(options.IsValid(&why));
-  options = ForwardSimulationOptions();
+  options = Options();
   options.max_contact_iterations = 0;
   EXPECT_FALSE(options.IsValid(&why));
-  options = ForwardSimulationOptions();
+  options = Options();
   options.max_newton_iterations = 0;
   EXPECT_FALSE(options.IsValid(&why));
-  options = ForwardSimulationOptions();
+  options = Options();
   options.residual_tolerance = 0;
   EXPECT_FALSE(options.IsValid(&why));
-  options = ForwardSimulationOptions();
+  options = Options();
   options.step_tolerance = 1;
   EXPECT_FALSE(options.IsValid(&why));
-  options = ForwardSimulationOptions();
+  options = Options();
   options.qcqp.max_iterations = 0;
   EXPECT_FALSE(options.IsValid(&why));
   EXPECT_NE(why.find("qcqp"), std::string::npos);
-  EXPECT_FALSE(ForwardSimulator::Create(*model, ground, ForwardSimulationOptions(), {8}).ok());
+  EXPECT_FALSE(ForwardSimulator::Create(*model, ground, Options(), {8}).ok());
 
   const ForwardSimulator simulator =
-      std::move(ForwardSimulator::Create(*model, ground, ForwardSimulationOptions()).value());
+      std::move(ForwardSimulator::Create(*model, ground, Options()).value());
   const Eigen::VectorXd p = Pose(*model, {0, 0, 1});
   EXPECT_FALSE(simulator.Run(p, p.head(3), MakeZeroController(2), 1).ok());
   EXPECT_FALSE(simulator.Run(p, p, MakeZeroController(3), 1).ok());

@@ -16,6 +16,7 @@ TEST(HybridOptimizer, LowersTheCostAndLeansOnNoHandOfGod) {
   TinyContactPlan scene;
   HybridOptions options;
   options.outer_iterations = 15;
+  options.lm.max_iterations = 10;
   options.relative_tolerance = 0;  // Run all iterations: the test inspects every one.
   const StatusOr<HybridResult> result = RunHybridOptimizer(scene.plan, options, scene.StaticStart());
   ASSERT_TRUE(result.ok()) << result.status().message();

@@ -28,6 +28,10 @@ class PlanObjectiveCacheTest : public ::testing::Test {
     plan_.contact_candidates = testing_util::AllVertices(*model_);
     plan_.num_frames = 8;
     plan_.time_step = 0.05;
+    plan_.friction = 0.7;
+    plan_.gravity = Eigen::Vector3d(0, 0, -9.81);
+    plan_.contact_set = {0.01, 0.01};
+    plan_.weights.self_collision = 1.0;
     const double bottom = model_->centred_rest().row(2).minCoeff();
     plan_.initial = testing_util::RigidPose(*model_, {0, 0, -bottom}, Eigen::Vector3d::Zero());
     plan_.eom.kinetic_vertices = {0, 3, 5, 8, 11};

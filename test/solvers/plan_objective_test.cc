@@ -27,6 +27,7 @@ struct FoldingStrip {
     plan.model = model;
     plan.num_frames = 3;
     plan.time_step = 0.05;
+    plan.contact_set = {0.01, 0.01};
     plan.gravity.setZero();
     plan.body_size = 0.85;
     for (int j = 0; j < v; ++j) plan.eom.kinetic_vertices.push_back(j);

@@ -30,6 +30,7 @@ struct SwimmerPlan {
     plan.model = &model;
     plan.num_frames = 40;
     plan.time_step = 0.05;
+    plan.contact_set = {0.01, 0.01};
     plan.initial = Eigen::VectorXd::Zero(model.dof());
     plan.gravity.setZero();
     plan.body_size = Eigen::Vector3d(0.6, 0.12, 0.08).norm();
@@ -41,6 +42,7 @@ struct SwimmerPlan {
     ComTargetTerm target;
     target.point = Eigen::Vector3d(target_x, 0, 0);
     target.frame = plan.num_frames;
+    target.weight = 1.0;
     plan.task.com_target = target;
   }
 };

@@ -26,6 +26,9 @@ struct TinyContactPlan {
     plan.friction = 0.8;
     plan.num_frames = 12;
     plan.time_step = 0.05;
+    plan.gravity = Eigen::Vector3d(0, 0, -9.81);
+    plan.contact_set = {0.01, 0.01};
+    plan.weights.self_collision = 1.0;
     // Rest on the ground: the lowest vertex at z = 0.
     const double bottom = model->centred_rest().row(2).minCoeff();
     plan.initial = RigidPose(*model, {0, 0, -bottom}, Eigen::Vector3d::Zero());

@@ -64,12 +64,14 @@ TEST_F(ContactSetTest, NearVerticesStayWhateverTheirForce) {
 
 TEST(ContactSetOptions, ValidatesThresholds) {
   std::string why;
-  ContactSetOptions options;
-  EXPECT_TRUE(options.IsValid(&why));
+  const ContactSetOptions valid{0.01, 0.01};
+  EXPECT_TRUE(valid.IsValid(&why));
+  ContactSetOptions options = valid;
   options.distance_threshold = 0;
   EXPECT_FALSE(options.IsValid(&why));
   EXPECT_NE(why.find("distance_threshold"), std::string::npos);
-  options = ContactSetOptions();
+  EXPECT_FALSE(ContactSetOptions().IsValid(&why)) << "unset fields must not pass";
+  options = valid;
   options.force_ratio = 1.5;
   EXPECT_FALSE(options.IsValid(&why));
   EXPECT_NE(why.find("force_ratio"), std::string::npos);

@@ -1,0 +1,74 @@
+#include "solvers/scene_options.h"
+
+#include <algorithm>
+#include <thread>
+#include <utility>
+
+#include <glog/logging.h>
+
+#include "core/mesh/mesh_import.h"
+
+namespace deformplan {
+
+int ResolveThreads(int threads) {
+  CHECK_GE(threads, 0);
+  if (threads > 0) return threads;
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+PrecomputeOptions PrecomputeOptionsFromScene(const BodySettings& body) {
+  PrecomputeOptions options;
+  options.import.units.mode = MeshScaleOptions::Mode::kUniformScale;
+  options.import.units.uniform_scale = body.scale;
+  const TetrahedralizationSettings& tets = body.tetrahedralization;
+  options.tetrahedralize.method =
+      tets.method == TetrahedralizationMethod::kTetGen ? TetMethod::kTetGen : TetMethod::kVoxel;
+  options.tetrahedralize.voxel.resolution = tets.resolution;
+  options.tetrahedralize.tetgen.max_radius_edge_ratio = tets.tetgen_quality;
+  options.tetrahedralize.tetgen.max_volume = tets.tetgen_max_volume;
+  options.material = body.material;
+  options.modes.num_modes = body.num_modes;
+  options.modal_derivatives = body.modal_derivatives;
+  return options;
+}
+
+HybridOptions HybridOptionsFromScene(const Scene& scene) {
+  const SolverSettings& solver = scene.solver;
+  const ControllerSettings& controller = scene.controller;
+  HybridOptions options;
+  options.outer_iterations = solver.outer_iterations;
+  options.lm.max_iterations = solver.lm_iterations;
+  options.lm.function_tolerance = solver.function_tolerance;
+  options.lm.gradient_tolerance = solver.gradient_tolerance;
+  options.lm.num_threads = ResolveThreads(solver.threads);
+  options.controller.multistart.min_frequency = controller.min_frequency;
+  options.controller.multistart.frequency_step = controller.frequency_step;
+  options.controller.multistart.num_candidates = controller.period_candidates;
+  return options;
+}
+
+LbfgsBaselineOptions LbfgsOptionsFromScene(const Scene& scene) {
+  LbfgsBaselineOptions options;
+  options.lbfgs.function_tolerance = scene.solver.function_tolerance;
+  options.lbfgs.gradient_tolerance = scene.solver.gradient_tolerance;
+  options.num_threads = ResolveThreads(scene.solver.threads);
+  return options;
+}
+
+StatusOr<Body> PrecomputeSceneBody(const Scene& scene) {
+  PrecomputeOptions options = PrecomputeOptionsFromScene(scene.body);
+  if (scene.body.size <= 0) return PrecomputeFromFile(scene.body.mesh, options, nullptr);
+  options.import.units.mode = MeshScaleOptions::Mode::kKeep;
+  StatusOr<ImportedMesh> imported = ImportSurfaceMesh(scene.body.mesh, options.import);
+  if (!imported.ok()) return imported.status();
+  SurfaceMesh surface = std::move(imported).value().mesh;
+  const double longest =
+      (surface.vertices.rowwise().maxCoeff() - surface.vertices.rowwise().minCoeff()).maxCoeff();
+  if (!(longest > 0)) return Status::Error(scene.body.mesh + ": the mesh has no extent");
+  surface.vertices *= scene.body.size / longest;
+  StatusOr<Body> body = PrecomputeFromSurface(surface, options, nullptr);
+  if (body.ok()) body.value().source_mesh = scene.body.mesh;
+  return body;
+}
+
+}  // namespace deformplan
