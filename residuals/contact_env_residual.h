@@ -11,7 +11,7 @@
 namespace deformplan {
 
 // r = sqrt(λ_ENV) |f_j,i| d(v_j(p_{i+1})), with f_j,i the (constant in the P-step) force on
-// vertex j and d the signed distance to the static environment (method.md §2). ∂d/∂v is the
+// vertex j and d the signed distance to the static environment (docs/method.md §2). ∂d/∂v is
 // environment's unit normal at the closest point. One parameter block: p_{i+1} (n).
 class ContactEnvResidual final : public ceres::CostFunction {
  public:

@@ -42,7 +42,7 @@ struct EomWeights {
 // all derivatives at p_{i+1}, A_k = v_k(p_{i+1}) − 2 v_k(p_i) + v_k(p_{i−1}) (the discrete
 // acceleration times h²), Q the optional external_force (zero when null). The residual is
 // S g_i / F_ref with S = diag(s_u I_r, s_rigid I_6): eliminating
-// q_i = (λ_EOM a_i + λ_DMP D_i) / (λ_EOM + λ_DMP) (method.md §5.1) from
+// q_i = (λ_EOM a_i + λ_DMP D_i) / (λ_EOM + λ_DMP) (docs/method.md §5.1) from
 // λ_EOM |a_i − q_i|² + λ_DMP |q_i − D_i|² leaves λ_EOM λ_DMP / (λ_EOM + λ_DMP) |a_i − D_i|²
 // on the actuated u-block, so s_u = sqrt of that; the rigid block (c, w) is unactuated and
 // weighs s_rigid = sqrt(λ_EOM).

@@ -10,7 +10,7 @@
 namespace deformplan {
 
 // r = sqrt(λ_COLL) max(0, δ − d(v_j(p_i))), d the environment's signed distance and δ the
-// margin: the squared hinge (method.md §2) is C¹, so LM sees a smooth cost. One parameter
+// margin: the squared hinge (docs/method.md §2) is C¹, so LM sees a smooth cost. One parameter
 // block: p_i (n).
 class ObstacleCollisionResidual final : public ceres::CostFunction {
  public:

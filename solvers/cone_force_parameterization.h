@@ -1,6 +1,6 @@
 // A smooth, unconstrained parameterization of one contact force inside its friction cone, for
 // optimizers without constraints (the L-BFGS baseline): every parameter vector maps to a force
-// that satisfies nᵀf ≥ 0 and |f − (nᵀf) n| ≤ μ nᵀf (seed Eq. 4.6) by construction.
+// that satisfies nᵀf ≥ 0 and |f − (nᵀf) n| ≤ μ nᵀf (Eq. 4.6) by construction.
 #ifndef DEFORMPLAN_SOLVERS_CONE_FORCE_PARAMETERIZATION_H_
 #define DEFORMPLAN_SOLVERS_CONE_FORCE_PARAMETERIZATION_H_
 

@@ -1,4 +1,4 @@
-// The f_E step of the hybrid optimizer (method.md §5, step 3): every frame's contact-force
+// The f_E step of the hybrid optimizer (docs/method.md §5.3): every frame's contact-force
 // QCQP, frames in parallel, each warm-started from its solution in the previous outer iteration.
 #ifndef DEFORMPLAN_SOLVERS_CONTACT_FORCE_BATCH_H_
 #define DEFORMPLAN_SOLVERS_CONTACT_FORCE_BATCH_H_

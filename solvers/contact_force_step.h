@@ -1,4 +1,4 @@
-// The f_E-step of the hybrid optimizer (method.md §5 step 3): per frame, the contact forces
+// The f_E-step of the hybrid optimizer (docs/method.md §5.3): per frame, the contact forces
 // that minimize C_EOM + C_ENV + C_SHUFFLE at fixed P and Q, inside the friction cones.
 #ifndef DEFORMPLAN_SOLVERS_CONTACT_FORCE_STEP_H_
 #define DEFORMPLAN_SOLVERS_CONTACT_FORCE_STEP_H_

@@ -1,7 +1,7 @@
 // Open-loop replay of a planned controller: the DMP D(t; W) that the optimizer fitted drives a
 // forward simulation of the same body, world and (for swimmers) fluid drag from p_0, and the
 // replayed centre of mass is compared with the plan's. This is what the controller is for
-// (method.md §4); the plan itself is only a trajectory with a controller fitted to it.
+// (docs/method.md §4); the plan itself is only a trajectory with a controller fitted to it.
 #ifndef DEFORMPLAN_SOLVERS_CONTROLLER_REPLAY_H_
 #define DEFORMPLAN_SOLVERS_CONTROLLER_REPLAY_H_
 

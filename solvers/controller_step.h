@@ -1,4 +1,4 @@
-// The Q- and W-steps of the hybrid optimizer (method.md §5 steps 1–2): the control forces in
+// The Q- and W-steps of the hybrid optimizer (docs/method.md §5.1–5.2): the control forces in
 // closed form, then the DMP controller fitted to them.
 #ifndef DEFORMPLAN_SOLVERS_CONTROLLER_STEP_H_
 #define DEFORMPLAN_SOLVERS_CONTROLLER_STEP_H_
@@ -17,7 +17,7 @@ namespace deformplan {
 
 struct ControllerStepOptions {
   DmpInitOptions init;                 // Initial W (phases uniform, α and β small).
-  PeriodMultiStartOptions multistart;  // Periodic DMPs: the seed's τ multi-start.
+  PeriodMultiStartOptions multistart;  // Periodic DMPs: the τ multi-start (§4.3.3).
   LbfgsOptions fit = [] {              // Non-periodic DMPs: L-BFGS iterations per W-step.
     LbfgsOptions few;
     few.max_iterations = 20;

@@ -1,4 +1,4 @@
-// The W-step of the hybrid optimizer (method.md §5.2): fit the DMP to the current control forces,
+// The hybrid optimizer's W-step (docs/method.md §5.2): fit the DMP to the current control forces,
 // min_W C_DMP(W) = Σ_i |q_i − D(t_i; W)|², by L-BFGS.
 #ifndef DEFORMPLAN_SOLVERS_DMP_FIT_H_
 #define DEFORMPLAN_SOLVERS_DMP_FIT_H_

@@ -1,5 +1,5 @@
-// Open-loop forward simulation of the reduced dynamics (method.md §4: "forward simulation with
-// q(t) = D(t) runs in real time on the reduced model"): replays a controller step by step, with
+// Open-loop forward simulation of the reduced dynamics (docs/method.md §4: the DMP drives it
+// open-loop, q(t) = D(t), on the reduced model): replays a controller step by step, with
 // Coulomb friction contact against the static environment and an optional trajectory-dependent
 // external force such as fluid drag.
 #ifndef DEFORMPLAN_SOLVERS_FORWARD_SIMULATOR_H_

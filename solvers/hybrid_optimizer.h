@@ -1,4 +1,4 @@
-// The hybrid optimizer (seed: Algorithm 7; method.md §5): alternate the closed-form Q-step,
+// The hybrid optimizer (Algorithm 7; docs/method.md §5): alternate the closed-form Q-step,
 // the DMP W-step (L-BFGS with the τ multi-start), the per-frame f_E-step (interior-point
 // QCQPs) and the P-step (Levenberg–Marquardt on the trajectory), then update the contact sets.
 #ifndef DEFORMPLAN_SOLVERS_HYBRID_OPTIMIZER_H_

@@ -1,7 +1,7 @@
-// The whole objective C(P, f_E, W) of method.md §2, Q eliminated in closed form exactly as in
+// The whole objective C(P, f_E, W) (docs/method.md §2), Q eliminated in closed form exactly as in
 // the hybrid optimizer (so the two report comparable costs), as one smooth function of all
-// free variables jointly, for the L-BFGS baseline (seed §4.3: "an off-the-shelf implementation
-// of the LBFGS algorithm").
+// free variables jointly, for the L-BFGS baseline (paper §4.3.1: plain L-BFGS over
+// all of them).
 #ifndef DEFORMPLAN_SOLVERS_JOINT_PLAN_FUNCTION_H_
 #define DEFORMPLAN_SOLVERS_JOINT_PLAN_FUNCTION_H_
 

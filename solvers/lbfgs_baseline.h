@@ -1,4 +1,4 @@
-// The L-BFGS baseline of seed §4.3 (Table 4.1): the objective the hybrid optimizer minimizes,
+// The L-BFGS baseline of paper §4.3.1 (Table 4.1): the objective the hybrid optimizer minimizes,
 // C(P, f_E, W) with Q eliminated, minimized by off-the-shelf L-BFGS over all variables jointly
 // (JointPlanFunction; friction cones through ConeForce). The contact sets follow the hybrid's
 // rule (ContactSet), re-evaluated every lbfgs.max_iterations iterations.

@@ -1,4 +1,4 @@
-// Levenberg–Marquardt on a ceres::Problem (the P-step of the hybrid optimizer, method.md §5.4):
+// Levenberg–Marquardt on a ceres::Problem (the hybrid optimizer's P-step, docs/method.md §5.4):
 // a thin wrapper that fixes the trust-region strategy and exposes the few settings we tune.
 #ifndef DEFORMPLAN_SOLVERS_LEVENBERG_MARQUARDT_H_
 #define DEFORMPLAN_SOLVERS_LEVENBERG_MARQUARDT_H_

@@ -1,4 +1,4 @@
-// The multi-start on the DMP period τ (seed §4.3.3, method.md §5.2): C_DMP has bad local minima
+// The multi-start on the DMP period τ (§4.3.3, docs/method.md §5.2): C_DMP has bad local minima
 // in τ near any single initial guess, so the W-step keeps several candidate controllers that
 // start from the periods 2π/τ = 0.2, 0.4, …, 5 rad/s, and uses the one with the smallest C_DMP.
 #ifndef DEFORMPLAN_SOLVERS_PERIOD_MULTISTART_H_

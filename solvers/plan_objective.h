@@ -1,5 +1,5 @@
 // The whole objective C(P, Q, f_E, W) of one state as a Ceres problem over the trajectory,
-// with each term's share (method.md §2). The P-step minimizes it; the logs report its terms.
+// with each term's share (Eq. 4.14, docs/method.md §2). The P-step minimizes it; logs show terms.
 #ifndef DEFORMPLAN_SOLVERS_PLAN_OBJECTIVE_H_
 #define DEFORMPLAN_SOLVERS_PLAN_OBJECTIVE_H_
 

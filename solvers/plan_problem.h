@@ -1,5 +1,5 @@
 // What one spacetime optimization solves: the body's reduced model, its environment, the
-// horizon, the task and the weights (method.md §2). Built from a Scene by the tools.
+// horizon, the task and the weights (docs/method.md §2). Built from a Scene by the tools.
 #ifndef DEFORMPLAN_SOLVERS_PLAN_PROBLEM_H_
 #define DEFORMPLAN_SOLVERS_PLAN_PROBLEM_H_
 

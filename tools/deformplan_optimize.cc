@@ -1,4 +1,4 @@
-// deformplan_optimize: spacetime optimization of a scene (method.md §5). Loads the scene,
+// deformplan_optimize: spacetime optimization of a scene (docs/method.md §5). Loads the scene,
 // precomputes its body (or loads --body), runs the hybrid optimizer (or, with --solver=lbfgs,
 // the L-BFGS baseline over all variables jointly) with progress on the terminal, and writes
 // the trajectory, the controller, the per-iteration log and a summary into --out.

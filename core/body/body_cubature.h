@@ -1,4 +1,4 @@
-// The cubature sets a precomputed body stores (method.md §6), trained with the one generic
+// The cubature sets a precomputed body stores (docs/method.md §6), trained with the one generic
 // trainer (core/cubature/cubature.h) on poses from the modal-frequency Gaussian sampler:
 //   "reconstruction"  elements; the RS fast path's sum Σ_e g_e(u) (core/cubature/rs_cubature.h),
 //   "kinetic"         vertices; the mass-weighted sum of C_EOM, Σ_j m_j (∂v_j/∂p)ᵀ A_j

@@ -1,4 +1,4 @@
-// The precompute pipeline (method.md §1, §6): a user's surface mesh in, a Body out.
+// The precompute pipeline (docs/method.md §1, §6): a user's surface mesh in, a Body out.
 //   import → tetrahedralize → FEM → modes → modal derivatives → extended basis → cubature
 // Slow (seconds to minutes) and run once per body; the optimizer loads its result.
 #ifndef DEFORMPLAN_CORE_BODY_PRECOMPUTE_H_

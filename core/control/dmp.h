@@ -1,4 +1,4 @@
-// The DMP controller D(t; W) (method.md §4): a small network of N neurons whose output is the
+// The DMP controller D(t; W) (Eq. 4.9, 4.10; docs/method.md §4): N neurons whose output is the
 // control force q(t) ∈ R^r. After the spacetime optimization it drives forward simulation
 // open-loop.
 #ifndef DEFORMPLAN_CORE_CONTROL_DMP_H_
@@ -29,7 +29,7 @@ struct DmpShape {
   bool IsValid(std::string* why) const;
 };
 
-// How Dmp::InitialParameters draws W (seed §4.3.3: uniform phases, small random α and β).
+// How Dmp::InitialParameters draws W (paper §4.3.3: uniform phases, small random α and β).
 struct DmpInitOptions {
   double tau = 1.0;    // Periodic only: the initial period τ (s); > 0.
   double alpha = 1.0;  // Centre of the α_n draw; > 0. α ≈ 1 makes each neuron a broad bump.

@@ -1,4 +1,4 @@
-// Cubature training (method.md §6, seed Eq. 4.15): approximate a sum over K items (elements,
+// Cubature training (Eq. 4.15; docs/method.md §6): approximate a sum over K items (elements,
 // vertices, surface patches) by a non-negative weighted sum over a small selected subset T,
 //   Σ_{k=1..K} g_k(s) ≈ Σ_{k∈T} w_k g_k(s),  w_k > 0,  for every training sample s.
 // One trainer serves every such sum (RS reconstruction, elastic force, kinetic term of C_EOM,

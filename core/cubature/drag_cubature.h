@@ -1,4 +1,4 @@
-// The drag cubature (seed Eq. 4.15): a small weighted subset of the surface patches whose
+// The drag cubature (Eq. 4.15, docs/method.md §6): a small weighted subset of the patches whose
 // generalized drag matches the full sum over sampled pose pairs (p_i, p_{i+1}), trained with
 // the one cubature trainer (core/cubature/cubature.h) on the drag force, not on an energy.
 #ifndef DEFORMPLAN_CORE_CUBATURE_DRAG_CUBATURE_H_

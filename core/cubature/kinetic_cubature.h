@@ -1,5 +1,5 @@
-// The kinetic term of C_EOM as a cubature over vertices (method.md §2, §6): item j is vertex
-// j, a sample is a frame triple (p_{i−1}, p_i, p_{i+1}) of a reduced model, and
+// The kinetic term of C_EOM as a cubature over vertices (docs/method.md §2, §6): item j is
+// vertex j, a sample is a frame triple (p_{i−1}, p_i, p_{i+1}) of a reduced model, and
 //   g_j = m_j (∂v_j/∂p_{i+1})ᵀ A_j,   A_j = v_j(p_{i+1}) − 2 v_j(p_i) + v_j(p_{i−1}) ∈ R^3,
 // so Σ_j g_j ∈ R^n (n = r + 6) is the kinetic part of the frame's residual (times h²).
 #ifndef DEFORMPLAN_CORE_CUBATURE_KINETIC_CUBATURE_H_

@@ -1,4 +1,4 @@
-// The body's boundary triangles ("surface patches" abc of method.md §2 Swimming): the faces of
+// The body's boundary triangles ("surface patches" abc, docs/method.md §2 drag): the faces of
 // a tet mesh that belong to exactly one tetrahedron, oriented outward. Fluid drag acts on them.
 #ifndef DEFORMPLAN_CORE_MESH_SURFACE_PATCHES_H_
 #define DEFORMPLAN_CORE_MESH_SURFACE_PATCHES_H_

@@ -1,7 +1,7 @@
 // Per-frame evaluations of a reduced model along a trajectory, computed once per objective
 // evaluation point (frames in parallel) and read by every objective term: the vertices each
 // frame's terms need, each at the derivative order it needs, and the potential with its
-// derivatives (method.md §1: "compute and store them for all frames in parallel").
+// derivatives (paper §4.3.2, docs/method.md §1: all frames at once, before each evaluation).
 #ifndef DEFORMPLAN_CORE_MODEL_FRAME_CACHE_H_
 #define DEFORMPLAN_CORE_MODEL_FRAME_CACHE_H_
 

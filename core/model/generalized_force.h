@@ -1,5 +1,5 @@
 // A hook for external forces in C_EOM that are functions of the trajectory rather than free
-// variables (method.md §2: for swimming, f_E follows from the body's motion through the fluid).
+// variables (docs/method.md §2: in swimming, f_E follows from the body's motion through the fluid).
 #ifndef DEFORMPLAN_CORE_MODEL_GENERALIZED_FORCE_H_
 #define DEFORMPLAN_CORE_MODEL_GENERALIZED_FORCE_H_
 

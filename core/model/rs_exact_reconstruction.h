@@ -1,4 +1,4 @@
-// The exact RS shape reconstruction (method.md §1):
+// The exact RS shape reconstruction (docs/method.md §1):
 //   x̂(u) = argmin_x Σ_e V_e |G_e x − vec F̃_e(u)|²  subject to  Σ_j m_j x̂_j = 0,
 // one prefactored sparse solve per evaluation over the whole mesh; derivatives in u follow by
 // the chain rule through the same (linear) solve. For tests and small meshes: the cost grows

@@ -1,4 +1,4 @@
-// The fast RS shape reconstruction (method.md §1, §6): x̂ = X + U z restricted to a Euclidean
+// The fast RS shape reconstruction (docs/method.md §1, §6): x̂ = X + U z restricted to a Euclidean
 // subspace U (linear modes plus modal derivatives), where
 //   z(u) = (Uᵀ L U)⁻¹ Σ_e g_e(u),   g_e(u) = U_eᵀ G_eᵀ V_e vec(F̃_e(u) − I),
 // L = Σ_e V_e G_eᵀ G_e. The element sum is what a cubature approximates: the path keeps only a

@@ -1,4 +1,4 @@
-// The rotation-strain reduced model (Pan, Bao, Huang 2015; method.md §1):
+// The rotation-strain reduced model (Pan, Bao, Huang 2015; docs/method.md §1):
 //   v_j(p) = R(w) x̂_j(u) + c,
 // x̂(u) the mesh reconstructed from the per-element RS deformation gradients
 // F̃_e = exp([ω_e]×)(I + S(σ_e)), (ω_e, σ_e) = B_e u, with its centre of mass at the origin, and

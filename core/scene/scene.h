@@ -152,7 +152,7 @@ struct ControllerSettings {
 };
 
 enum class SolverMethod {
-  kHybrid,  // Alternating Q / W / f_E / P steps (method.md §5).
+  kHybrid,  // Alternating Q / W / f_E / P steps (Algorithm 7; docs/method.md §5).
   kLbfgs,   // Plain L-BFGS on the whole objective (baseline).
 };
 

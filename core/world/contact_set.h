@@ -1,4 +1,4 @@
-// The dynamic contact sets of method.md §3: per frame, the surface vertices whose external
+// Dynamic contact sets (§4.3.2, docs/method.md §3): per frame, the surface vertices whose external
 // forces enter C_ENV and C_SHUFFLE, updated during the optimization as the body moves.
 #ifndef DEFORMPLAN_CORE_WORLD_CONTACT_SET_H_
 #define DEFORMPLAN_CORE_WORLD_CONTACT_SET_H_
@@ -24,7 +24,7 @@ struct ContactSetChange {
   int removed = 0;  // (frame, vertex) pairs that left C_ENV.
 };
 
-// Membership rule (seed): with d the signed environment distance and
+// Membership rule (paper §4.3.2): with d the signed environment distance and
 // F = max over all frames and members of |f_E,j,i|,
 //   a member (i, j) leaves C_ENV when d(v_j) > ε1 and |f_E,j,i| < ε2 · F (or F = 0);
 //   a non-member enters when d(v_j) ≤ ε1 (found by a BVH query bounded by ε1).

@@ -1,4 +1,4 @@
-// Fluid drag for swimming (method.md §2 "Swimming", seed §4.3.2): pressure drag on the surface
+// Fluid drag for swimming (paper §4.3.2; docs/method.md §2): pressure drag on the surface
 // patches that move into the fluid, summed into a generalized force on p_{i+1}.
 //
 // Patch abc with corners x_a, x_b, x_c at p_{i+1} and y_a, y_b, y_c at p_i:
@@ -7,7 +7,7 @@
 //   s = nᵀv                               normal speed (> 0: the patch moves into the fluid),
 //   f = −ρ A φ(s) n = −ρ φ(s) N,          φ(s) = m_ε(s) s,
 // applied at the centroid x̄, so the generalized force is Q = Σ_abc w_abc J̄_abcᵀ f_abc with
-// J̄ = ∂x̄/∂p_{i+1} (the derivative of W_DRAG Σ P_DRAG,abc with f held, seed Eq. 4.15).
+// J̄ = ∂x̄/∂p_{i+1} (the derivative of W_DRAG Σ P_DRAG,abc with f held, Eq. 4.15).
 //
 // Smoothing: m_ε(s) = s σ(s/ε) is a smooth max(0, s), σ(t) = 6t⁵ − 15t⁴ + 10t³ on [0, 1] the
 // quintic smoothstep (0 below, 1 above). So φ(s) = 0 exactly for s ≤ 0 (faces moving away

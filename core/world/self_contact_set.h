@@ -1,4 +1,4 @@
-// The self-contact pairs of C_COLL,SELF (method.md §2, §3): per frame of a trajectory, the
+// The self-contact pairs of C_COLL,SELF (docs/method.md §2, §3): per frame of a trajectory, the
 // body's surface vertices that come within a search radius of a non-neighbouring part of its
 // own surface, found through one refit Embree scene per frame (frames in parallel).
 #ifndef DEFORMPLAN_CORE_WORLD_SELF_CONTACT_SET_H_

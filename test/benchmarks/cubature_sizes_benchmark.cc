@@ -1,4 +1,4 @@
-// Cubature sizes against the seed's figures (method.md §6: the kinetic set keeps 12% of the
+// Cubature sizes against the paper's (docs/method.md §6: the kinetic set keeps 12% of the
 // spider's elements, the drag set 0.7% of the fish's surface patches), at a held-out relative
 // force error of at most 5%. One iteration per configuration; the figures are counters, the
 // setup is in the name and label. Run:

@@ -1,5 +1,5 @@
-// Wall time per step of the open-loop forward simulation ("runs in real time on the reduced
-// model", method.md §4): the stiff box of test/testing/stiff_box.h (0.3 × 0.2 × 0.2 m, 6 tets,
+// Wall time per step of the open-loop forward simulation (real time on the reduced
+// model, docs/method.md §4): the stiff box of test/testing/stiff_box.h (0.3 × 0.2 × 0.2 m, 6 tets,
 // 8 vertices of 1 kg, r = 2 stiff random modes, n = 8) on the ground, h = 10 ms, 40 steps,
 // μ = 0.4, in three regimes: free fall (no contacts), resting (4 sticking contacts) and sliding
 // at 1 m/s until it stops (the De Saxcé iteration needs the most QCQP solves). time_per_step is

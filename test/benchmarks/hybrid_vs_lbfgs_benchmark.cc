@@ -1,4 +1,4 @@
-// The seed's Table 4.1 comparison on our tiny contact scene: the hybrid optimizer against the
+// The paper's Table 4.1 comparison on our tiny contact scene: the hybrid optimizer against the
 // L-BFGS baseline on the same objective C (Q eliminated) from the same static start. Each run
 // is timed once (Iterations(1)); the counters give the cost reached, the solver iterations
 // (hybrid: outer iterations; L-BFGS: iterations over all restarts) and, for L-BFGS, the

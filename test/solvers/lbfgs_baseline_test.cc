@@ -43,7 +43,7 @@ TEST(LbfgsBaseline, LowersTheJointCostAndKeepsForcesInTheirCones) {
       EXPECT_LE(r.log[k].total_cost, r.log[k - 1].total_cost) << "iteration " << k;
     }
   }
-  // Off-the-shelf L-BFGS is slow on this ill-conditioned problem (seed §4.3; the benchmark
+  // Off-the-shelf L-BFGS is slow on this ill-conditioned problem (paper §4.3.1; the benchmark
   // hybrid_vs_lbfgs measures how slow): only a decrease is asserted here.
   EXPECT_LT(r.log.back().total_cost, r.initial_cost);
   const PlanMetrics metrics = ComputePlanMetrics(scene.plan, r.frames, r.state);

@@ -60,7 +60,7 @@ TEST(Scene, MinimalSceneTakesTheSchemaDefaults) {
   EXPECT_EQ(std::filesystem::path(s.body.mesh),
             std::filesystem::path(kScenes + "/meshes/letter_t.obj").lexically_normal());
   EXPECT_EQ(s.body.scale, 1.0);
-  EXPECT_EQ(s.controller.min_frequency, 0.2);  // The seed's grid 0.2, 0.4, ..., 5 rad/s.
+  EXPECT_EQ(s.controller.min_frequency, 0.2);  // The paper's grid 0.2, 0.4, ..., 5 rad/s.
   EXPECT_EQ(s.controller.frequency_step, 0.2);
   EXPECT_EQ(s.controller.period_candidates, 25);
   EXPECT_EQ(s.initial.guess, InitialGuess::kStatic);
