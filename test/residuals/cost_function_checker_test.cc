@@ -23,6 +23,25 @@ class Square final : public ceres::SizedCostFunction<1, 1> {
   double factor_;
 };
 
+// Meant to be r = (x0², x1), but the residual forgets x1 and so does its Jacobian: the second
+// block's analytic and numeric Jacobians are both zero although the true derivative is 1.
+class ForgetsSecondBlock final : public ceres::SizedCostFunction<2, 1, 1> {
+ public:
+  bool Evaluate(double const* const* x, double* r, double** j) const override {
+    r[0] = x[0][0] * x[0][0];
+    r[1] = 0.0;  // Bug: should be x[1][0].
+    if (j && j[0]) {
+      j[0][0] = 2.0 * x[0][0];
+      j[0][1] = 0.0;
+    }
+    if (j && j[1]) {
+      j[1][0] = 0.0;
+      j[1][1] = 0.0;  // Consistent with the bug, so analytic = numeric.
+    }
+    return true;
+  }
+};
+
 // The messages of the gtest failures that `check` reports, intercepted.
 template <typename Check>
 std::string InterceptedFailures(Check check) {
@@ -48,6 +67,46 @@ TEST(CostFunctionChecker, AcceptsRightAndRejectsWrongJacobians) {
                 testing_util::ExpectJacobiansMatchFiniteDifferences(Square(0.0), x);
               }),
               ::testing::HasSubstr("all zero"));
+}
+
+// The case the comparison alone passes: analytic = numeric = 0 on a block that should be live.
+TEST(CostFunctionChecker, RejectsABlockWhoseJacobiansAreBothZero) {
+  const std::vector<Eigen::VectorXd> x = {Eigen::VectorXd::Constant(1, 0.7),
+                                          Eigen::VectorXd::Constant(1, -0.4)};
+  EXPECT_THAT(InterceptedFailures([&] {
+                testing_util::ExpectJacobiansMatchFiniteDifferences(ForgetsSecondBlock(), x);
+              }),
+              ::testing::HasSubstr("block 1: the numeric Jacobian is zero"));
+  // Declared, the same block passes: the comparison itself has nothing to object to, which is
+  // exactly why the old checker (comparison only) let the bug through.
+  testing_util::JacobianCheckOptions declared;
+  declared.zero_blocks = {1};
+  EXPECT_EQ(InterceptedFailures([&] {
+              testing_util::ExpectJacobiansMatchFiniteDifferences(ForgetsSecondBlock(), x,
+                                                                  declared);
+            }),
+            "");
+}
+
+// A right Jacobian that is zero at the checked point by accident (d(x²)/dx at 0) fails unless
+// the caller declares it; a declared block that turns out live fails too.
+TEST(CostFunctionChecker, ZeroBlocksMustBeDeclaredAndDeclarationsMustHold) {
+  const std::vector<Eigen::VectorXd> at_zero = {Eigen::VectorXd::Zero(1)};
+  EXPECT_THAT(InterceptedFailures([&] {
+                testing_util::ExpectJacobiansMatchFiniteDifferences(Square(1.0), at_zero);
+              }),
+              ::testing::HasSubstr("block 0: the numeric Jacobian is zero"));
+  testing_util::JacobianCheckOptions declared;
+  declared.zero_blocks = {0};
+  EXPECT_EQ(InterceptedFailures([&] {
+              testing_util::ExpectJacobiansMatchFiniteDifferences(Square(1.0), at_zero, declared);
+            }),
+            "");
+  const std::vector<Eigen::VectorXd> live = {Eigen::VectorXd::Constant(1, 0.7)};
+  EXPECT_THAT(InterceptedFailures([&] {
+                testing_util::ExpectJacobiansMatchFiniteDifferences(Square(1.0), live, declared);
+              }),
+              ::testing::HasSubstr("block 0 is declared zero"));
 }
 
 }  // namespace
