@@ -51,7 +51,7 @@ struct Fixture {
 TEST(EomResidual, JacobiansMatchFiniteDifferences) {
   const Fixture f;
   std::mt19937 rng(11);
-  const Eigen::Matrix3Xd forces = Eigen::Matrix3Xd::Random(3, 2) * 5.0;
+  const Eigen::Matrix3Xd forces = testing_util::RandomUniformMatrix(3, 2, 5.0, &rng);
   for (bool first_frame : {false, true}) {
     EomResidual residual(*f.model, f.weights, f.Frame(forces, {1, 4}), first_frame);
     for (int trial = 0; trial < 3; ++trial) {
@@ -161,7 +161,7 @@ TEST(EomResidual, WithDragJacobiansMatchFiniteDifferences) {
                         Eigen::VectorXd::Ones(patches.value().num_patches()), options, 0.05);
   ASSERT_TRUE(drag.ok()) << drag.status().message();
   std::mt19937 rng(13);
-  const Eigen::Matrix3Xd forces = Eigen::Matrix3Xd::Random(3, 2) * 5.0;
+  const Eigen::Matrix3Xd forces = testing_util::RandomUniformMatrix(3, 2, 5.0, &rng);
   for (bool first_frame : {false, true}) {
     EomFrameData frame = f.Frame(forces, {2, 7});
     frame.external_force = &drag.value();

@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 
 #include "core/mesh/box_tet_mesh.h"
+#include "test/testing/seeded_random.h"
 
 namespace deformplan {
 namespace {
@@ -30,8 +31,9 @@ TEST(RigidModes, AreMassOrthonormalAndInTheStiffnessNullSpace) {
 
 TEST(MassGramSchmidt, OrthonormalizesDropsDependentColumnsAndKeepsLeadingOnes) {
   const FemModel model = TestModel();
-  std::srand(11);
-  Eigen::MatrixXd vectors = Eigen::MatrixXd::Random(3 * model.num_vertices(), 5);
+  std::mt19937 rng(11);
+  Eigen::MatrixXd vectors =
+      testing_util::RandomUniformMatrix(3 * model.num_vertices(), 5, 1.0, &rng);
   vectors.col(3) = 2.0 * vectors.col(0) - vectors.col(2);  // dependent
   const Eigen::MatrixXd basis = MassGramSchmidt(model.mass, vectors, 1e-8);
   ASSERT_EQ(basis.cols(), 4);
@@ -46,8 +48,9 @@ TEST(MassGramSchmidt, OrthonormalizesDropsDependentColumnsAndKeepsLeadingOnes) {
 TEST(ProjectOutRigidModes, LeavesNoRigidComponent) {
   const FemModel model = TestModel();
   const Eigen::MatrixXd rigid = RigidModes(model);
-  std::srand(12);
-  Eigen::MatrixXd vectors = Eigen::MatrixXd::Random(3 * model.num_vertices(), 3);
+  std::mt19937 rng(12);
+  Eigen::MatrixXd vectors =
+      testing_util::RandomUniformMatrix(3 * model.num_vertices(), 3, 1.0, &rng);
   const Eigen::MatrixXd original = vectors;
   ProjectOutRigidModes(model.mass, rigid, &vectors);
   EXPECT_LT((rigid.transpose() * model.mass * vectors).norm(), 1e-12 * vectors.norm());

@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 
 #include "core/mesh/box_tet_mesh.h"
+#include "test/testing/seeded_random.h"
 
 namespace deformplan {
 namespace {
@@ -23,13 +24,13 @@ FemModel TestModel() {
 
 // A seeded random displacement of magnitude ~scale, large enough to be clearly nonlinear.
 Eigen::VectorXd RandomDisplacement(const FemModel& model, double scale, unsigned seed) {
-  std::srand(seed);
-  return scale * Eigen::VectorXd::Random(3 * model.num_vertices());
+  std::mt19937 rng(seed);
+  return testing_util::RandomVector(3 * model.num_vertices(), scale, &rng);
 }
 
 Eigen::Matrix3d RandomMatrix(unsigned seed) {
-  std::srand(seed);
-  return Eigen::Matrix3d::Random();
+  std::mt19937 rng(seed);
+  return testing_util::RandomUniformMatrix(3, 3, 1.0, &rng);
 }
 
 constexpr double kStep = 1e-6;

@@ -7,6 +7,7 @@
 
 #include "core/mesh/box_tet_mesh.h"
 #include "core/fem/fem.h"
+#include "test/testing/seeded_random.h"
 
 namespace deformplan {
 namespace {
@@ -21,8 +22,8 @@ void ExpectSolvesLikeDenseLu(SparseSpdSolver::Backend backend) {
   const Eigen::SparseMatrix<double> a = TestMatrix();
   SparseSpdSolver solver(backend);
   ASSERT_TRUE(solver.Factor(a).ok());
-  std::srand(3);
-  const Eigen::MatrixXd b = Eigen::MatrixXd::Random(a.rows(), 4);
+  std::mt19937 rng(3);
+  const Eigen::MatrixXd b = testing_util::RandomUniformMatrix(a.rows(), 4, 1.0, &rng);
   const Eigen::MatrixXd expected = Eigen::MatrixXd(a).partialPivLu().solve(b);
   EXPECT_LT((solver.Solve(b) - expected).norm(), 1e-10 * expected.norm());
 }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "test/testing/procedural_surfaces.h"
+#include "test/testing/seeded_random.h"
 
 namespace deformplan {
 namespace {
@@ -42,8 +43,8 @@ TEST(WindingNumber, HierarchicalEvaluationMatchesTheExactSum) {
   const SurfaceMesh surface = Concatenate(MakeUvSphere({0, 0, 0}, 1.0, 24, 48),
                                           MakeOpenBoxSurface({0.5, -0.5, -0.5}, {2, 0.5, 0.5}));
   const WindingNumber w(surface);
-  std::srand(7);
-  const Eigen::Matrix3Xd points = 2.5 * Eigen::Matrix3Xd::Random(3, 2000);
+  std::mt19937 rng(7);
+  const Eigen::Matrix3Xd points = testing_util::RandomUniformMatrix(3, 2000, 2.5, &rng);
   const Eigen::VectorXd fast = w.Evaluate(points);
   double max_error = 0;
   for (int i = 0; i < points.cols(); ++i)
