@@ -250,114 +250,138 @@ StatusOr<ForwardSimulationResult> ForwardSimulator::Run(const Eigen::VectorXd& p
   return result;
 }
 
+// The step's contact set at the guess p̄: candidates within reach plus every vertex that
+// carries a force; forces and slips of persisting contacts carry over, new ones start at 0.
+ForwardSimulator::ContactState ForwardSimulator::NextContacts(const Eigen::VectorXd& p,
+                                                              const ContactState& now) const {
+  VertexEvaluation at_guess;
+  model_->EvaluateVertices(p, candidates_, Derivatives::kNone, &at_guess);
+  ContactState next;
+  for (size_t k = 0; k < candidates_.size(); ++k) {
+    const int v = candidates_[k];
+    const bool loaded = std::find(now.vertices.begin(), now.vertices.end(), v) != now.vertices.end();
+    if (loaded || environment_->Query(at_guess.positions.col(k), options_.contact_distance))
+      next.vertices.push_back(v);
+  }
+  next.forces = Eigen::Matrix3Xd::Zero(3, next.vertices.size());
+  next.slip.assign(next.vertices.size(), Eigen::Vector3d::Zero());
+  for (size_t k = 0; k < next.vertices.size(); ++k) {
+    const auto it = std::find(now.vertices.begin(), now.vertices.end(), next.vertices[k]);
+    if (it == now.vertices.end()) continue;
+    next.forces.col(k) = now.forces.col(it - now.vertices.begin());
+    next.slip[k] = now.slip[it - now.vertices.begin()];
+  }
+  return next;
+}
+
+// The contact QCQP of one iteration, linearized at p̄ with the current forces f̄:
+// y(f) = y(p̄) + B Δp, Δp = H⁻¹ (Bᵀ (f − f̄) − g(p̄, f̄)), so y(f) = A f + b with the Delassus
+// matrix A = B H⁻¹ Bᵀ; the friction term b + μ |y_t| n (De Saxcé) uses the last slips.
+ForwardSimulator::ContactProgram ForwardSimulator::Linearize(const StepInput& input,
+                                                             const Eigen::VectorXd& g,
+                                                             const Eigen::MatrixXd& h,
+                                                             const Eigen::VectorXd& p,
+                                                             const ContactState& state) const {
+  const int n = model_->dof();
+  const int k = static_cast<int>(state.vertices.size());
+  VertexEvaluation at_guess, at_current;
+  model_->EvaluateVertices(p, state.vertices, Derivatives::kFirst, &at_guess);
+  model_->EvaluateVertices(input.current, state.vertices, Derivatives::kNone, &at_current);
+  Eigen::MatrixXd b_matrix(3 * k, n);
+  Eigen::VectorXd offset(3 * k);  // y at p̄ with the forces f̄: v(p̄) − o.
+  ContactProgram program;
+  program.normals.resize(3, k);
+  for (int j = 0; j < k; ++j) {
+    const Eigen::Vector3d x = at_guess.positions.col(j);
+    const std::optional<EnvironmentPoint> point = environment_->Query(x);
+    CHECK(point.has_value()) << "a contact without an environment";
+    const Eigen::Vector3d& normal = point->normal;
+    program.normals.col(j) = normal;
+    b_matrix.middleRows(3 * j, 3) = at_guess.jacobians[j];
+    offset.segment<3>(3 * j) =
+        Tangential(x - at_current.positions.col(j), normal) + normal * point->signed_distance;
+  }
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(h);
+  const Eigen::MatrixXd h_inv_bt = lu.solve(b_matrix.transpose());  // n × 3K.
+  program.delassus = b_matrix * h_inv_bt;
+  program.delassus = 0.5 * (program.delassus + program.delassus.transpose()).eval();
+  const Eigen::Map<const Eigen::VectorXd> f_bar(state.forces.data(), 3 * k);
+  program.y_offset = offset - program.delassus * f_bar - b_matrix * lu.solve(g);
+  program.shifted = program.y_offset;
+  for (int j = 0; j < k; ++j)
+    program.shifted.segment<3>(3 * j) +=
+        options_.friction * state.slip[j].norm() * program.normals.col(j);
+  return program;
+}
+
+// Solves the linearized contact QCQP; on success updates the state's forces and slips.
+bool ForwardSimulator::SolveContactForces(const ContactProgram& program,
+                                          std::optional<QcqpWarmStart>* warm_start,
+                                          ContactState* state) const {
+  const int k = static_cast<int>(state->vertices.size());
+  // A ~ h²/M is tiny in SI units, while the QCQP's tolerances are relative to max(1, ·):
+  // dividing the objective by A's mean diagonal (same minimizer) makes them bite on y.
+  const double objective_scale = program.delassus.diagonal().mean();
+  CHECK_GT(objective_scale, 0.0);
+  StatusOr<QcqpProblem> problem =
+      QcqpProblem::Create(program.delassus / objective_scale, program.shifted / objective_scale,
+                          program.normals, Eigen::VectorXd::Constant(k, options_.friction));
+  CHECK(problem.ok()) << problem.status().message();
+  StatusOr<QcqpResult> solved =
+      SolveQcqp(problem.value(), options_.qcqp, *warm_start ? &**warm_start : nullptr);
+  CHECK(solved.ok()) << solved.status().message();
+  if (solved.value().status != QcqpStatus::kSolved) return false;
+  *warm_start = QcqpWarmStart::FromResult(solved.value());
+  const Eigen::VectorXd& f = solved.value().forces;
+  const Eigen::VectorXd y = program.delassus * f + program.y_offset;
+  for (int j = 0; j < k; ++j) state->slip[j] = Tangential(y.segment<3>(3 * j), program.normals.col(j));
+  state->forces = Eigen::Map<const Eigen::Matrix3Xd>(f.data(), 3, k);
+  return true;
+}
+
 SimulationStep ForwardSimulator::Step(const StepInput& input, Eigen::VectorXd* p_next) const {
   const auto start = std::chrono::steady_clock::now();
-  const int n = model_->dof();
-  const double mu = options_.friction;
   const double residual_tolerance = options_.residual_tolerance * input.force_scale;
   SimulationStep step;
-  auto equations = [&](const std::vector<int>& contacts, const Eigen::Matrix3Xd& forces) {
+  auto equations = [&](const ContactState& state) {
     return StepEquations(*model_, weights_, options_.time_step, input.control, input.current,
-                         input.previous, contacts, forces, external_force_);
+                         input.previous, state.vertices, state.forces, external_force_);
   };
 
   // Free motion first, from the constant-velocity guess.
   Eigen::VectorXd& p = *p_next;
   p = 2.0 * input.current - input.previous;
-  std::vector<int> contacts;
-  Eigen::Matrix3Xd forces(3, 0);
-  if (!SolveNewton(equations(contacts, forces), options_.max_newton_iterations, residual_tolerance,
-                   &p, &step.newton_iterations, &step.residual)) {
+  ContactState state;
+  state.forces.resize(3, 0);
+  if (!SolveNewton(equations(state), options_.max_newton_iterations, residual_tolerance, &p,
+                   &step.newton_iterations, &step.residual)) {
     step.status = StepStatus::kNewtonFailed;
     step.seconds = SecondsSince(start);
     return step;
   }
 
-  std::vector<Eigen::Vector3d> slip;  // y_t of the last QCQP, per contact, for De Saxcé.
+  // Alternate the contact QCQP at p̄ with Newton on g(·, f) = 0 until p settles.
   std::optional<QcqpWarmStart> warm_start;
   step.status = StepStatus::kConverged;
-  VertexEvaluation at_guess, at_current;
   for (int iteration = 0; iteration < options_.max_contact_iterations; ++iteration) {
-    // Contacts at p̄: candidates within reach, plus every vertex that carries a force.
-    model_->EvaluateVertices(p, candidates_, Derivatives::kNone, &at_guess);
-    std::vector<int> next_contacts;
-    for (size_t k = 0; k < candidates_.size(); ++k) {
-      const int v = candidates_[k];
-      const bool loaded = std::find(contacts.begin(), contacts.end(), v) != contacts.end();
-      if (loaded || environment_->Query(at_guess.positions.col(k), options_.contact_distance))
-        next_contacts.push_back(v);
-    }
-    if (next_contacts.empty()) break;  // Free flight.
-    const bool same_set = next_contacts == contacts;
-    // Carry forces and slips of persisting contacts over to the new set.
-    Eigen::Matrix3Xd carried = Eigen::Matrix3Xd::Zero(3, next_contacts.size());
-    std::vector<Eigen::Vector3d> carried_slip(next_contacts.size(), Eigen::Vector3d::Zero());
-    for (size_t k = 0; k < next_contacts.size(); ++k) {
-      const auto it = std::find(contacts.begin(), contacts.end(), next_contacts[k]);
-      if (it == contacts.end()) continue;
-      carried.col(k) = forces.col(it - contacts.begin());
-      carried_slip[k] = slip[it - contacts.begin()];
-    }
-    contacts = std::move(next_contacts);
-    forces = std::move(carried);
-    slip = std::move(carried_slip);
+    ContactState next = NextContacts(p, state);
+    if (next.vertices.empty()) break;  // Free flight.
+    const bool same_set = next.vertices == state.vertices;
+    state = std::move(next);
     if (!same_set) warm_start.reset();
-    const int k = static_cast<int>(contacts.size());
 
-    // Linearize at p̄: g, H, B and the contact points.
     Eigen::VectorXd g;
     Eigen::MatrixXd h;
-    equations(contacts, forces).Evaluate(p, &g, &h);
-    model_->EvaluateVertices(p, contacts, Derivatives::kFirst, &at_guess);
-    model_->EvaluateVertices(input.current, contacts, Derivatives::kNone, &at_current);
-    Eigen::MatrixXd b_matrix(3 * k, n);
-    Eigen::VectorXd offset(3 * k);  // y at p̄ with the forces f̄: v(p̄) − o.
-    Eigen::Matrix3Xd normals(3, k);
-    for (int j = 0; j < k; ++j) {
-      const Eigen::Vector3d x = at_guess.positions.col(j);
-      const std::optional<EnvironmentPoint> point = environment_->Query(x);
-      CHECK(point.has_value()) << "a contact without an environment";
-      const Eigen::Vector3d& normal = point->normal;
-      normals.col(j) = normal;
-      b_matrix.middleRows(3 * j, 3) = at_guess.jacobians[j];
-      offset.segment<3>(3 * j) =
-          Tangential(x - at_current.positions.col(j), normal) + normal * point->signed_distance;
-    }
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(h);
-    const Eigen::MatrixXd h_inv_bt = lu.solve(b_matrix.transpose());  // n × 3K.
-    Eigen::MatrixXd delassus = b_matrix * h_inv_bt;
-    delassus = 0.5 * (delassus + delassus.transpose()).eval();
-    const Eigen::Map<const Eigen::VectorXd> f_bar(forces.data(), 3 * k);
-    // y(f) = y(p̄) + B Δp, Δp = H⁻¹ (Bᵀ (f − f̄) − g(p̄, f̄)).
-    const Eigen::VectorXd y_offset = offset - delassus * f_bar - b_matrix * lu.solve(g);
-    Eigen::VectorXd shifted = y_offset;  // b + μ |y_t| n (De Saxcé).
-    for (int j = 0; j < k; ++j) shifted.segment<3>(3 * j) += mu * slip[j].norm() * normals.col(j);
-
-    // A ~ h²/M is tiny in SI units, while the QCQP's tolerances are relative to max(1, ·):
-    // dividing the objective by A's mean diagonal (same minimizer) makes them bite on y.
-    const double objective_scale = delassus.diagonal().mean();
-    CHECK_GT(objective_scale, 0.0);
-    StatusOr<QcqpProblem> problem =
-        QcqpProblem::Create(delassus / objective_scale, shifted / objective_scale, normals,
-                            Eigen::VectorXd::Constant(k, mu));
-    CHECK(problem.ok()) << problem.status().message();
-    StatusOr<QcqpResult> solved =
-        SolveQcqp(problem.value(), options_.qcqp, warm_start ? &*warm_start : nullptr);
-    CHECK(solved.ok()) << solved.status().message();
+    equations(state).Evaluate(p, &g, &h);
+    const ContactProgram program = Linearize(input, g, h, p, state);
     ++step.contact_iterations;
-    if (solved.value().status != QcqpStatus::kSolved) {
+    if (!SolveContactForces(program, &warm_start, &state)) {
       step.status = StepStatus::kContactSolveFailed;
       break;
     }
-    warm_start = QcqpWarmStart::FromResult(solved.value());
-    const Eigen::VectorXd& f = solved.value().forces;
-    const Eigen::VectorXd y = delassus * f + y_offset;
-    for (int j = 0; j < k; ++j) slip[j] = Tangential(y.segment<3>(3 * j), normals.col(j));
-    forces = Eigen::Map<const Eigen::Matrix3Xd>(f.data(), 3, k);
-
     const Eigen::VectorXd p_before = p;
-    if (!SolveNewton(equations(contacts, forces), options_.max_newton_iterations,
-                     residual_tolerance, &p, &step.newton_iterations, &step.residual)) {
+    if (!SolveNewton(equations(state), options_.max_newton_iterations, residual_tolerance, &p,
+                     &step.newton_iterations, &step.residual)) {
       step.status = StepStatus::kNewtonFailed;
       break;
     }
@@ -368,8 +392,8 @@ SimulationStep ForwardSimulator::Step(const StepInput& input, Eigen::VectorXd* p
     }
     step.status = StepStatus::kMaxContactIterations;
   }
-  step.contacts = contacts;
-  step.forces = forces;
+  step.contacts = state.vertices;
+  step.forces = state.forces;
   step.seconds = SecondsSince(start);
   return step;
 }

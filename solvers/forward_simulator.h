@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@
 #include "core/base/unset.h"
 #include "residuals/eom_residual.h"
 #include "solvers/qcqp_settings.h"
+#include "solvers/qcqp_solver.h"
 
 namespace deformplan {
 
@@ -134,7 +136,28 @@ class ForwardSimulator {
                    const GeneralizedForce* external_force);
 
   struct StepInput;
+  // The contacts of a step with their forces f_E (3 × K) and the last slips y_t (K).
+  struct ContactState {
+    std::vector<int> vertices;
+    Eigen::Matrix3Xd forces;
+    std::vector<Eigen::Vector3d> slip;
+  };
+  // One contact QCQP: minimize ½ fᵀ A f + shiftedᵀ f over the friction cones at `normals`;
+  // y(f) = A f + y_offset is the contact points' motion.
+  struct ContactProgram {
+    Eigen::MatrixXd delassus;  // A (3K × 3K).
+    Eigen::VectorXd y_offset;  // (3K)
+    Eigen::VectorXd shifted;   // y_offset + μ |y_t| n, per contact (3K).
+    Eigen::Matrix3Xd normals;  // (3 × K)
+  };
   SimulationStep Step(const StepInput& input, Eigen::VectorXd* p_next) const;
+  ContactState NextContacts(const Eigen::VectorXd& p, const ContactState& now) const;
+  // g = g(p̄, f̄) and h = ∂g/∂p at p̄ (the step's equations, evaluated by Step).
+  ContactProgram Linearize(const StepInput& input, const Eigen::VectorXd& g,
+                           const Eigen::MatrixXd& h, const Eigen::VectorXd& p,
+                           const ContactState& state) const;
+  bool SolveContactForces(const ContactProgram& program, std::optional<QcqpWarmStart>* warm_start,
+                          ContactState* state) const;
 
   const ReducedModel* model_;
   const Environment* environment_;
