@@ -323,54 +323,25 @@ std::string Attribute(const std::vector<SceneOverride>& overrides, const std::st
   return message;
 }
 
-}  // namespace
-
-StatusOr<Scene> ParseScene(const std::string& json_text, const std::string& base_dir,
-                           const std::string& source, const std::vector<SceneOverride>& overrides) {
-  Json doc;
-  try {
-    doc = Json::parse(json_text);
-  } catch (const Json::parse_error& e) {
-    return Status::Error(source + ": malformed JSON: " + e.what());
-  }
-  if (!doc.is_object()) return Status::Error(source + ": a scene is a JSON object");
-  if (Status applied = ApplyOverrides(overrides, &doc); !applied.ok()) return applied;
-  const Status status = ValidateAndFillScene(&doc, base_dir);
-  if (!status.ok()) return Status::Error(source + ": " + Attribute(overrides, status.message()));
-  StatusOr<Scene> scene = SceneBuilder(doc).Build();
-  if (!scene.ok())
-    return Status::Error(source + ": " + Attribute(overrides, scene.status().message()));
-  return scene;
+// SceneToJson's sections, one per top-level group that needs more than a line.
+Json BodyJson(const BodySettings& b) {
+  return {{"mesh", b.mesh},
+          {"scale", b.scale},
+          {"size", b.size},
+          {"tetrahedralization",
+           {{"method", MethodName(b.tetrahedralization.method)},
+            {"resolution", b.tetrahedralization.resolution},
+            {"tetgen_quality", b.tetrahedralization.tetgen_quality},
+            {"tetgen_max_volume", b.tetrahedralization.tetgen_max_volume}}},
+          {"material",
+           {{"youngs_modulus", b.material.youngs_modulus},
+            {"poisson_ratio", b.material.poisson_ratio},
+            {"density", b.material.density}}},
+          {"num_modes", b.num_modes},
+          {"modal_derivatives", b.modal_derivatives}};
 }
 
-StatusOr<Scene> LoadScene(const std::string& path, const std::vector<SceneOverride>& overrides) {
-  std::ifstream file(path);
-  if (!file) return Status::Error(path + ": cannot open the scene file");
-  std::ostringstream text;
-  text << file.rdbuf();
-  const std::filesystem::path folder = std::filesystem::absolute(path).parent_path();
-  return ParseScene(text.str(), folder.string(), path, overrides);
-}
-
-std::string SceneToJson(const Scene& s) {
-  Json doc;
-  const BodySettings& b = s.body;
-  doc["body"] = {
-      {"mesh", b.mesh},
-      {"scale", b.scale},
-      {"size", b.size},
-      {"tetrahedralization",
-       {{"method", MethodName(b.tetrahedralization.method)},
-        {"resolution", b.tetrahedralization.resolution},
-        {"tetgen_quality", b.tetrahedralization.tetgen_quality},
-        {"tetgen_max_volume", b.tetrahedralization.tetgen_max_volume}}},
-      {"material",
-       {{"youngs_modulus", b.material.youngs_modulus},
-        {"poisson_ratio", b.material.poisson_ratio},
-        {"density", b.material.density}}},
-      {"num_modes", b.num_modes},
-      {"modal_derivatives", b.modal_derivatives}};
-  const EnvironmentSettings& e = s.environment;
+Json EnvironmentJson(const EnvironmentSettings& e) {
   Json ground = {{"enabled", e.ground.has_value()}};
   if (e.ground) {
     ground["height"] = e.ground->height;
@@ -383,22 +354,26 @@ std::string SceneToJson(const Scene& s) {
                          {"rotation", ToJson(o.pose.rotation)},
                          {"scale", ToJson(o.pose.scale)}});
   }
-  doc["environment"] = {{"ground", ground}, {"obstacles", obstacles}, {"friction", e.friction}};
+  Json environment = {{"ground", ground}, {"obstacles", obstacles}, {"friction", e.friction}};
   if (e.fluid) {
-    doc["environment"]["fluid"] = {{"density", e.fluid->density},
-                                   {"velocity", ToJson(e.fluid->velocity)}};
+    environment["fluid"] = {{"density", e.fluid->density},
+                            {"velocity", ToJson(e.fluid->velocity)}};
   }
-  doc["gravity"] = ToJson(s.gravity);
-  doc["horizon"] = {{"frames", s.horizon.num_frames}, {"time_step", s.horizon.time_step}};
-  doc["initial"] = {{"translation", ToJson(s.initial.translation)},
-                    {"rotation", ToJson(s.initial.rotation)},
-                    {"guess", ToString(s.initial.guess)},
-                    {"wave", {{"frequency", s.initial.wave.frequency},
-                              {"amplitude", s.initial.wave.amplitude},
-                              {"wavelength", s.initial.wave.wavelength},
-                              {"ramp_time", s.initial.wave.ramp_time}}}};
+  return environment;
+}
+
+Json InitialJson(const InitialPose& initial) {
+  return {{"translation", ToJson(initial.translation)},
+          {"rotation", ToJson(initial.rotation)},
+          {"guess", ToString(initial.guess)},
+          {"wave", {{"frequency", initial.wave.frequency},
+                    {"amplitude", initial.wave.amplitude},
+                    {"wavelength", initial.wave.wavelength},
+                    {"ramp_time", initial.wave.ramp_time}}}};
+}
+
+Json TaskJson(const TaskSettings& t) {
   Json task = Json::object();
-  const TaskSettings& t = s.task;
   if (t.com_target) {
     task["com_target"] = {{"point", ToJson(t.com_target->point)},
                           {"frame", t.com_target->frame},
@@ -435,7 +410,46 @@ std::string SceneToJson(const Scene& s) {
     }
     task["waypoints"] = {{"weight", t.waypoints->weight}, {"points", points}};
   }
-  doc["task"] = task;
+  return task;
+}
+
+}  // namespace
+
+StatusOr<Scene> ParseScene(const std::string& json_text, const std::string& base_dir,
+                           const std::string& source, const std::vector<SceneOverride>& overrides) {
+  Json doc;
+  try {
+    doc = Json::parse(json_text);
+  } catch (const Json::parse_error& e) {
+    return Status::Error(source + ": malformed JSON: " + e.what());
+  }
+  if (!doc.is_object()) return Status::Error(source + ": a scene is a JSON object");
+  if (Status applied = ApplyOverrides(overrides, &doc); !applied.ok()) return applied;
+  const Status status = ValidateAndFillScene(&doc, base_dir);
+  if (!status.ok()) return Status::Error(source + ": " + Attribute(overrides, status.message()));
+  StatusOr<Scene> scene = SceneBuilder(doc).Build();
+  if (!scene.ok())
+    return Status::Error(source + ": " + Attribute(overrides, scene.status().message()));
+  return scene;
+}
+
+StatusOr<Scene> LoadScene(const std::string& path, const std::vector<SceneOverride>& overrides) {
+  std::ifstream file(path);
+  if (!file) return Status::Error(path + ": cannot open the scene file");
+  std::ostringstream text;
+  text << file.rdbuf();
+  const std::filesystem::path folder = std::filesystem::absolute(path).parent_path();
+  return ParseScene(text.str(), folder.string(), path, overrides);
+}
+
+std::string SceneToJson(const Scene& s) {
+  Json doc;
+  doc["body"] = BodyJson(s.body);
+  doc["environment"] = EnvironmentJson(s.environment);
+  doc["gravity"] = ToJson(s.gravity);
+  doc["horizon"] = {{"frames", s.horizon.num_frames}, {"time_step", s.horizon.time_step}};
+  doc["initial"] = InitialJson(s.initial);
+  doc["task"] = TaskJson(s.task);
   doc["controller"] = {{"periodic", s.controller.periodic},
                        {"neurons", s.controller.num_neurons},
                        {"min_frequency", s.controller.min_frequency},
