@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -85,7 +86,20 @@ uint64_t Fnv1a64(const char* data, size_t size) {
   return hash;
 }
 
-StatusOr<std::string> ReadWholeFile(const std::string& path) {
+StatusOr<std::string> ReadWholeFile(const std::string& path, std::uintmax_t max_bytes) {
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(path, error);
+  if (!std::filesystem::exists(status))
+    return Status::Error(path + ": no such file");
+  if (std::filesystem::is_directory(status)) return Status::Error(path + ": is a directory, not a file");
+  if (!std::filesystem::is_regular_file(status))
+    return Status::Error(path + ": not a regular file (a device, pipe or socket)");
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  if (error) return Status::Error(path + ": cannot read its size: " + error.message());
+  if (size > max_bytes) {
+    return Status::Error(path + ": " + std::to_string(size) + " bytes, more than the limit of " +
+                         std::to_string(max_bytes) + " for this kind of file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) return Status::Error(path + ": cannot open: " + std::strerror(errno));
   std::ostringstream contents;

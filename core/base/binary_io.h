@@ -56,8 +56,12 @@ class BinaryReader {
 // FNV-1a 64-bit hash: detects corruption and truncation of a file's payload.
 uint64_t Fnv1a64(const char* data, size_t size);
 
-// Reads a whole file; the error names the file.
-StatusOr<std::string> ReadWholeFile(const std::string& path);
+// Reads a whole regular file of at most `max_bytes`; the error names the file and says why
+// (missing, a directory or device such as /dev/zero, too large). The size is checked before
+// reading, so a hostile path cannot make a reader allocate or wait without bound.
+inline constexpr std::uintmax_t kMaxInputFileBytes = std::uintmax_t{4} << 30;  // 4 GiB.
+StatusOr<std::string> ReadWholeFile(const std::string& path,
+                                    std::uintmax_t max_bytes = kMaxInputFileBytes);
 
 }  // namespace deformplan
 

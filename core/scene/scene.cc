@@ -10,7 +10,9 @@
 #include <glog/logging.h>
 #include <nlohmann/json.hpp>
 
+#include "core/base/binary_io.h"
 #include "core/scene/scene_schema.h"
+#include "core/scene/strict_json.h"
 
 namespace deformplan {
 namespace {
@@ -417,12 +419,9 @@ Json TaskJson(const TaskSettings& t) {
 
 StatusOr<Scene> ParseScene(const std::string& json_text, const std::string& base_dir,
                            const std::string& source, const std::vector<SceneOverride>& overrides) {
-  Json doc;
-  try {
-    doc = Json::parse(json_text);
-  } catch (const Json::parse_error& e) {
-    return Status::Error(source + ": malformed JSON: " + e.what());
-  }
+  StatusOr<Json> parsed = ParseStrictJson(json_text, source);
+  if (!parsed.ok()) return parsed.status();
+  Json doc = std::move(parsed).value();
   if (!doc.is_object()) return Status::Error(source + ": a scene is a JSON object");
   if (Status applied = ApplyOverrides(overrides, &doc); !applied.ok()) return applied;
   const Status status = ValidateAndFillScene(&doc, base_dir);
@@ -434,12 +433,11 @@ StatusOr<Scene> ParseScene(const std::string& json_text, const std::string& base
 }
 
 StatusOr<Scene> LoadScene(const std::string& path, const std::vector<SceneOverride>& overrides) {
-  std::ifstream file(path);
-  if (!file) return Status::Error(path + ": cannot open the scene file");
-  std::ostringstream text;
-  text << file.rdbuf();
+  constexpr std::uintmax_t kMaxSceneBytes = 16 << 20;  // A scene is a few kilobytes.
+  StatusOr<std::string> text = ReadWholeFile(path, kMaxSceneBytes);
+  if (!text.ok()) return Status::Error("scene file " + text.status().message());
   const std::filesystem::path folder = std::filesystem::absolute(path).parent_path();
-  return ParseScene(text.str(), folder.string(), path, overrides);
+  return ParseScene(text.value(), folder.string(), path, overrides);
 }
 
 std::string SceneToJson(const Scene& s) {

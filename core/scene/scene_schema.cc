@@ -306,9 +306,14 @@ Status ValidateValue(const SchemaEntry& e, const std::string& where, Json* value
     case T::kBool:
       if (!value->is_boolean()) return BadValue(where, *value, "true or false");
       return Status::Ok();
-    case T::kInteger:
+    case T::kInteger: {
       if (!value->is_number_integer()) return BadValue(where, *value, "an integer");
+      // Integers become `int`: a larger value would wrap around (frame 4294967297 acting as 1).
+      const double x = value->get<double>();
+      if (x < std::numeric_limits<int>::min() || x > std::numeric_limits<int>::max())
+        return BadValue(where, *value, "an integer in the 32-bit range");
       return CheckNumber(e, where, *value);
+    }
     case T::kNumber:
       if (!value->is_number()) return BadValue(where, *value, "a number");
       return CheckNumber(e, where, *value);
