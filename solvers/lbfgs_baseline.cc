@@ -65,6 +65,35 @@ ContactVariables FollowContactSet(const PlanProblem& plan, const ContactSet& set
 }
 
 // Stop after an L-BFGS run when it converged or stalled and the contact sets stayed.
+// The contact set of the starting frames (no forces yet) and its variables; empty without
+// contacts.
+ContactVariables StartingContacts(const PlanProblem& plan, const LbfgsBaselineOptions& options,
+                                  const Trajectory& frames, bool has_contacts,
+                                  ContactSet* contact_set) {
+  ContactVariables variables;
+  variables.contacts.members.assign(plan.num_frames, {});
+  variables.contacts.frames.assign(plan.num_frames, {});
+  variables.theta.assign(plan.num_frames, Eigen::Matrix3Xd(3, 0));
+  if (!has_contacts) return variables;
+  const int num_candidates = static_cast<int>(plan.contact_candidates.size());
+  contact_set->Update(*plan.environment, CandidatePositions(plan, frames),
+                      ContactForces(plan.num_frames, Eigen::Matrix3Xd::Zero(3, num_candidates)));
+  return FollowContactSet(plan, *contact_set, frames, {}, options.initial_support);
+}
+
+// One L-BFGS iteration as a row of the log (the caller numbers it and adds restart events).
+OuterIterationLog LogEntry(const JointPlanFunction& function, const Dmp& dmp,
+                           const LbfgsIteration& step, const Eigen::VectorXd& at, int contacts) {
+  OuterIterationLog entry;
+  entry.total_cost = step.cost;
+  entry.terms = function.TermCosts(at.data());
+  entry.dmp_cost = function.DmpCost(at.data());
+  entry.contacts = contacts;
+  entry.tau = dmp.periodic() ? dmp.Tau(function.DmpParameters(at.data())) : 0.0;
+  entry.seconds_total = step.seconds;
+  return entry;
+}
+
 bool ShouldStop(MinimizerStatus run, bool contacts_changed) {
   return !contacts_changed && (IsConverged(run) || run == MinimizerStatus::kLineSearchFailure);
 }
@@ -117,15 +146,8 @@ StatusOr<LbfgsBaselineResult> RunLbfgsBaseline(
   const Dmp dmp(plan.dmp);
   Eigen::VectorXd w = dmp.InitialParameters(options.init);
   ContactSet contact_set(plan.num_frames, std::max(num_candidates, 1), plan.contact_set);
-  ContactVariables variables;
-  variables.contacts.members.assign(plan.num_frames, {});
-  variables.contacts.frames.assign(plan.num_frames, {});
-  variables.theta.assign(plan.num_frames, Eigen::Matrix3Xd(3, 0));
-  if (has_contacts) {
-    contact_set.Update(*plan.environment, CandidatePositions(plan, result.frames),
-                       ContactForces(plan.num_frames, Eigen::Matrix3Xd::Zero(3, num_candidates)));
-    variables = FollowContactSet(plan, contact_set, result.frames, {}, options.initial_support);
-  }
+  ContactVariables variables =
+      StartingContacts(plan, options, result.frames, has_contacts, &contact_set);
 
   int iterations = 0;
   ContactSetChange change;
@@ -144,12 +166,8 @@ StatusOr<LbfgsBaselineResult> RunLbfgsBaseline(
         if (result.restarts == 0) result.initial_cost = step.cost;
         return;
       }
-      OuterIterationLog entry;
+      OuterIterationLog entry = LogEntry(function, dmp, step, at, contacts);
       entry.iteration = iterations++;
-      entry.total_cost = step.cost;
-      entry.terms = function.TermCosts(at.data());
-      entry.dmp_cost = function.DmpCost(at.data());
-      entry.contacts = contacts;
       if (first_of_run && result.restarts > 0) {
         entry.contacts_added = change.added;
         entry.contacts_removed = change.removed;
@@ -157,8 +175,6 @@ StatusOr<LbfgsBaselineResult> RunLbfgsBaseline(
                                                         : "L-BFGS restarted; ";
       }
       first_of_run = false;
-      entry.tau = dmp.periodic() ? dmp.Tau(function.DmpParameters(at.data())) : 0.0;
-      entry.seconds_total = step.seconds;
       result.gradient_max_norm = step.gradient_max_norm;
       result.log.push_back(entry);
       if (progress) progress(entry);
