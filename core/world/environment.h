@@ -76,6 +76,7 @@ class Environment {
   bool IsInside(const Eigen::Vector3d& x) const;
 
   bool has_ground() const { return ground_.has_value(); }
+  const std::optional<GroundPlane>& ground() const { return ground_; }  // Unit normal.
   int num_meshes() const { return static_cast<int>(meshes_.size()); }
   // Meshes in world coordinates (poses applied).
   const SurfaceMesh& world_mesh(int k) const { return meshes_[k]; }
