@@ -25,6 +25,8 @@ find_package(TBB REQUIRED CONFIG)
 find_package(assimp 5.2 REQUIRED CONFIG)
 find_package(Spectra 1.0 REQUIRED CONFIG)
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)
+# libtinygltf-dev: Debian builds tinygltf as a shared library with a CMake config.
+find_package(TinyGLTF 2.7 REQUIRED CONFIG)
 
 # Link the shared libceres.so instead of the static libceres.a Debian's config points at:
 # 3.9 MB -> 30 KB per executable and faster links.
