@@ -1,12 +1,14 @@
 #include "core/export/gltf_export.h"
 
+#include <tiny_gltf.h>
+
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <sstream>
 #include <vector>
 
-#include <tiny_gltf.h>
+#include "core/export/export_files.h"
 
 namespace deformplan {
 namespace {
@@ -17,9 +19,7 @@ constexpr int kElementArrayBuffer = 34963;  // glTF bufferView target: indices.
 // Appends typed data to the model's one buffer (4-byte aligned) and returns its accessor.
 class BufferWriter {
  public:
-  explicit BufferWriter(tinygltf::Model* model) : model_(model) {
-    model_->buffers.resize(1);
-  }
+  explicit BufferWriter(tinygltf::Model* model) : model_(model) { model_->buffers.resize(1); }
 
   // `columns` (rows × N) as N float VEC3 / SCALAR elements with their min and max.
   int Floats(const Eigen::MatrixXd& columns, int target) {
@@ -107,7 +107,8 @@ void AddStatic(tinygltf::Model* model, BufferWriter* writer, const std::string& 
 
 // Frame i's node is visible (scale 1) from t_i until t_{i+1} and collapsed (scale 0) before
 // and after; STEP holds each key until the next one.
-void AddVisibilityChannel(BufferWriter* writer, tinygltf::Animation* clip, int node, int frame, int num_frames, double time_step) {
+void AddVisibilityChannel(BufferWriter* writer, tinygltf::Animation* clip, int node, int frame,
+                          int num_frames, double time_step) {
   std::vector<double> times, scales;
   if (frame > 0) {
     times.push_back(0.0);
@@ -132,12 +133,6 @@ void AddVisibilityChannel(BufferWriter* writer, tinygltf::Animation* clip, int n
   channel.target_node = node;
   channel.target_path = "scale";
   clip->channels.push_back(channel);
-}
-
-std::string FrameName(int frame) {
-  char name[32];
-  std::snprintf(name, sizeof(name), "frame_%04d", frame);
-  return name;
 }
 
 }  // namespace
@@ -176,13 +171,14 @@ StatusOr<std::string> AnimationToGltf(const SurfaceAnimation& animation,
   for (int i = 0; i < num_frames; ++i) {
     const int position = writer.Floats(animation.positions[i], kArrayBuffer);
     const int normal = writer.Floats(animation.normals[i], kArrayBuffer);
-    const int node = AddMeshNode(&model, FrameName(i), position, normal, indices, body_material);
+    const int node = AddMeshNode(&model, FrameStem(i), position, normal, indices, body_material);
     if (i > 0) model.nodes[node].scale = {0.0, 0.0, 0.0};  // The rest pose shows frame 0.
     AddVisibilityChannel(&writer, &clip, node, i, num_frames, time_step);
     children.push_back(node);
   }
   model.animations.push_back(clip);
-  if (geometry.ground) AddStatic(&model, &writer, "ground", *geometry.ground, ground_material, &children);
+  if (geometry.ground)
+    AddStatic(&model, &writer, "ground", *geometry.ground, ground_material, &children);
   for (size_t k = 0; k < geometry.obstacles.size(); ++k)
     AddStatic(&model, &writer, "obstacle_" + std::to_string(k), geometry.obstacles[k],
               obstacle_material, &children);

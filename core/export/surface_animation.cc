@@ -1,11 +1,10 @@
 #include "core/export/surface_animation.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
-
-#include <Eigen/Geometry>
 
 #include "core/mesh/surface_patches.h"
 
@@ -123,8 +122,7 @@ StatusOr<SurfaceAnimation> AnimateSurface(const Body& body, const ReducedModel& 
   return animation;
 }
 
-SceneGeometry MakeSceneGeometry(const Environment* environment,
-                                const SurfaceAnimation& animation) {
+SceneGeometry MakeSceneGeometry(const Environment* environment, const SurfaceAnimation& animation) {
   SceneGeometry geometry;
   if (environment == nullptr) return geometry;
   for (int k = 0; k < environment->num_meshes(); ++k)

@@ -12,10 +12,9 @@
 #ifndef DEFORMPLAN_CORE_EXPORT_SURFACE_ANIMATION_H_
 #define DEFORMPLAN_CORE_EXPORT_SURFACE_ANIMATION_H_
 
+#include <Eigen/Core>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/base/status.h"
 #include "core/body/body.h"
@@ -32,7 +31,8 @@ struct SurfaceAnimation {
   Eigen::Matrix3Xi triangles;
   Eigen::Matrix3Xd rest;                    // 3 × V_s rest positions (body frame), m.
   std::vector<Eigen::Matrix3Xd> positions;  // One 3 × V_s per frame: world positions, m.
-  std::vector<Eigen::Matrix3Xd> normals;    // One 3 × V_s per frame: unit area-weighted vertex normals.
+  std::vector<Eigen::Matrix3Xd>
+      normals;  // One 3 × V_s per frame: unit area-weighted vertex normals.
 
   int num_frames() const { return static_cast<int>(positions.size()); }
   int num_vertices() const { return static_cast<int>(rest.cols()); }

@@ -1,11 +1,16 @@
 #include "core/mesh/surface_obj.h"
 
+#include <glog/logging.h>
+
 #include <iomanip>
 #include <sstream>
 
 namespace deformplan {
 
-std::string SurfaceMeshToObj(const SurfaceMesh& mesh, const std::string& header) {
+std::string SurfaceMeshToObj(const SurfaceMesh& mesh, const std::string& header,
+                             const Eigen::Matrix3Xd* normals) {
+  CHECK(normals == nullptr || normals->cols() == mesh.num_vertices())
+      << "one normal per vertex: " << normals->cols() << " for " << mesh.num_vertices();
   std::ostringstream out;
   std::istringstream lines(header);
   for (std::string line; std::getline(lines, line);) out << "# " << line << "\n";
@@ -13,9 +18,19 @@ std::string SurfaceMeshToObj(const SurfaceMesh& mesh, const std::string& header)
   for (int j = 0; j < mesh.num_vertices(); ++j)
     out << "v " << mesh.vertices(0, j) << " " << mesh.vertices(1, j) << " " << mesh.vertices(2, j)
         << "\n";
-  for (int f = 0; f < mesh.num_triangles(); ++f)
-    out << "f " << mesh.triangles(0, f) + 1 << " " << mesh.triangles(1, f) + 1 << " "
-        << mesh.triangles(2, f) + 1 << "\n";
+  if (normals != nullptr)
+    for (int j = 0; j < mesh.num_vertices(); ++j)
+      out << "vn " << (*normals)(0, j) << " " << (*normals)(1, j) << " " << (*normals)(2, j)
+          << "\n";
+  for (int f = 0; f < mesh.num_triangles(); ++f) {
+    out << "f";
+    for (int k = 0; k < 3; ++k) {
+      const int index = mesh.triangles(k, f) + 1;
+      out << " " << index;
+      if (normals != nullptr) out << "//" << index;
+    }
+    out << "\n";
+  }
   return out.str();
 }
 

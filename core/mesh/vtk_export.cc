@@ -133,17 +133,23 @@ std::string Xml(const TetMesh& mesh, const std::vector<VtkField>& point_data,
 
 }  // namespace
 
-Status WriteVtk(const std::string& path, const TetMesh& mesh,
-                const std::vector<VtkField>& point_data, const std::vector<VtkField>& cell_data) {
+StatusOr<std::string> VtkText(const std::string& path, const TetMesh& mesh,
+                              const std::vector<VtkField>& point_data,
+                              const std::vector<VtkField>& cell_data) {
   const bool legacy = EndsWith(path, ".vtk");
   if (!legacy && !EndsWith(path, ".vtu")) {
     return Status::Error(path + ": unknown VTK extension (use .vtk or .vtu)");
   }
   if (Status s = CheckFields(path, point_data, "point", mesh.num_vertices()); !s.ok()) return s;
   if (Status s = CheckFields(path, cell_data, "cell", mesh.num_tets()); !s.ok()) return s;
-  const std::string contents =
-      legacy ? Legacy(mesh, point_data, cell_data) : Xml(mesh, point_data, cell_data);
-  return WriteFilesAtomically({{path, contents}});
+  return legacy ? Legacy(mesh, point_data, cell_data) : Xml(mesh, point_data, cell_data);
+}
+
+Status WriteVtk(const std::string& path, const TetMesh& mesh,
+                const std::vector<VtkField>& point_data, const std::vector<VtkField>& cell_data) {
+  StatusOr<std::string> contents = VtkText(path, mesh, point_data, cell_data);
+  if (!contents.ok()) return contents.status();
+  return WriteFilesAtomically({{path, contents.value()}});
 }
 
 }  // namespace deformplan

@@ -19,9 +19,14 @@ struct VtkField {
   Eigen::MatrixXd values;  // C × N, C in {1, 3}.
 };
 
-// The format follows the extension of `path` (".vtk" or ".vtu"). The file is written
-// atomically. Errors name the path and the field at fault: unknown extension, bad field name,
-// wrong component count, wrong number of columns.
+// The text of the file `path` would hold (the format follows its extension, ".vtk" or ".vtu"),
+// for writers that put many files in place together. Errors name the path and the field at
+// fault: unknown extension, bad field name, wrong component count, wrong number of columns.
+StatusOr<std::string> VtkText(const std::string& path, const TetMesh& mesh,
+                              const std::vector<VtkField>& point_data = {},
+                              const std::vector<VtkField>& cell_data = {});
+
+// VtkText written to `path` atomically; the same errors.
 Status WriteVtk(const std::string& path, const TetMesh& mesh,
                 const std::vector<VtkField>& point_data = {},
                 const std::vector<VtkField>& cell_data = {});

@@ -1,10 +1,10 @@
 #include "core/export/gltf_export.h"
 
-#include <cstring>
-#include <string>
-
 #include <gtest/gtest.h>
 #include <tiny_gltf.h>
+
+#include <cstring>
+#include <string>
 
 #include "test/testing/tiny_animation.h"
 

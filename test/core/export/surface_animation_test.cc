@@ -1,10 +1,9 @@
 #include "core/export/surface_animation.h"
 
-#include <random>
+#include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-
-#include <gtest/gtest.h>
+#include <random>
 
 #include "core/math/rotation.h"
 #include "core/mesh/box_tet_mesh.h"
@@ -59,8 +58,10 @@ TEST(AnimateSurface, VerticesOnTheTetMeshFollowTheModel) {
     ASSERT_EQ(x.cols(), 4);
     EXPECT_LT((x.col(0) - model_vertices.positions.col(0)).norm(), 1e-12) << i;
     // The model is affine inside each tet, so an edge midpoint is the corners' mean.
-    EXPECT_LT((x.col(1) - 0.5 * (model_vertices.positions.col(0) +
-                                 model_vertices.positions.col(1))).norm(), 1e-12) << i;
+    EXPECT_LT((x.col(1) - 0.5 * (model_vertices.positions.col(0) + model_vertices.positions.col(1)))
+                  .norm(),
+              1e-12)
+        << i;
   }
 }
 
@@ -149,8 +150,10 @@ TEST(MakeSceneGeometry, GroundPatchLiesUnderTheWholeMotion) {
   ASSERT_TRUE(environment.ok()) << environment.status().message();
   const SceneGeometry geometry = MakeSceneGeometry(&environment.value(), animation.value());
   ASSERT_EQ(geometry.obstacles.size(), 1u);
-  EXPECT_LT((geometry.obstacles[0].vertices.col(0) - box.mesh.vertices.col(0) -
-             box.pose.translation).norm(), 1e-12);
+  EXPECT_LT(
+      (geometry.obstacles[0].vertices.col(0) - box.mesh.vertices.col(0) - box.pose.translation)
+          .norm(),
+      1e-12);
   ASSERT_TRUE(geometry.ground.has_value());
   const SurfaceMesh& ground = *geometry.ground;
   EXPECT_EQ(ground.triangles.cols(), 2);
