@@ -39,7 +39,8 @@ deformplan_core_add(world DEPENDS base math mesh model PUBLIC TBB::tbb Embree::e
 deformplan_core_add(cubature DEPENDS base math fem model world PUBLIC TBB::tbb)
 deformplan_core_add(body DEPENDS base math mesh fem model cubature PRIVATE nlohmann_json::nlohmann_json)
 deformplan_core_add(scene DEPENDS base math mesh fem world PUBLIC nlohmann_json::nlohmann_json)
-deformplan_core_add(export DEPENDS base mesh model world body PRIVATE TinyGLTF::TinyGLTF)
+deformplan_core_add(export DEPENDS base mesh model world body
+                    PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 
 if(TARGET SuiteSparse::CHOLMOD)
   target_compile_definitions(deformplan_core_math PRIVATE DEFORMPLAN_HAVE_CHOLMOD)

@@ -7,3 +7,10 @@ else()
   add_library(deformplan_solvers INTERFACE)
   target_link_libraries(deformplan_solvers INTERFACE deformplan_residuals)
 endif()
+
+# The report page's player: three.js and tools/report/viewer.js bundled by `npm run build` in
+# tools/report (tools/install_deps.sh runs it). report.html inlines this file.
+set(DEFORMPLAN_REPORT_VIEWER_JS "${PROJECT_SOURCE_DIR}/tools/report/dist/report_viewer.js"
+    CACHE FILEPATH "The bundled report player (tools/report/dist/report_viewer.js)")
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/plan_export.cc APPEND PROPERTY
+             COMPILE_DEFINITIONS DEFORMPLAN_REPORT_VIEWER_JS="${DEFORMPLAN_REPORT_VIEWER_JS}")

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <iostream>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -25,17 +26,16 @@
 
 #include "core/base/atomic_file.h"
 #include "core/base/binary_io.h"
-#include "core/body/body_file.h"
-#include "core/mesh/mesh_import.h"
 #include "core/base/output_folder.h"
-#include "core/body/precompute.h"
 #include "core/scene/scene.h"
 #include "core/scene/scene_schema.h"
 #include "solvers/controller_replay.h"
 #include "solvers/hybrid_optimizer.h"
 #include "solvers/initial_guess.h"
 #include "solvers/lbfgs_baseline.h"
+#include "solvers/plan_export.h"
 #include "solvers/plan_metrics.h"
+#include "solvers/scene_body.h"
 #include "solvers/scene_plan.h"
 #include "solvers/trajectory_csv.h"
 
@@ -61,6 +61,9 @@ DEFINE_bool(replay, false,
             "how far it stays from the plan; writes replay.csv when every step completes. "
             "Experimental: on the shipped RS scenes the simulator's Newton fails after a few "
             "steps (README).");
+DEFINE_string(export, "",
+              "After the run, also write these formats into --out (comma-separated: glb, obj, "
+              "vtu, report, or all; see deformplan_export). Empty: none.");
 DEFINE_int32(lbfgs_iterations, 1000, "--solver=lbfgs: L-BFGS iterations in all (> 0).");
 DEFINE_int32(lbfgs_run, 25, "--solver=lbfgs: L-BFGS iterations between contact-set updates, "
                             "each of which restarts L-BFGS (> 0).");
@@ -71,41 +74,6 @@ namespace {
 int Fail(const std::string& message) {
   std::cerr << "deformplan_optimize: " << message << "\n";
   return 1;
-}
-
-// The scene's body settings as precompute options.
-PrecomputeOptions PrecomputeOptionsFromScene(const BodySettings& body) {
-  PrecomputeOptions options;
-  options.import.units.mode = MeshScaleOptions::Mode::kUniformScale;
-  options.import.units.uniform_scale = body.scale;
-  const TetrahedralizationSettings& tets = body.tetrahedralization;
-  options.tetrahedralize.method =
-      tets.method == TetrahedralizationMethod::kTetGen ? TetMethod::kTetGen : TetMethod::kVoxel;
-  options.tetrahedralize.voxel.resolution = tets.resolution;
-  options.tetrahedralize.tetgen.max_radius_edge_ratio = tets.tetgen_quality;
-  options.tetrahedralize.tetgen.max_volume = tets.tetgen_max_volume;
-  options.material = body.material;
-  options.modes.num_modes = body.num_modes;
-  options.modal_derivatives = body.modal_derivatives;
-  return options;
-}
-
-// The body: loaded, or precomputed from the scene (scene.body.size sets the longest side).
-StatusOr<Body> ObtainBody(const Scene& scene) {
-  if (!FLAGS_body.empty()) return LoadBody(FLAGS_body);
-  PrecomputeOptions options = PrecomputeOptionsFromScene(scene.body);
-  if (scene.body.size <= 0) return PrecomputeFromFile(scene.body.mesh, options, nullptr);
-  options.import.units.mode = MeshScaleOptions::Mode::kKeep;
-  StatusOr<ImportedMesh> imported = ImportSurfaceMesh(scene.body.mesh, options.import);
-  if (!imported.ok()) return imported.status();
-  SurfaceMesh surface = std::move(imported).value().mesh;
-  const double longest =
-      (surface.vertices.rowwise().maxCoeff() - surface.vertices.rowwise().minCoeff()).maxCoeff();
-  if (!(longest > 0)) return Status::Error(scene.body.mesh + ": the mesh has no extent");
-  surface.vertices *= scene.body.size / longest;
-  StatusOr<Body> body = PrecomputeFromSurface(surface, options, nullptr);
-  if (body.ok()) body.value().source_mesh = scene.body.mesh;
-  return body;
 }
 
 HybridOptions OptionsFromScene(const SolverSettings& solver, const ControllerSettings& controller) {
@@ -278,6 +246,12 @@ int Run() {
     return Fail("--out: " + folder.message());
   StatusOr<ModelKind> model_kind = ParseModelKind(FLAGS_model);
   if (!model_kind.ok()) return Fail("--model: " + model_kind.status().message());
+  std::optional<std::set<ExportFormat>> export_formats;
+  if (!FLAGS_export.empty()) {
+    StatusOr<std::set<ExportFormat>> parsed = ParseExportFormats(FLAGS_export, "--export");
+    if (!parsed.ok()) return Fail(parsed.status().message());
+    export_formats = parsed.value();
+  }
   StatusOr<Scene> scene = LoadScene(FLAGS_scene);
   if (!scene.ok()) return Fail(scene.status().message());
   SolverMethod method = scene.value().solver.method;
@@ -295,15 +269,10 @@ int Run() {
   if (!(lbfgs ? lbfgs_options.IsValid(&why) : options.IsValid(&why))) return Fail(why);
 
   std::printf("deformplan_optimize: scene %s\n", FLAGS_scene.c_str());
-  StatusOr<Body> body = ObtainBody(scene.value());
+  StatusOr<Body> body = ObtainSceneBody(scene.value(), FLAGS_body);
   if (!body.ok()) return Fail(body.status().message());
-  const SurfaceMeshLoader load = [](const std::string& path) -> StatusOr<SurfaceMesh> {
-    StatusOr<ImportedMesh> mesh = ImportSurfaceMesh(path);
-    if (!mesh.ok()) return mesh.status();
-    return std::move(mesh).value().mesh;
-  };
   StatusOr<std::unique_ptr<ScenePlan>> scene_plan =
-      BuildScenePlan(scene.value(), body.value(), model_kind.value(), load);
+      BuildScenePlan(scene.value(), body.value(), model_kind.value(), ImportObstacleMesh);
   if (!scene_plan.ok()) return Fail(scene_plan.status().message());
   const PlanProblem& plan = scene_plan.value()->plan;
   std::printf("body: %d vertices, %d tets, %.3f kg, r = %d (%s model), %zu contact candidates, "
@@ -371,6 +340,15 @@ int Run() {
     files.push_back({FLAGS_out + "/replay.csv", TrajectoryToCsv(plan, replay->frames, {})});
   const Status written = WriteFilesAtomically(files);
   if (!written.ok()) return Fail(written.message());
+  if (export_formats) {
+    PlanExport request;
+    request.out = FLAGS_out;
+    request.title = FLAGS_scene;
+    request.forces = result.state.forces;
+    const Status exported =
+        ExportPlan(plan, body.value(), result.frames, *export_formats, request);
+    if (!exported.ok()) return Fail("--export: " + exported.message());
+  }
   std::printf("%s: %s (%s) after %zu iterations, %.1f s\n%s", FLAGS_out.c_str(),
               run_status.status.c_str(), run_status.solver.c_str(), result.log.size(),
               result.wall_seconds, summary.c_str());

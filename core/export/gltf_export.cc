@@ -88,7 +88,7 @@ int AddMeshNode(tinygltf::Model* model, const std::string& name, int position, i
   primitive.material = material;
   primitive.mode = TINYGLTF_MODE_TRIANGLES;
   tinygltf::Mesh mesh;
-  mesh.name = name;
+  mesh.name = "mesh_" + name;  // Node names stay unique (three.js binds tracks by name).
   mesh.primitives.push_back(primitive);
   model->meshes.push_back(mesh);
   tinygltf::Node node;
