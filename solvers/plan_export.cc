@@ -116,8 +116,9 @@ Status ExportPlan(const PlanProblem& plan, const Body& body, const Trajectory& f
       return Status::Error("VTU export: " + std::to_string(request.forces.size()) +
                            " frames of contact forces for a horizon of " +
                            std::to_string(plan.num_frames));
-    const std::vector<Eigen::Matrix3Xd> forces =
-        request.forces.empty() ? std::vector<Eigen::Matrix3Xd>() : VertexForces(plan, request.forces);
+    const std::vector<Eigen::Matrix3Xd> forces = request.forces.empty()
+                                                     ? std::vector<Eigen::Matrix3Xd>()
+                                                     : VertexForces(plan, request.forces);
     StatusOr<ExportFiles> vtu =
         AnimationToVtuSeries(body.mesh, *plan.model, frames, plan.time_step, forces);
     if (!vtu.ok()) return vtu.status();

@@ -3,12 +3,12 @@
 // trajectory.csv of that scene) and writes the formats of --format into --out: animation.glb
 // (glTF 2.0), obj/frame_NNNN.obj, vtu/frame_NNNN.vtu with animation.pvd, report.html.
 
+#include <gflags/gflags.h>
+#include <glog/logging.h>
+
 #include <cstdio>
 #include <iostream>
 #include <string>
-
-#include <gflags/gflags.h>
-#include <glog/logging.h>
 
 #include "core/base/binary_io.h"
 #include "core/scene/scene.h"
@@ -23,11 +23,13 @@ DEFINE_string(out, "", "Output folder (created if missing).");
 DEFINE_string(format, "all",
               "Comma-separated: glb (animation.glb), obj (obj/frame_NNNN.obj), vtu "
               "(vtu/frame_NNNN.vtu + animation.pvd), report (report.html), or all.");
-DEFINE_string(body, "", "Precomputed body file (deformplan_precompute); default: precompute "
-                        "the scene's body now (it must be the body the trajectory was planned "
-                        "with).");
-DEFINE_string(model, "rs", "Reduced model: rs (rotation-strain) or linear (linear modal), as "
-                           "the trajectory was planned with.");
+DEFINE_string(body, "",
+              "Precomputed body file (deformplan_precompute); default: precompute "
+              "the scene's body now (it must be the body the trajectory was planned "
+              "with).");
+DEFINE_string(model, "rs",
+              "Reduced model: rs (rotation-strain) or linear (linear modal), as "
+              "the trajectory was planned with.");
 
 namespace deformplan {
 namespace {

@@ -348,6 +348,7 @@ int Run() {
     const Status exported =
         ExportPlan(plan, body.value(), result.frames, *export_formats, request);
     if (!exported.ok()) return Fail("--export: " + exported.message());
+    std::printf("%s: exported --export=%s\n", FLAGS_out.c_str(), FLAGS_export.c_str());
   }
   std::printf("%s: %s (%s) after %zu iterations, %.1f s\n%s", FLAGS_out.c_str(),
               run_status.status.c_str(), run_status.solver.c_str(), result.log.size(),

@@ -1,8 +1,7 @@
 #include "core/export/report_page.h"
 
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 namespace deformplan {
 namespace {
@@ -11,11 +10,20 @@ std::string EscapeHtml(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -71,8 +79,9 @@ th { font-weight: normal; color: #555; }
 StatusOr<std::string> ReportPage(const ReportPageInputs& inputs) {
   if (inputs.viewer_script.empty()) return Status::Error("report.html: the viewer script is empty");
   if (inputs.viewer_script.find("</script") != std::string::npos)
-    return Status::Error("report.html: the viewer script contains \"</script\" and cannot be "
-                         "inlined");
+    return Status::Error(
+        "report.html: the viewer script contains \"</script\" and cannot be "
+        "inlined");
   std::ostringstream rows;
   if (!inputs.summary_json.empty()) {
     nlohmann::ordered_json summary = nlohmann::ordered_json::parse(inputs.summary_json, nullptr,

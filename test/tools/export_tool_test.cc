@@ -61,9 +61,10 @@ class ExportTool : public ::testing::Test {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     std::ofstream(dir_ / "scene.json") << TinyScene();
-    run_exit_code_ = RunCommand(std::string(kOptimize) + " --scene=" + (dir_ / "scene.json").string() +
-                             " --out=" + (dir_ / "run").string() + " --export=all",
-                         dir_ / "optimize.log");
+    run_exit_code_ =
+        RunCommand(std::string(kOptimize) + " --scene=" + (dir_ / "scene.json").string() +
+                       " --out=" + (dir_ / "run").string() + " --export=all",
+                   dir_ / "optimize.log");
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
 
@@ -121,9 +122,9 @@ TEST_F(ExportTool, OptimizeWritesEveryFormatWithEveryFrame) {
 TEST_F(ExportTool, ExportOfTheTrajectoryMatchesTheOptimizersExport) {
   const fs::path out = dir_ / "export";
   ASSERT_EQ(RunCommand(std::string(kExport) + " --scene=" + (dir_ / "scene.json").string() +
-                    " --trajectory=" + (dir_ / "run" / "trajectory.csv").string() +
-                    " --out=" + out.string() + " --format=obj,vtu",
-                dir_ / "export.log"),
+                           " --trajectory=" + (dir_ / "run" / "trajectory.csv").string() +
+                           " --out=" + out.string() + " --format=obj,vtu",
+                       dir_ / "export.log"),
             0)
       << ReadFile(dir_ / "export.log");
   for (const char* file : {"obj/frame_0000.obj", "obj/frame_0005.obj", "obj/frame_0008.obj"})
@@ -138,9 +139,9 @@ TEST_F(ExportTool, AFailingFormatWritesNoFileOfTheSet) {
   fs::create_directories(out);
   std::ofstream(out / "summary.json") << "{ not json";
   EXPECT_NE(RunCommand(std::string(kExport) + " --scene=" + (dir_ / "scene.json").string() +
-                    " --trajectory=" + (dir_ / "run" / "trajectory.csv").string() +
-                    " --out=" + out.string() + " --format=glb,report",
-                dir_ / "broken.log"),
+                           " --trajectory=" + (dir_ / "run" / "trajectory.csv").string() +
+                           " --out=" + out.string() + " --format=glb,report",
+                       dir_ / "broken.log"),
             0);
   EXPECT_NE(ReadFile(dir_ / "broken.log").find("summary.json: not valid JSON"), std::string::npos)
       << ReadFile(dir_ / "broken.log");
@@ -151,9 +152,9 @@ TEST_F(ExportTool, AFailingFormatWritesNoFileOfTheSet) {
 TEST_F(ExportTool, RejectsAnUnknownFormat) {
   const fs::path out = dir_ / "unknown";
   EXPECT_NE(RunCommand(std::string(kExport) + " --scene=" + (dir_ / "scene.json").string() +
-                    " --trajectory=" + (dir_ / "run" / "trajectory.csv").string() +
-                    " --out=" + out.string() + " --format=glb,png",
-                dir_ / "unknown.log"),
+                           " --trajectory=" + (dir_ / "run" / "trajectory.csv").string() +
+                           " --out=" + out.string() + " --format=glb,png",
+                       dir_ / "unknown.log"),
             0);
   EXPECT_NE(ReadFile(dir_ / "unknown.log").find("--format=glb,png: 'png' is not one of"),
             std::string::npos)
@@ -169,10 +170,10 @@ TEST_F(ExportTool, ReportPageWorksInHeadlessChromium) {
   ASSERT_TRUE(fs::exists(DEFORMPLAN_SOURCE_DIR "/tools/report/node_modules/playwright-core"))
       << "run tools/install_deps.sh (npm ci in tools/report)";
   const fs::path log = dir_ / "browser.log";
-  const int code = RunCommand(std::string("node ") + kCheckReport + " " +
-                           (dir_ / "run" / "report.html").string() + " " +
-                           std::to_string(kFrames + 1),
-                       log);
+  const int code =
+      RunCommand(std::string("node ") + kCheckReport + " " +
+                     (dir_ / "run" / "report.html").string() + " " + std::to_string(kFrames + 1),
+                 log);
   EXPECT_EQ(code, 0) << ReadFile(log);
 }
 

@@ -1,8 +1,8 @@
 #include "core/export/report_page.h"
 
-#include <string>
-
 #include <gtest/gtest.h>
+
+#include <string>
 
 namespace deformplan {
 namespace {
@@ -13,7 +13,9 @@ ReportPageInputs Inputs() {
   inputs.gltf = R"({"asset":{"version":"2.0"},"extras":{"note":"</script><b>"}})";
   inputs.viewer_script = "window.viewerRan = true;";
   inputs.summary_json = R"({"status":"converged","cost":{"total":0.5,"eom":0.25},"frames":40})";
-  inputs.plots = {{"Costs", "<?xml version=\"1.0\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\"><rect/></svg>\n"}};
+  inputs.plots = {
+      {"Costs",
+       "<?xml version=\"1.0\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\"><rect/></svg>\n"}};
   return inputs;
 }
 
