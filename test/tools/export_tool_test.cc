@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <tiny_gltf.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -57,7 +58,8 @@ std::string TinyScene() {
 class ExportTool : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = fs::path(::testing::TempDir()) / "deformplan_export_tool";
+    // One folder per process: ctest runs each case as its own process, possibly in parallel.
+    dir_ = fs::path(::testing::TempDir()) / ("deformplan_export_tool_" + std::to_string(getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     std::ofstream(dir_ / "scene.json") << TinyScene();
