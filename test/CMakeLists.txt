@@ -45,6 +45,8 @@ endfunction()
 foreach(folder base math control mesh fem model world cubature body scene export)
   deformplan_add_tests(core/${folder} deformplan_core)
 endforeach()
+# fluid_drag_test checks the drag's derivatives through test/testing's ceres::CostFunction.
+target_link_libraries(core_world_tests PRIVATE Ceres::ceres)
 deformplan_add_tests(residuals deformplan_residuals)
 deformplan_add_tests(solvers deformplan_solvers)
 deformplan_add_tests(tools deformplan_solvers)

@@ -92,8 +92,9 @@ function start(container, controlsRoot) {
     let clock = 0;
     const show = (i) => {
       frame = Math.max(0, Math.min(api.frames - 1, i));
-      // The middle of [t_i, t_{i+1}) so the STEP keys resolve to frame i.
-      action.time = (frame + 0.5) * timeStep;
+      // Inside [t_i, t_{i+1}) so the STEP keys resolve to frame i; the last frame's interval
+      // starts at the clip's end.
+      action.time = Math.min((frame + 0.5) * timeStep, clip.duration);
       mixer.update(0);
       slider.value = String(frame);
       label.textContent = `frame ${frame} / ${api.frames - 1}, t = ${(frame * timeStep).toFixed(3)} s`;
