@@ -2,11 +2,9 @@
 
 #include <algorithm>
 #include <thread>
-#include <utility>
 
 #include <glog/logging.h>
 
-#include "core/mesh/mesh_import.h"
 
 namespace deformplan {
 
@@ -53,22 +51,6 @@ LbfgsBaselineOptions LbfgsOptionsFromScene(const Scene& scene) {
   options.lbfgs.gradient_tolerance = scene.solver.gradient_tolerance;
   options.num_threads = ResolveThreads(scene.solver.threads);
   return options;
-}
-
-StatusOr<Body> PrecomputeSceneBody(const Scene& scene) {
-  PrecomputeOptions options = PrecomputeOptionsFromScene(scene.body);
-  if (scene.body.size <= 0) return PrecomputeFromFile(scene.body.mesh, options, nullptr);
-  options.import.units.mode = MeshScaleOptions::Mode::kKeep;
-  StatusOr<ImportedMesh> imported = ImportSurfaceMesh(scene.body.mesh, options.import);
-  if (!imported.ok()) return imported.status();
-  SurfaceMesh surface = std::move(imported).value().mesh;
-  const double longest =
-      (surface.vertices.rowwise().maxCoeff() - surface.vertices.rowwise().minCoeff()).maxCoeff();
-  if (!(longest > 0)) return Status::Error(scene.body.mesh + ": the mesh has no extent");
-  surface.vertices *= scene.body.size / longest;
-  StatusOr<Body> body = PrecomputeFromSurface(surface, options, nullptr);
-  if (body.ok()) body.value().source_mesh = scene.body.mesh;
-  return body;
 }
 
 }  // namespace deformplan

@@ -6,7 +6,6 @@
 #ifndef DEFORMPLAN_SOLVERS_SCENE_OPTIONS_H_
 #define DEFORMPLAN_SOLVERS_SCENE_OPTIONS_H_
 
-#include "core/body/body.h"
 #include "core/body/precompute.h"
 #include "core/base/status.h"
 #include "core/scene/scene.h"
@@ -25,10 +24,6 @@ PrecomputeOptions PrecomputeOptionsFromScene(const BodySettings& body);
 HybridOptions HybridOptionsFromScene(const Scene& scene);
 // solver.*: the L-BFGS baseline's tolerances and threads (its iteration budget is not a key).
 LbfgsBaselineOptions LbfgsOptionsFromScene(const Scene& scene);
-
-// The scene's body, precomputed from body.mesh with PrecomputeOptionsFromScene; body.size > 0
-// scales the imported mesh so its longest bounding-box side has that length.
-StatusOr<Body> PrecomputeSceneBody(const Scene& scene);
 
 }  // namespace deformplan
 

@@ -43,7 +43,7 @@ endfunction()
 
 # Core's tests link the whole of core (fixtures in test/testing/ build bodies end to end) and
 # Ceres, which the derivative checker of test/testing/ uses.
-foreach(folder base math control mesh fem model world cubature body scene)
+foreach(folder base math control mesh fem model world cubature body scene export)
   deformplan_add_tests(core/${folder} deformplan_core Ceres::ceres)
 endforeach()
 deformplan_add_tests(residuals deformplan_residuals)

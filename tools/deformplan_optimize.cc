@@ -14,6 +14,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -26,17 +27,16 @@
 
 #include "core/base/atomic_file.h"
 #include "core/base/binary_io.h"
-#include "core/body/body_file.h"
-#include "core/mesh/mesh_import.h"
 #include "core/base/output_folder.h"
-#include "core/body/precompute.h"
 #include "core/scene/scene.h"
 #include "core/scene/scene_schema.h"
 #include "solvers/controller_replay.h"
 #include "solvers/hybrid_optimizer.h"
 #include "solvers/initial_guess.h"
 #include "solvers/lbfgs_baseline.h"
+#include "solvers/plan_export.h"
 #include "solvers/plan_metrics.h"
+#include "solvers/scene_body.h"
 #include "solvers/scene_options.h"
 #include "solvers/scene_plan.h"
 #include "solvers/trajectory_csv.h"
@@ -64,6 +64,9 @@ DEFINE_bool(replay, false,
             "how far it stays from the plan; writes replay.csv when every step completes. "
             "Experimental: on the shipped RS scenes the simulator's Newton fails after a few "
             "steps (README).");
+DEFINE_string(export, "",
+              "After the run, also write these formats into --out (comma-separated: glb, obj, "
+              "vtu, report, or all; see deformplan_export). Empty: none.");
 DEFINE_int32(lbfgs_iterations, 1000, "--solver=lbfgs: L-BFGS iterations in all (> 0).");
 DEFINE_int32(lbfgs_run, 25, "--solver=lbfgs: L-BFGS iterations between contact-set updates, "
                             "each of which restarts L-BFGS (> 0).");
@@ -89,12 +92,6 @@ std::vector<SceneOverride> FlagOverrides() {
   add("lm_iterations", "solver.lm_iterations", std::to_string(FLAGS_lm_iterations));
   add("threads", "solver.threads", std::to_string(FLAGS_threads));
   return overrides;
-}
-
-// The body: loaded from --body, or precomputed from the scene.
-StatusOr<Body> ObtainBody(const Scene& scene) {
-  if (!FLAGS_body.empty()) return LoadBody(FLAGS_body);
-  return PrecomputeSceneBody(scene);
 }
 
 // The scene's options plus the tool-level knobs that are not scene keys.
@@ -252,14 +249,6 @@ struct RunInputs {
   Trajectory start;
 };
 
-SurfaceMeshLoader ObstacleLoader() {
-  return [](const std::string& path) -> StatusOr<SurfaceMesh> {
-    StatusOr<ImportedMesh> mesh = ImportSurfaceMesh(path);
-    if (!mesh.ok()) return mesh.status();
-    return std::move(mesh).value().mesh;
-  };
-}
-
 // The starting trajectory: --initial_trajectory, or the scene's initial.guess.
 StatusOr<Trajectory> StartTrajectory(const Scene& scene, const PlanProblem& plan) {
   if (FLAGS_initial_trajectory.empty()) {
@@ -290,11 +279,11 @@ StatusOr<std::unique_ptr<RunInputs>> LoadInputs() {
     return Status::Error(why);
 
   std::printf("deformplan_optimize: scene %s\n", FLAGS_scene.c_str());
-  StatusOr<Body> body = ObtainBody(in->scene);
+  StatusOr<Body> body = ObtainSceneBody(in->scene, FLAGS_body);
   if (!body.ok()) return body.status();
   in->body = std::move(body).value();
   StatusOr<std::unique_ptr<ScenePlan>> scene_plan =
-      BuildScenePlan(in->scene, in->body, model_kind.value(), ObstacleLoader());
+      BuildScenePlan(in->scene, in->body, model_kind.value(), ImportObstacleMesh);
   if (!scene_plan.ok()) return scene_plan.status();
   in->scene_plan = std::move(scene_plan).value();
   const PlanProblem& plan = in->scene_plan->plan;
@@ -371,6 +360,13 @@ int Run() {
   // Before any work: a run must not end in an output folder it cannot write.
   if (Status folder = CreateOutputFolder(FLAGS_out); !folder.ok())
     return Fail("--out: " + folder.message());
+  // --export is checked before the run, not after minutes of optimization.
+  std::optional<std::set<ExportFormat>> export_formats;
+  if (!FLAGS_export.empty()) {
+    StatusOr<std::set<ExportFormat>> parsed = ParseExportFormats(FLAGS_export, "--export");
+    if (!parsed.ok()) return Fail(parsed.status().message());
+    export_formats = parsed.value();
+  }
   StatusOr<std::unique_ptr<RunInputs>> inputs = LoadInputs();
   if (!inputs.ok()) return Fail(inputs.status().message());
   const RunInputs& in = *inputs.value();
@@ -391,6 +387,16 @@ int Run() {
   const Status written =
       WriteOutputs(in, run_status, result, metrics, replay ? &*replay : nullptr, &summary);
   if (!written.ok()) return Fail(written.message());
+  if (export_formats) {
+    PlanExport request;
+    request.out = FLAGS_out;
+    request.title = FLAGS_scene;
+    request.forces = result.state.forces;
+    const Status exported =
+        ExportPlan(plan, in.body, result.frames, *export_formats, request);
+    if (!exported.ok()) return Fail("--export: " + exported.message());
+    std::printf("%s: exported --export=%s\n", FLAGS_out.c_str(), FLAGS_export.c_str());
+  }
   std::printf("%s: %s (%s) after %zu iterations, %.1f s\n%s", FLAGS_out.c_str(),
               run_status.status.c_str(), run_status.solver.c_str(), result.log.size(),
               result.wall_seconds, summary.c_str());

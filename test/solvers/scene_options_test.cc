@@ -16,9 +16,9 @@
 #include <nlohmann/json.hpp>
 
 #include "core/body/precompute.h"
-#include "core/mesh/mesh_import.h"
 #include "core/scene/scene.h"
 #include "core/scene/scene_schema.h"
+#include "solvers/scene_body.h"
 #include "solvers/scene_plan.h"
 #include "test/testing/procedural_surfaces.h"
 
@@ -45,14 +45,6 @@ const Body& TinyBody() {
     return std::move(b).value();
   }();
   return body;
-}
-
-SurfaceMeshLoader MeshLoader() {
-  return [](const std::string& path) -> StatusOr<SurfaceMesh> {
-    StatusOr<ImportedMesh> mesh = ImportSurfaceMesh(path);
-    if (!mesh.ok()) return mesh.status();
-    return std::move(mesh).value().mesh;
-  };
 }
 
 // The JSON node at a schema path ("a.b[].c"), creating groups and one array element on the way.
@@ -185,7 +177,7 @@ TEST(SceneOptions, EveryExtremeAllowedValueBuildsValidOptionsAndAPlan) {
       EXPECT_TRUE(LbfgsOptionsFromScene(scene.value()).IsValid(&why)) << why;
       EXPECT_TRUE(PrecomputeOptionsFromScene(scene.value().body).IsValid(&why)) << why;
       StatusOr<std::unique_ptr<ScenePlan>> plan =
-          BuildScenePlan(scene.value(), TinyBody(), ModelKind::kRotationStrain, MeshLoader());
+          BuildScenePlan(scene.value(), TinyBody(), ModelKind::kRotationStrain, ImportObstacleMesh);
       EXPECT_TRUE(plan.ok()) << plan.status().message();
       ++checked;
     }
@@ -251,7 +243,7 @@ TEST(SceneOptions, PlanTakesTheScenesContactAndFrictionValues) {
   StatusOr<Scene> scene = ParseScene(doc.dump(), DEFORMPLAN_SOURCE_DIR, "contact");
   ASSERT_TRUE(scene.ok()) << scene.status().message();
   StatusOr<std::unique_ptr<ScenePlan>> plan =
-      BuildScenePlan(scene.value(), TinyBody(), ModelKind::kRotationStrain, MeshLoader());
+      BuildScenePlan(scene.value(), TinyBody(), ModelKind::kRotationStrain, ImportObstacleMesh);
   ASSERT_TRUE(plan.ok()) << plan.status().message();
   EXPECT_EQ(plan.value()->plan.friction, 0.3);
   EXPECT_EQ(plan.value()->plan.collision_margin, 0.02);
