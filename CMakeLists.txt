@@ -25,6 +25,7 @@ find_package(TBB REQUIRED CONFIG)
 find_package(assimp 5.2 REQUIRED CONFIG)
 find_package(Spectra 1.0 REQUIRED CONFIG)
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)
+find_package(PNG REQUIRED)
 
 # Link the shared libceres.so instead of the static libceres.a Debian's config points at:
 # 3.9 MB -> 30 KB per executable and faster links.

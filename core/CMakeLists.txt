@@ -39,6 +39,7 @@ deformplan_core_add(world DEPENDS base math mesh model PUBLIC TBB::tbb Embree::e
 deformplan_core_add(cubature DEPENDS base math fem model world PUBLIC TBB::tbb)
 deformplan_core_add(body DEPENDS base math mesh fem model cubature PRIVATE nlohmann_json::nlohmann_json)
 deformplan_core_add(scene DEPENDS base math mesh fem world PUBLIC nlohmann_json::nlohmann_json)
+deformplan_core_add(render DEPENDS base mesh world PUBLIC TBB::tbb PRIVATE PNG::PNG)
 
 if(TARGET SuiteSparse::CHOLMOD)
   target_compile_definitions(deformplan_core_math PRIVATE DEFORMPLAN_HAVE_CHOLMOD)
@@ -53,7 +54,7 @@ add_library(deformplan_core INTERFACE)
 target_link_libraries(deformplan_core INTERFACE
   deformplan_core_base deformplan_core_math deformplan_core_control deformplan_core_mesh
   deformplan_core_fem deformplan_core_model deformplan_core_world deformplan_core_cubature
-  deformplan_core_body deformplan_core_scene)
+  deformplan_core_body deformplan_core_scene deformplan_core_render)
 
 # The allowed include directions, written for test/layering_test.cc: one line per layer,
 # "<folder>: <folders it may include>". Top-level folders first, then core's sub-folders.

@@ -6,7 +6,7 @@ set -euo pipefail
 DEPS=(cmake g++ make pkg-config
       libceres-dev libeigen3-dev libgoogle-glog-dev libgflags-dev
       libembree-dev libtbb-dev libassimp-dev assimp-testmodels
-      libspectra-dev libtet1.5-dev nlohmann-json3-dev
+      libspectra-dev libtet1.5-dev nlohmann-json3-dev libpng-dev
       libgtest-dev libgmock-dev libbenchmark-dev
       coinor-libipopt-dev)  # Ipopt: test-only reference solver for the QCQP.
 

@@ -1,0 +1,327 @@
+#include "core/render/renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <embree3/rtcore.h>
+#include <tbb/blocked_range2d.h>
+#include <tbb/parallel_for.h>
+
+#include "core/render/overlay.h"
+#include "core/world/embree_device.h"
+
+namespace deformplan {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+enum class Surface : std::uint8_t { kSky, kGround, kObstacle, kBody };
+
+// Linear-RGB reflectances and light intensities.
+const Eigen::Vector3f kBodyAlbedo(0.80f, 0.30f, 0.08f);
+const Eigen::Vector3f kObstacleAlbedo(0.35f, 0.40f, 0.48f);
+const Eigen::Vector3f kGroundAlbedo(0.62f, 0.62f, 0.60f);
+const Eigen::Vector3f kGridAlbedo(0.30f, 0.30f, 0.30f);
+const Eigen::Vector3f kHorizon(0.85f, 0.88f, 0.92f);
+const Eigen::Vector3f kZenith(0.42f, 0.58f, 0.85f);
+constexpr float kSun = 0.75f;
+constexpr float kAmbient = 0.30f;
+
+// What the primary ray of one pixel found, before the shadow filter.
+struct PixelSample {
+  Surface surface = Surface::kSky;
+  Eigen::Vector3f albedo = Eigen::Vector3f::Zero();
+  float ambient = 0;   // Hemisphere light reaching the point.
+  float direct = 0;    // kSun · max(0, n·L).
+  float lit = 1;       // 1 if the shadow ray reached the light, else 0.
+  float fog = 0;       // Blend toward the horizon colour.
+};
+
+bool ValidTriangles(const Eigen::Matrix3Xi& triangles, int num_vertices) {
+  return triangles.size() == 0 ||
+         (triangles.minCoeff() >= 0 && triangles.maxCoeff() < num_vertices);
+}
+
+// The fraction of a pixel of world width `footprint` centred `offset` from a grid line of
+// width `line` that the line covers (box filter), faded to the mean coverage line/spacing
+// where pixels grow to a quarter of the spacing, so that far grid lines do not alias.
+float GridLineCoverage(double coordinate, double spacing, double line, double footprint) {
+  const double offset = std::abs(coordinate - spacing * std::round(coordinate / spacing));
+  const double overlap = std::max(0.0, std::min(offset + 0.5 * footprint, 0.5 * line) -
+                                           std::max(offset - 0.5 * footprint, -0.5 * line));
+  const double coverage = std::min(1.0, overlap / footprint);
+  const double fade = std::clamp((footprint - 0.25 * spacing) / (0.25 * spacing), 0.0, 1.0);
+  return static_cast<float>((1 - fade) * coverage + fade * line / spacing);
+}
+
+Eigen::Vector3f SkyColor(const Eigen::Vector3d& direction, const Eigen::Vector3d& up) {
+  const float e = static_cast<float>(std::sqrt(std::clamp(direction.dot(up), 0.0, 1.0)));
+  return (1 - e) * kHorizon + e * kZenith;
+}
+
+// Area-weighted vertex normals (3 × V) of the triangles at `positions`.
+Eigen::Matrix3Xf VertexNormals(const Eigen::Matrix3Xd& positions, const Eigen::Matrix3Xi& tris) {
+  Eigen::Matrix3Xd normals = Eigen::Matrix3Xd::Zero(3, positions.cols());
+  for (Eigen::Index f = 0; f < tris.cols(); ++f) {
+    const Eigen::Vector3d a = positions.col(tris(0, f));
+    const Eigen::Vector3d n = (positions.col(tris(1, f)) - a).cross(positions.col(tris(2, f)) - a);
+    for (int k = 0; k < 3; ++k) normals.col(tris(k, f)) += n;
+  }
+  for (Eigen::Index j = 0; j < normals.cols(); ++j) {
+    const double length = normals.col(j).norm();
+    if (length > 0) normals.col(j) /= length;
+  }
+  return normals.cast<float>();
+}
+
+}  // namespace
+
+bool RenderOptions::IsValid(std::string* why) const {
+  if (width < 1 || width > 16384 || height < 1 || height > 16384) {
+    *why = "image size " + std::to_string(width) + " x " + std::to_string(height) +
+           " is not in [1, 16384]²";
+    return false;
+  }
+  if (!(light_size_deg >= 0 && light_size_deg <= 45)) {
+    *why = "light_size_deg = " + std::to_string(light_size_deg) + " is not in [0, 45]";
+    return false;
+  }
+  return true;
+}
+
+struct Renderer::Impl {
+  EmbreeDevice device;  // First: destroyed after every scene and geometry.
+  EmbreeScenePtr scene;
+  EmbreeGeometryPtr body;
+  unsigned body_id = 0;
+  float* body_vertices = nullptr;  // Embree's vertex buffer of the body, 3 floats per vertex.
+  RenderWorld world;
+  RenderOptions options;
+};
+
+Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Renderer::~Renderer() = default;
+
+StatusOr<std::unique_ptr<Renderer>> Renderer::Create(RenderWorld world,
+                                                     const RenderOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) return Status::Error("RenderOptions: " + why);
+  if (!(world.grid_spacing > 0 && std::isfinite(world.grid_spacing)))
+    return Status::Error("RenderWorld.grid_spacing = " + std::to_string(world.grid_spacing) +
+                         ": expected a finite value > 0");
+  if (world.num_body_vertices <= 0 || world.body_triangles.cols() == 0)
+    return Status::Error("RenderWorld: the body has no vertices or no triangles");
+  if (!ValidTriangles(world.body_triangles, world.num_body_vertices))
+    return Status::Error("RenderWorld.body_triangles: an index is outside [0, " +
+                         std::to_string(world.num_body_vertices) + ")");
+  auto impl = std::make_unique<Impl>();
+  impl->scene = impl->device.NewScene();
+  RTCScene scene = impl->scene.get();
+  // The body is refit every frame; Embree refits only in a LOW-quality dynamic scene.
+  rtcSetSceneFlags(scene, RTC_SCENE_FLAG_DYNAMIC);
+  rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_LOW);
+  for (size_t k = 0; k < world.obstacles.size(); ++k) {
+    const SurfaceMesh& mesh = world.obstacles[k];
+    const std::string name = "RenderWorld.obstacles[" + std::to_string(k) + "]";
+    if (!mesh.vertices.allFinite()) return Status::Error(name + ": a vertex is not finite");
+    if (!ValidTriangles(mesh.triangles, mesh.num_vertices()))
+      return Status::Error(name + ": a triangle index is out of range");
+    if (mesh.num_triangles() == 0) continue;
+    EmbreeGeometryPtr geometry = impl->device.NewGeometry(RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+        geometry.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+        mesh.num_vertices()));
+    auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+        geometry.get(), RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
+        mesh.num_triangles()));
+    if (v == nullptr || t == nullptr) return impl->device.FirstError();
+    Eigen::Map<Eigen::Matrix3Xf>(v, 3, mesh.num_vertices()) = mesh.vertices.cast<float>();
+    Eigen::Map<Eigen::Matrix<unsigned, 3, Eigen::Dynamic>>(t, 3, mesh.num_triangles()) =
+        mesh.triangles.cast<unsigned>();
+    rtcCommitGeometry(geometry.get());
+    rtcAttachGeometry(scene, geometry.get());
+  }
+  impl->body = impl->device.NewGeometry(RTC_GEOMETRY_TYPE_TRIANGLE);
+  RTCGeometry body = impl->body.get();
+  impl->body_vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+      body, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+      world.num_body_vertices));
+  auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+      body, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
+      world.body_triangles.cols()));
+  if (impl->body_vertices == nullptr || t == nullptr) return impl->device.FirstError();
+  Eigen::Map<Eigen::Matrix3Xf>(impl->body_vertices, 3, world.num_body_vertices).setZero();
+  Eigen::Map<Eigen::Matrix<unsigned, 3, Eigen::Dynamic>>(t, 3, world.body_triangles.cols()) =
+      world.body_triangles.cast<unsigned>();
+  rtcSetGeometryBuildQuality(body, RTC_BUILD_QUALITY_REFIT);
+  rtcCommitGeometry(body);
+  impl->body_id = rtcAttachGeometry(scene, body);
+  if (Status error = impl->device.FirstError(); !error.ok()) return error;
+  impl->world = std::move(world);
+  impl->options = options;
+  return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
+}
+
+StatusOr<RgbImage> Renderer::Render(const Camera& camera, const Eigen::Matrix3Xd& positions,
+                                    const FrameOverlay& overlay) {
+  const RenderWorld& world = impl_->world;
+  const RenderOptions& options = impl_->options;
+  std::string why;
+  if (!camera.IsValid(&why)) return Status::Error("Camera: " + why);
+  if (positions.cols() != world.num_body_vertices)
+    return Status::Error("Render: " + std::to_string(positions.cols()) +
+                         " body positions for a body of " +
+                         std::to_string(world.num_body_vertices) + " vertices");
+  if (!positions.allFinite()) return Status::Error("Render: a body position is not finite");
+
+  Eigen::Map<Eigen::Matrix3Xf>(impl_->body_vertices, 3, positions.cols()) =
+      positions.cast<float>();
+  RTCScene scene = impl_->scene.get();
+  rtcUpdateGeometryBuffer(impl_->body.get(), RTC_BUFFER_TYPE_VERTEX, 0);
+  rtcCommitGeometry(impl_->body.get());
+  rtcCommitScene(scene);
+  if (Status error = impl_->device.FirstError(); !error.ok()) return error;
+  const Eigen::Matrix3Xf normals = VertexNormals(positions, world.body_triangles);
+
+  const int width = options.width, height = options.height;
+  const CameraView view(camera, width, height);
+  const Eigen::Vector3d forward = (camera.target - camera.eye).normalized();
+  const Eigen::Vector3d right = forward.cross(camera.up).normalized();
+  const Eigen::Vector3d up =
+      world.ground ? world.ground->normal.normalized() : camera.up.normalized();
+  // The light: above, to the left of and behind the camera, so shadows fall back and right.
+  const Eigen::Vector3d light = (up + 0.6 * (-right) + 0.5 * (-forward)).normalized();
+  const Eigen::Vector3d light_a = light.cross(forward).normalized();
+  const Eigen::Vector3d light_b = light.cross(light_a);
+  const double light_radius = std::tan(0.5 * options.light_size_deg * kPi / 180.0);
+  const double view_distance = (camera.target - camera.eye).norm();
+  const float epsilon = static_cast<float>(1e-4 * view_distance);
+  const double ground_height = world.ground ? world.ground->height / world.ground->normal.norm() : 0;
+  const Eigen::Vector3d ground_e1 = up.unitOrthogonal();
+  const Eigen::Vector3d ground_e2 = up.cross(ground_e1);
+  const double grid_line = 0.04 * world.grid_spacing;
+
+  std::vector<PixelSample> samples(static_cast<size_t>(width) * height);
+  Framebuffer frame(width, height);
+  const auto shade = [&](int x, int y) {
+    const Eigen::Vector3d d = view.RayDirection(x + 0.5, y + 0.5);
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRayHit rh;
+    rh.ray.org_x = static_cast<float>(camera.eye.x());
+    rh.ray.org_y = static_cast<float>(camera.eye.y());
+    rh.ray.org_z = static_cast<float>(camera.eye.z());
+    rh.ray.dir_x = static_cast<float>(d.x());
+    rh.ray.dir_y = static_cast<float>(d.y());
+    rh.ray.dir_z = static_cast<float>(d.z());
+    rh.ray.tnear = 0;
+    rh.ray.tfar = kInf;
+    rh.ray.mask = ~0u;
+    rh.ray.flags = 0;
+    rh.ray.time = 0;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(scene, &context, &rh);
+    double t = rh.hit.geomID != RTC_INVALID_GEOMETRY_ID ? rh.ray.tfar : kInf;
+    PixelSample& s = samples[static_cast<size_t>(y) * width + x];
+    Eigen::Vector3d n;
+    const double dn = d.dot(up);
+    const double t_ground = world.ground && dn < 0 ? (ground_height - camera.eye.dot(up)) / dn : -1;
+    if (t_ground > 0 && t_ground < t) {
+      t = t_ground;
+      s.surface = Surface::kGround;
+      n = up;
+      const Eigen::Vector3d p = camera.eye + t * d;
+      const double footprint = t * view.pixel_angle() / std::max(-dn, 0.1);
+      const float ca = GridLineCoverage(p.dot(ground_e1), world.grid_spacing, grid_line, footprint);
+      const float cb = GridLineCoverage(p.dot(ground_e2), world.grid_spacing, grid_line, footprint);
+      const float line = 1 - (1 - ca) * (1 - cb);
+      s.albedo = (1 - line) * kGroundAlbedo + line * kGridAlbedo;
+      const double haze = t / (6 * view_distance);
+      s.fog = static_cast<float>(1 - std::exp(-haze * haze));
+    } else if (t < kInf) {
+      if (rh.hit.geomID == impl_->body_id) {
+        s.surface = Surface::kBody;
+        s.albedo = kBodyAlbedo;
+        const Eigen::Vector3i tri = world.body_triangles.col(rh.hit.primID);
+        n = ((1 - rh.hit.u - rh.hit.v) * normals.col(tri[0]) + rh.hit.u * normals.col(tri[1]) +
+             rh.hit.v * normals.col(tri[2])).cast<double>();
+      } else {
+        s.surface = Surface::kObstacle;
+        s.albedo = kObstacleAlbedo;
+        n = Eigen::Vector3d(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
+      }
+      if (n.norm() > 0) n.normalize();
+      if (n.dot(d) > 0) n = -n;  // Two-sided: the side the camera sees.
+    } else {
+      s.surface = Surface::kSky;
+      frame.color[static_cast<size_t>(y) * width + x] = SkyColor(d, up);
+      return;
+    }
+    frame.depth[static_cast<size_t>(y) * width + x] = static_cast<float>(t * d.dot(forward));
+    s.ambient = kAmbient * static_cast<float>(0.75 + 0.25 * n.dot(up));
+    const double cosine = n.dot(light);
+    s.direct = kSun * static_cast<float>(std::max(0.0, cosine));
+    if (!options.shadows || cosine <= 0) return;
+    // A 3 × 3 stratified point of the light disc, by pixel position.
+    const double sa = ((x % 3) - 1) * (2.0 / 3.0), sb = ((y % 3) - 1) * (2.0 / 3.0);
+    const Eigen::Vector3d l = (light + light_radius * (sa * light_a + sb * light_b)).normalized();
+    const Eigen::Vector3d o = camera.eye + t * d + double(epsilon) * n;
+    RTCRay ray;
+    ray.org_x = static_cast<float>(o.x());
+    ray.org_y = static_cast<float>(o.y());
+    ray.org_z = static_cast<float>(o.z());
+    ray.dir_x = static_cast<float>(l.x());
+    ray.dir_y = static_cast<float>(l.y());
+    ray.dir_z = static_cast<float>(l.z());
+    ray.tnear = epsilon;
+    ray.tfar = kInf;
+    ray.mask = ~0u;
+    ray.flags = 0;
+    ray.time = 0;
+    rtcOccluded1(scene, &context, &ray);
+    s.lit = ray.tfar < 0 ? 0.0f : 1.0f;  // Embree sets tfar to −∞ on a hit.
+  };
+  tbb::parallel_for(tbb::blocked_range2d<int>(0, height, 16, 0, width, 16),
+                    [&](const tbb::blocked_range2d<int>& tile) {
+                      for (int y = tile.rows().begin(); y < tile.rows().end(); ++y)
+                        for (int x = tile.cols().begin(); x < tile.cols().end(); ++x) shade(x, y);
+                    });
+  // The shadow filter: the mean lit fraction over the 3 × 3 neighbours on the same surface.
+  tbb::parallel_for(0, height, [&](int y) {
+    for (int x = 0; x < width; ++x) {
+      const PixelSample& s = samples[static_cast<size_t>(y) * width + x];
+      if (s.surface == Surface::kSky) continue;
+      float lit = 0;
+      int count = 0;
+      for (int yy = std::max(0, y - 1); yy <= std::min(height - 1, y + 1); ++yy) {
+        for (int xx = std::max(0, x - 1); xx <= std::min(width - 1, x + 1); ++xx) {
+          const PixelSample& q = samples[static_cast<size_t>(yy) * width + xx];
+          if (q.surface != s.surface) continue;
+          lit += q.lit;
+          ++count;
+        }
+      }
+      const Eigen::Vector3f color = s.albedo * (s.ambient + s.direct * lit / count);
+      frame.color[static_cast<size_t>(y) * width + x] = (1 - s.fog) * color + s.fog * kHorizon;
+    }
+  });
+
+  LineStyle path_style;
+  DrawPolyline(view, overlay.path, path_style, &frame);
+  if (overlay.marker) DrawDot(view, *overlay.marker, path_style, 4.0, &frame);
+  LineStyle arrow_style;
+  arrow_style.color = Eigen::Vector3f(0.75f, 0.02f, 0.02f);
+  arrow_style.radius_px = 1.2;
+  for (const auto& [tail, head] : overlay.arrows) DrawArrow(view, tail, head, arrow_style, &frame);
+
+  RgbImage image(width, height);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      image.SetLinear(x, y, frame.color[static_cast<size_t>(y) * width + x]);
+  return image;
+}
+
+}  // namespace deformplan

@@ -1,0 +1,54 @@
+#include "core/render/rgb_image.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include <glog/logging.h>
+
+namespace deformplan {
+namespace {
+
+std::uint8_t ToSrgbByte(float linear) {
+  const float c = std::clamp(linear, 0.0f, 1.0f);
+  const float s = c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+  return static_cast<std::uint8_t>(std::lround(255.0f * s));
+}
+
+}  // namespace
+
+void RgbImage::SetLinear(int x, int y, const Eigen::Vector3f& linear) {
+  std::uint8_t* p = at(x, y);
+  for (int k = 0; k < 3; ++k) p[k] = ToSrgbByte(linear[k]);
+}
+
+std::vector<int> EvenlySpacedFrames(int num_frames, int count) {
+  CHECK_GE(count, 1);
+  CHECK_LE(count, num_frames);
+  std::vector<int> frames;
+  if (count == 1) return {0};
+  for (int k = 0; k < count; ++k)
+    frames.push_back(static_cast<int>(std::lround(double(k) * (num_frames - 1) / (count - 1))));
+  return frames;
+}
+
+RgbImage Strip(const std::vector<RgbImage>& images, int gap) {
+  CHECK(!images.empty());
+  CHECK_GE(gap, 0);
+  int width = gap * (static_cast<int>(images.size()) - 1);
+  for (const RgbImage& image : images) {
+    CHECK_EQ(image.height, images.front().height);
+    width += image.width;
+  }
+  RgbImage strip(width, images.front().height);
+  std::fill(strip.pixels.begin(), strip.pixels.end(), 255);
+  int x0 = 0;
+  for (const RgbImage& image : images) {
+    for (int y = 0; y < image.height; ++y)
+      std::memcpy(strip.at(x0, y), image.at(0, y), 3 * static_cast<size_t>(image.width));
+    x0 += image.width + gap;
+  }
+  return strip;
+}
+
+}  // namespace deformplan
