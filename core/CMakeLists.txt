@@ -32,6 +32,7 @@ endif()
 deformplan_core_add(base)
 deformplan_core_add(math DEPENDS base PRIVATE ${DEFORMPLAN_SPD_SOLVER_DEPS})
 deformplan_core_add(control)
+deformplan_core_add(plot)
 deformplan_core_add(mesh DEPENDS base math PUBLIC TBB::tbb PRIVATE assimp::assimp)
 deformplan_core_add(fem DEPENDS base math mesh PUBLIC TBB::tbb Spectra::Spectra)
 deformplan_core_add(model DEPENDS base math fem PUBLIC TBB::tbb)
@@ -56,7 +57,7 @@ target_link_libraries(deformplan_core INTERFACE
   deformplan_core_base deformplan_core_math deformplan_core_control deformplan_core_mesh
   deformplan_core_fem deformplan_core_model deformplan_core_world deformplan_core_cubature
   deformplan_core_body deformplan_core_scene deformplan_core_export
-  deformplan_core_render)
+  deformplan_core_render deformplan_core_plot)
 
 # The allowed include directions, written for test/layering_test.cc: one line per layer,
 # "<folder>: <folders it may include>". Top-level folders first, then core's sub-folders.

@@ -42,7 +42,7 @@ function(deformplan_add_tests folder library)
 endfunction()
 
 # Core's tests link the whole of core: fixtures in test/testing/ build bodies end to end.
-foreach(folder base math control mesh fem model world cubature body scene export render)
+foreach(folder base math control mesh fem model world cubature body scene export render plot)
   deformplan_add_tests(core/${folder} deformplan_core)
 endforeach()
 deformplan_add_tests(residuals deformplan_residuals)
