@@ -8,6 +8,7 @@
 #include "core/model/linear_modal_model.h"
 #include "core/model/rs_model.h"
 #include "core/mesh/surface_patches.h"
+#include "core/world/ground_placement.h"
 
 namespace deformplan {
 namespace {
@@ -100,6 +101,10 @@ StatusOr<std::unique_ptr<ScenePlan>> BuildScenePlan(const Scene& scene, const Bo
   plan.initial = Eigen::VectorXd::Zero(m.dof());
   plan.initial.segment<3>(m.layout().c()) = scene.initial.translation;
   plan.initial.segment<3>(m.layout().w()) = scene.initial.rotation;
+  if (scene.initial.on_ground) {
+    CHECK(world.ground) << "the scene loader requires a ground for initial.on_ground";
+    plan.initial = RestOnGround(m, plan.initial, *world.ground, scene.initial.ground_gap);
+  }
   if (plan.environment != nullptr || scene.weights.self_collision > 0) {
     StatusOr<SurfacePatches> patches = ExtractSurfacePatches(body.mesh);
     if (!patches.ok()) return patches.status();

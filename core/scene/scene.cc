@@ -53,6 +53,10 @@ class SceneBuilder {
     ReadEnvironment(&s.environment);
     s.initial.translation = Vec3(doc_["initial"]["translation"]);
     s.initial.rotation = Vec3(doc_["initial"]["rotation"]);
+    s.initial.on_ground = doc_["initial"]["on_ground"].get<bool>();
+    s.initial.ground_gap = doc_["initial"]["ground_gap"].get<double>();
+    if (s.initial.on_ground && !s.environment.ground)
+      Fail("initial.on_ground", doc_["initial"]["on_ground"], "needs environment.ground");
     s.initial.guess = ParseGuess(doc_["initial"]["guess"].get<std::string>());
     const Json& wave = doc_["initial"]["wave"];
     s.initial.wave = {wave["frequency"].get<double>(), wave["amplitude"].get<double>(),
@@ -61,7 +65,8 @@ class SceneBuilder {
     if (s.initial.guess == InitialGuess::kBallistic) {
       if (!s.task.height) {
         Fail("initial.guess", doc_["initial"]["guess"], "needs task.height (the arc's apex)");
-      } else if (!(s.task.height->height > -s.gravity.normalized().dot(s.initial.translation))) {
+      } else if (!s.initial.on_ground &&  // The height is known only once the body is placed.
+                 !(s.task.height->height > -s.gravity.normalized().dot(s.initial.translation))) {
         Fail("task.height.value", doc_["task"]["height"]["value"],
              "must be above the initial centre of mass for initial.guess = \"ballistic\"");
       }
@@ -353,6 +358,8 @@ std::string SceneToJson(const Scene& s) {
   doc["horizon"] = {{"frames", s.horizon.num_frames}, {"time_step", s.horizon.time_step}};
   doc["initial"] = {{"translation", ToJson(s.initial.translation)},
                     {"rotation", ToJson(s.initial.rotation)},
+                    {"on_ground", s.initial.on_ground},
+                    {"ground_gap", s.initial.ground_gap},
                     {"guess", ToString(s.initial.guess)},
                     {"wave", {{"frequency", s.initial.wave.frequency},
                               {"amplitude", s.initial.wave.amplitude},

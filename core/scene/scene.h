@@ -77,6 +77,10 @@ struct WaveSettings {
 struct InitialPose {
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();  // c_0, centre of mass, m.
   Eigen::Vector3d rotation = Eigen::Vector3d::Zero();     // w_0, rotation vector, rad.
+  // Resting on the ground: c_0's component along the ground normal is replaced, once the body
+  // is built, so that the lowest vertex is ground_gap (m) above the ground.
+  bool on_ground = false;
+  double ground_gap = 0.001;
   InitialGuess guess = InitialGuess::kStatic;
   WaveSettings wave;
 };

@@ -96,6 +96,13 @@ const std::vector<SchemaEntry>& Table() {
        "Centre of mass c_0."},
       {"initial.rotation", T::kVector3, "[0, 0, 0]", Any(), nullptr, "rad",
        "Rotation vector w_0."},
+      {"initial.on_ground", T::kBool, "false", Any(), nullptr, "",
+       "Place the body resting on the ground: its translation along the ground normal is set so "
+       "that its lowest vertex (undeformed, at initial.rotation) is initial.ground_gap above "
+       "the ground; initial.translation then gives only the position in the ground's plane. "
+       "Needs environment.ground."},
+      {"initial.ground_gap", T::kNumber, "0.001", Closed(0, 1), nullptr, "m",
+       "With initial.on_ground: the lowest vertex's height above the ground."},
       {"initial.guess", T::kString, "\"static\"", Any(), "static|ballistic|wave", "",
        "Starting trajectory: static holds p_0 in every frame; ballistic puts the rest body on "
        "the free-flight arc whose apex is task.height (value, frame), resting before and after "

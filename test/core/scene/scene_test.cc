@@ -33,6 +33,7 @@ constexpr char kFullScene[] = R"({
   "gravity": [0, 0, -9.8],
   "horizon": {"frames": 30, "time_step": 0.02},
   "initial": {"translation": [0, 0, 0.4], "rotation": [0, 0, 0.1], "guess": "ballistic",
+              "on_ground": true, "ground_gap": 0.002,
               "wave": {"frequency": 1.5, "amplitude": 0.2, "wavelength": 0.8, "ramp_time": 0.5}},
   "task": {
     "com_target": {"point": [1, 0, 0.3], "weight": 5},
@@ -64,6 +65,8 @@ TEST(Scene, MinimalSceneTakesTheSchemaDefaults) {
   EXPECT_EQ(s.controller.frequency_step, 0.2);
   EXPECT_EQ(s.controller.period_candidates, 25);
   EXPECT_EQ(s.initial.guess, InitialGuess::kStatic);
+  EXPECT_FALSE(s.initial.on_ground);
+  EXPECT_EQ(s.initial.ground_gap, 0.001);
   EXPECT_EQ(s.body.tetrahedralization.method, TetrahedralizationMethod::kVoxel);
   EXPECT_EQ(s.body.material.poisson_ratio, 0.4);
   EXPECT_EQ(s.body.material.youngs_modulus, 1e5);
@@ -117,6 +120,8 @@ TEST(Scene, FullSceneRoundTrips) {
   EXPECT_EQ(*b.planar_normal, Eigen::Vector3d(0, 1, 0));
   EXPECT_EQ(a.initial.rotation, b.initial.rotation);
   EXPECT_EQ(b.initial.guess, InitialGuess::kBallistic);
+  EXPECT_TRUE(b.initial.on_ground);
+  EXPECT_EQ(b.initial.ground_gap, 0.002);
   EXPECT_EQ(b.initial.wave.frequency, 1.5);
   EXPECT_EQ(b.initial.wave.amplitude, 0.2);
   EXPECT_EQ(b.initial.wave.wavelength, 0.8);
@@ -182,6 +187,13 @@ std::vector<BadScene> BadScenes() {
        R"({"body": {)" + mesh + R"(}, "initial": {"translation": [0, 0, 0.5], "guess": "ballistic"},
           "task": {"height": {"value": 0.4, "frame": 20}}})",
        {"task.height.value = 0.4", "above the initial centre of mass"}},
+      {"on the ground without a ground",
+       R"({"body": {)" + mesh + R"(}, "environment": {"ground": {"enabled": false}},
+          "initial": {"on_ground": true}})",
+       {"initial.on_ground = true", "environment.ground"}},
+      {"negative ground gap",
+       R"({"body": {)" + mesh + R"(}, "initial": {"on_ground": true, "ground_gap": -0.01}})",
+       {"initial.ground_gap = -0.01"}},
       {"fluid with ground", R"({"body": {)" + mesh + R"(}, "environment": {"fluid": {}}})",
        {"environment.fluid", "ground.enabled"}},
       {"planar normal along gravity", R"({"body": {)" + mesh + R"(}, "planar": {"normal": [0, 0, 1]}})",
