@@ -35,9 +35,25 @@ struct PixelSample {
   Eigen::Vector3f albedo = Eigen::Vector3f::Zero();
   float ambient = 0;   // Hemisphere light reaching the point.
   float direct = 0;    // kSun · max(0, n·L).
-  float lit = 1;       // 1 if the shadow ray reached the light, else 0.
   float fog = 0;       // Blend toward the horizon colour.
 };
+
+// Whether the ray o + t d, t > 0, meets the box (slab test). Rays that miss the bounds of
+// every Embree geometry skip Embree: most ground pixels of a frame are far from the body.
+bool RayMeetsBox(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const RTCBounds& box) {
+  double t0 = 0, t1 = std::numeric_limits<double>::infinity();
+  const double lo[3] = {box.lower_x, box.lower_y, box.lower_z};
+  const double hi[3] = {box.upper_x, box.upper_y, box.upper_z};
+  for (int k = 0; k < 3; ++k) {
+    const double inv = 1.0 / d[k];  // ±∞ for an axis-parallel ray: the slab test still holds.
+    double a = (lo[k] - o[k]) * inv, b = (hi[k] - o[k]) * inv;
+    if (a > b) std::swap(a, b);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, b);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
 
 bool ValidTriangles(const Eigen::Matrix3Xi& triangles, int num_vertices) {
   return triangles.size() == 0 ||
@@ -59,21 +75,6 @@ float GridLineCoverage(double coordinate, double spacing, double line, double fo
 Eigen::Vector3f SkyColor(const Eigen::Vector3d& direction, const Eigen::Vector3d& up) {
   const float e = static_cast<float>(std::sqrt(std::clamp(direction.dot(up), 0.0, 1.0)));
   return (1 - e) * kHorizon + e * kZenith;
-}
-
-// Area-weighted vertex normals (3 × V) of the triangles at `positions`.
-Eigen::Matrix3Xf VertexNormals(const Eigen::Matrix3Xd& positions, const Eigen::Matrix3Xi& tris) {
-  Eigen::Matrix3Xd normals = Eigen::Matrix3Xd::Zero(3, positions.cols());
-  for (Eigen::Index f = 0; f < tris.cols(); ++f) {
-    const Eigen::Vector3d a = positions.col(tris(0, f));
-    const Eigen::Vector3d n = (positions.col(tris(1, f)) - a).cross(positions.col(tris(2, f)) - a);
-    for (int k = 0; k < 3; ++k) normals.col(tris(k, f)) += n;
-  }
-  for (Eigen::Index j = 0; j < normals.cols(); ++j) {
-    const double length = normals.col(j).norm();
-    if (length > 0) normals.col(j) /= length;
-  }
-  return normals.cast<float>();
 }
 
 }  // namespace
@@ -165,7 +166,7 @@ StatusOr<std::unique_ptr<Renderer>> Renderer::Create(RenderWorld world,
 }
 
 StatusOr<RgbImage> Renderer::Render(const Camera& camera, const Eigen::Matrix3Xd& positions,
-                                    const FrameOverlay& overlay) {
+                                    const Eigen::Matrix3Xd& normals, const FrameOverlay& overlay) {
   const RenderWorld& world = impl_->world;
   const RenderOptions& options = impl_->options;
   std::string why;
@@ -175,6 +176,9 @@ StatusOr<RgbImage> Renderer::Render(const Camera& camera, const Eigen::Matrix3Xd
                          " body positions for a body of " +
                          std::to_string(world.num_body_vertices) + " vertices");
   if (!positions.allFinite()) return Status::Error("Render: a body position is not finite");
+  if (normals.cols() != 0 && normals.cols() != positions.cols())
+    return Status::Error("Render: " + std::to_string(normals.cols()) + " normals for " +
+                         std::to_string(positions.cols()) + " body positions");
 
   Eigen::Map<Eigen::Matrix3Xf>(impl_->body_vertices, 3, positions.cols()) =
       positions.cast<float>();
@@ -183,7 +187,8 @@ StatusOr<RgbImage> Renderer::Render(const Camera& camera, const Eigen::Matrix3Xd
   rtcCommitGeometry(impl_->body.get());
   rtcCommitScene(scene);
   if (Status error = impl_->device.FirstError(); !error.ok()) return error;
-  const Eigen::Matrix3Xf normals = VertexNormals(positions, world.body_triangles);
+  RTCBounds bounds;
+  rtcGetSceneBounds(scene, &bounds);
 
   const int width = options.width, height = options.height;
   const CameraView view(camera, width, height);
@@ -204,6 +209,9 @@ StatusOr<RgbImage> Renderer::Render(const Camera& camera, const Eigen::Matrix3Xd
   const double grid_line = 0.04 * world.grid_spacing;
 
   std::vector<PixelSample> samples(static_cast<size_t>(width) * height);
+  // What the shadow filter reads of the neighbours, packed apart from the samples.
+  std::vector<Surface> surfaces(samples.size(), Surface::kSky);
+  std::vector<float> lit(samples.size(), 1.0f);
   Framebuffer frame(width, height);
   const auto shade = [&](int x, int y) {
     const Eigen::Vector3d d = view.RayDirection(x + 0.5, y + 0.5);
@@ -223,7 +231,7 @@ StatusOr<RgbImage> Renderer::Render(const Camera& camera, const Eigen::Matrix3Xd
     rh.ray.time = 0;
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(scene, &context, &rh);
+    if (RayMeetsBox(camera.eye, d, bounds)) rtcIntersect1(scene, &context, &rh);
     double t = rh.hit.geomID != RTC_INVALID_GEOMETRY_ID ? rh.ray.tfar : kInf;
     PixelSample& s = samples[static_cast<size_t>(y) * width + x];
     Eigen::Vector3d n;
@@ -245,9 +253,13 @@ StatusOr<RgbImage> Renderer::Render(const Camera& camera, const Eigen::Matrix3Xd
       if (rh.hit.geomID == impl_->body_id) {
         s.surface = Surface::kBody;
         s.albedo = kBodyAlbedo;
-        const Eigen::Vector3i tri = world.body_triangles.col(rh.hit.primID);
-        n = ((1 - rh.hit.u - rh.hit.v) * normals.col(tri[0]) + rh.hit.u * normals.col(tri[1]) +
-             rh.hit.v * normals.col(tri[2])).cast<double>();
+        if (normals.cols() == 0) {
+          n = Eigen::Vector3d(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
+        } else {
+          const Eigen::Vector3i tri = world.body_triangles.col(rh.hit.primID);
+          n = (1 - rh.hit.u - rh.hit.v) * normals.col(tri[0]) + rh.hit.u * normals.col(tri[1]) +
+              rh.hit.v * normals.col(tri[2]);
+        }
       } else {
         s.surface = Surface::kObstacle;
         s.albedo = kObstacleAlbedo;
@@ -260,6 +272,7 @@ StatusOr<RgbImage> Renderer::Render(const Camera& camera, const Eigen::Matrix3Xd
       frame.color[static_cast<size_t>(y) * width + x] = SkyColor(d, up);
       return;
     }
+    surfaces[static_cast<size_t>(y) * width + x] = s.surface;
     frame.depth[static_cast<size_t>(y) * width + x] = static_cast<float>(t * d.dot(forward));
     s.ambient = kAmbient * static_cast<float>(0.75 + 0.25 * n.dot(up));
     const double cosine = n.dot(light);
@@ -281,8 +294,8 @@ StatusOr<RgbImage> Renderer::Render(const Camera& camera, const Eigen::Matrix3Xd
     ray.mask = ~0u;
     ray.flags = 0;
     ray.time = 0;
-    rtcOccluded1(scene, &context, &ray);
-    s.lit = ray.tfar < 0 ? 0.0f : 1.0f;  // Embree sets tfar to −∞ on a hit.
+    if (RayMeetsBox(o, l, bounds)) rtcOccluded1(scene, &context, &ray);
+    if (ray.tfar < 0) lit[static_cast<size_t>(y) * width + x] = 0;  // Embree: tfar = −∞ on a hit.
   };
   tbb::parallel_for(tbb::blocked_range2d<int>(0, height, 16, 0, width, 16),
                     [&](const tbb::blocked_range2d<int>& tile) {
@@ -294,17 +307,17 @@ StatusOr<RgbImage> Renderer::Render(const Camera& camera, const Eigen::Matrix3Xd
     for (int x = 0; x < width; ++x) {
       const PixelSample& s = samples[static_cast<size_t>(y) * width + x];
       if (s.surface == Surface::kSky) continue;
-      float lit = 0;
+      float sum = 0;
       int count = 0;
       for (int yy = std::max(0, y - 1); yy <= std::min(height - 1, y + 1); ++yy) {
         for (int xx = std::max(0, x - 1); xx <= std::min(width - 1, x + 1); ++xx) {
-          const PixelSample& q = samples[static_cast<size_t>(yy) * width + xx];
-          if (q.surface != s.surface) continue;
-          lit += q.lit;
+          const size_t k = static_cast<size_t>(yy) * width + xx;
+          if (surfaces[k] != s.surface) continue;
+          sum += lit[k];
           ++count;
         }
       }
-      const Eigen::Vector3f color = s.albedo * (s.ambient + s.direct * lit / count);
+      const Eigen::Vector3f color = s.albedo * (s.ambient + s.direct * sum / count);
       frame.color[static_cast<size_t>(y) * width + x] = (1 - s.fog) * color + s.fog * kHorizon;
     }
   });

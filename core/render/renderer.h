@@ -55,11 +55,13 @@ class Renderer {
                                                     const RenderOptions& options);
   ~Renderer();
 
-  // One image of the body at `positions` (3 × num_body_vertices). Fails on a wrong size or
-  // non-finite position, or an Embree error. Not for concurrent calls on one Renderer (the
-  // body's geometry is refit in place).
+  // One image of the body at `positions` (3 × num_body_vertices), shaded smoothly with the
+  // vertex `normals` interpolated over each triangle (3 × num_body_vertices), or flat with each
+  // triangle's own normal when `normals` is empty. Fails on a wrong size or non-finite
+  // position, or an Embree error. Not for concurrent calls on one Renderer (the body's
+  // geometry is refit in place).
   StatusOr<RgbImage> Render(const Camera& camera, const Eigen::Matrix3Xd& positions,
-                            const FrameOverlay& overlay);
+                            const Eigen::Matrix3Xd& normals, const FrameOverlay& overlay);
 
  private:
   struct Impl;

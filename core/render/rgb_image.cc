@@ -9,10 +9,25 @@
 namespace deformplan {
 namespace {
 
+// The sRGB transfer curve tabulated at 4096 linear levels (a frame converts 300 000 pixels;
+// pow per channel was a tenth of a frame's time). Steps of 1/4095 in linear light are finer
+// than one 8-bit sRGB step everywhere above the darkest few codes.
+constexpr int kLevels = 4096;
+
+std::uint8_t SrgbByteOfLevel(int level) {
+  const double c = double(level) / (kLevels - 1);
+  const double s = c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+  return static_cast<std::uint8_t>(std::lround(255.0 * s));
+}
+
 std::uint8_t ToSrgbByte(float linear) {
+  static const std::vector<std::uint8_t> table = [] {
+    std::vector<std::uint8_t> t(kLevels);
+    for (int k = 0; k < kLevels; ++k) t[k] = SrgbByteOfLevel(k);
+    return t;
+  }();
   const float c = std::clamp(linear, 0.0f, 1.0f);
-  const float s = c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
-  return static_cast<std::uint8_t>(std::lround(255.0f * s));
+  return table[static_cast<int>(c * (kLevels - 1) + 0.5f)];
 }
 
 }  // namespace

@@ -52,7 +52,7 @@ struct TinyScene {
 
   RgbImage At(const Eigen::Vector3d& offset, const FrameOverlay& overlay = {}) {
     const Eigen::Matrix3Xd positions = cube.vertices.colwise() + offset;
-    StatusOr<RgbImage> image = renderer->Render(camera, positions, overlay);
+    StatusOr<RgbImage> image = renderer->Render(camera, positions, Eigen::Matrix3Xd(), overlay);
     CHECK(image.ok()) << image.status().message();
     return std::move(image).value();
   }
@@ -162,11 +162,16 @@ TEST(Renderer, RejectsBadGeometryAndPositions) {
               testing::HasSubstr("image size"));
   StatusOr<std::unique_ptr<Renderer>> good = Renderer::Create(world, RenderOptions());
   ASSERT_TRUE(good.ok()) << good.status().message();
-  EXPECT_THAT(good.value()->Render(Camera(), Eigen::Matrix3Xd::Zero(3, 4), {}).status().message(),
+  EXPECT_THAT(good.value()->Render(Camera(), Eigen::Matrix3Xd::Zero(3, 4), {}, {}).status().message(),
               testing::HasSubstr("4 body positions"));
   Eigen::Matrix3Xd nan = Eigen::Matrix3Xd::Zero(3, 3);
   nan(1, 1) = std::nan("");
-  EXPECT_FALSE(good.value()->Render(Camera(), nan, {}).ok());
+  EXPECT_FALSE(good.value()->Render(Camera(), nan, {}, {}).ok());
+  EXPECT_THAT(good.value()
+                  ->Render(Camera(), Eigen::Matrix3Xd::Zero(3, 3), Eigen::Matrix3Xd::Zero(3, 2), {})
+                  .status()
+                  .message(),
+              testing::HasSubstr("2 normals"));
 }
 
 }  // namespace
