@@ -1,7 +1,13 @@
-# tools: the gflags command-line programs; each deformplan_<name>.cc is one executable.
+# tools: the gflags command-line programs; each deformplan_<name>.cc is one executable. Their
+# shared start-up (tool_flags: logging, flag parsing, --help) is one small library.
+add_library(deformplan_tool_flags STATIC tool_flags.cc)
+target_include_directories(deformplan_tool_flags PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(deformplan_tool_flags PUBLIC gflags glog::glog PRIVATE deformplan_warnings)
+
 file(GLOB DEFORMPLAN_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/deformplan_*.cc)
 foreach(source ${DEFORMPLAN_TOOL_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE deformplan_solvers gflags deformplan_warnings)
+  target_link_libraries(${name} PRIVATE deformplan_solvers deformplan_tool_flags gflags
+                                        deformplan_warnings)
 endforeach()

@@ -15,6 +15,7 @@
 #include "core/mesh/fish_surface.h"
 #include "core/mesh/mesh_topology.h"
 #include "core/mesh/surface_obj.h"
+#include "tools/tool_flags.h"
 
 DEFINE_string(out, "", "OBJ file to write. Required.");
 DEFINE_double(length, deformplan::FishSurfaceOptions().length, "Nose to fin edge along x, m.");
@@ -79,10 +80,8 @@ int Run() {
 }  // namespace deformplan
 
 int main(int argc, char** argv) {
-  FLAGS_logtostderr = true;
-  gflags::SetUsageMessage("writes a fish-like closed surface: deformplan_make_fish --out=FILE.obj");
-  gflags::ParseCommandLineFlags(&argc, &argv, true);
-  google::InitGoogleLogging(argv[0]);
+  deformplan::InitTool("writes a fish-like closed surface: deformplan_make_fish --out=FILE.obj",
+                       __FILE__, &argc, &argv);
   if (argc > 1) return deformplan::Fail(std::string("unexpected argument ") + argv[1]);
   return deformplan::Run();
 }

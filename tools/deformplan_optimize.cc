@@ -1,7 +1,8 @@
 // deformplan_optimize: spacetime optimization of a scene (method.md §5). Loads the scene,
 // precomputes its body (or loads --body), runs the hybrid optimizer (or, with --solver=lbfgs,
 // the L-BFGS baseline over all variables jointly) with progress on the terminal, and writes
-// the trajectory, the controller, the per-iteration log and a summary into --out.
+// the trajectory, the controller, the per-iteration log, a summary and two plots (every cost
+// term per iteration, the control force over time) into --out.
 //
 // log.csv has one row per outer iteration (hybrid) or per L-BFGS iteration (lbfgs). For lbfgs
 // the columns of the hybrid's phases do not apply and are left empty: candidates,
@@ -36,8 +37,10 @@
 #include "solvers/initial_guess.h"
 #include "solvers/lbfgs_baseline.h"
 #include "solvers/plan_metrics.h"
+#include "solvers/plan_plots.h"
 #include "solvers/scene_plan.h"
 #include "solvers/trajectory_csv.h"
+#include "tools/tool_flags.h"
 
 DEFINE_string(scene, "", "Scene file (JSON); see --helpscene.");
 DEFINE_string(out, "", "Output folder (created if missing).");
@@ -367,6 +370,10 @@ int Run() {
       {FLAGS_out + "/log.csv", LogCsv(result.log, /*phases=*/!lbfgs)},
       {FLAGS_out + "/summary.json", summary},
   };
+  files.push_back({FLAGS_out + "/plot_costs.svg", CostPlotSvg(result.log)});
+  if (result.state.dmp_targets.cols() > 0)
+    files.push_back({FLAGS_out + "/plot_controls.svg",
+                     ControlPlotSvg(result.state.dmp_targets, plan.time_step)});
   if (replay && replay->frames.cols() == plan.num_frames + 1)
     files.push_back({FLAGS_out + "/replay.csv", TrajectoryToCsv(plan, replay->frames, {})});
   const Status written = WriteFilesAtomically(files);
@@ -381,9 +388,9 @@ int Run() {
 }  // namespace deformplan
 
 int main(int argc, char** argv) {
-  gflags::SetUsageMessage("deformplan_optimize --scene=FILE --out=DIR [flags]");
-  gflags::ParseCommandLineFlags(&argc, &argv, true);
-  FLAGS_logtostderr = true;
-  google::InitGoogleLogging(argv[0]);
+  deformplan::InitTool(
+      "plans a scene by spacetime optimization: deformplan_optimize --scene=FILE --out=DIR "
+      "[flags]",
+      __FILE__, &argc, &argv);
   return deformplan::Run();
 }

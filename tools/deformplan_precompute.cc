@@ -29,6 +29,7 @@
 #include "core/body/precompute.h"
 #include "core/base/stage_timer.h"
 #include "core/mesh/vtk_export.h"
+#include "tools/tool_flags.h"
 
 DEFINE_string(mesh, "", "Surface mesh to precompute (any format assimp reads). Required.");
 DEFINE_string(out, "", "Body file to write. Required.");
@@ -262,11 +263,9 @@ int Run() {
 }  // namespace deformplan
 
 int main(int argc, char** argv) {
-  FLAGS_logtostderr = true;  // Before parsing, so --logtostderr=false still wins.
-  gflags::SetUsageMessage(
-      "precomputes a deformable body: deformplan_precompute --mesh=FILE --out=BODY [flags]");
-  gflags::ParseCommandLineFlags(&argc, &argv, true);
-  google::InitGoogleLogging(argv[0]);
+  deformplan::InitTool(
+      "precomputes a deformable body: deformplan_precompute --mesh=FILE --out=BODY [flags]",
+      __FILE__, &argc, &argv);
   if (argc > 1) {
     std::cerr << "deformplan_precompute: error: unexpected argument " << argv[1] << std::endl;
     return 1;

@@ -1,6 +1,5 @@
 // Runs the built deformplan_precompute binary as a user would.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -14,6 +13,7 @@
 #include "core/body/body_file.h"
 #include "core/mesh/tet_mesh_stats.h"
 #include "core/mesh/tetgen_tetrahedralizer.h"
+#include "test/testing/tool_runner.h"
 
 namespace deformplan {
 namespace {
@@ -23,18 +23,8 @@ namespace fs = std::filesystem;
 const char kTool[] = DEFORMPLAN_BINARY_DIR "/tools/deformplan_precompute";
 const char kLetterT[] = DEFORMPLAN_SOURCE_DIR "/scenes/meshes/letter_t.obj";
 
-struct ToolRun {
-  int exit_code = -1;
-  std::string out;  // stdout
-  std::string err;  // stderr
-};
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  std::ostringstream bytes;
-  bytes << file.rdbuf();
-  return bytes.str();
-}
+using testing_util::ReadFile;
+using testing_util::ToolRun;
 
 // A fresh, empty folder per test, so "no output written" means "the folder is still empty".
 class PrecomputeTool : public ::testing::Test {
@@ -50,15 +40,7 @@ class PrecomputeTool : public ::testing::Test {
 
   // Runs the tool with `arguments` (already shell-quoted where needed).
   ToolRun Run(const std::string& arguments) const {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string command =
-        std::string(kTool) + " " + arguments + " >" + out.string() + " 2>" + err.string();
-    const int status = std::system(command.c_str());
-    ToolRun run;
-    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    run.out = ReadFile(out);
-    run.err = ReadFile(err);
-    return run;
+    return testing_util::RunTool(kTool, arguments, dir_);
   }
 
   std::string Out(const std::string& name) const { return (dir_ / "out" / name).string(); }

@@ -1,0 +1,52 @@
+// Every tool's --help lists the tool's own flags, not the forty of glog and gflags.
+#include <filesystem>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "test/testing/tool_runner.h"
+
+namespace deformplan {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ToolFlags {
+  const char* tool;
+  std::vector<std::string> own;  // Flags the tool defines.
+};
+
+std::vector<ToolFlags> Tools() {
+  return {{"deformplan_precompute", {"mesh", "out", "modes", "tet_method", "vtk"}},
+          {"deformplan_make_fish", {"out", "rings", "segments"}},
+          {"deformplan_optimize", {"scene", "out", "body", "outer_iterations", "helpscene"}},
+          {"deformplan_render", {"scene", "trajectory", "out", "width", "strip", "ffmpeg"}}};
+}
+
+TEST(ToolHelp, ListsTheToolsOwnFlagsAndNotGlogs) {
+  const fs::path scratch = fs::path(::testing::TempDir()) / "tool_help";
+  fs::create_directories(scratch);
+  for (const ToolFlags& t : Tools()) {
+    const std::string path = std::string(DEFORMPLAN_BINARY_DIR) + "/tools/" + t.tool;
+    ASSERT_TRUE(fs::exists(path)) << path << " is not built";
+    for (const char* help : {"--help", "-h"}) {
+      const testing_util::ToolRun run = testing_util::RunTool(path, help, scratch);
+      EXPECT_EQ(run.exit_code, 0) << t.tool << " " << help << ": " << run.err;
+      EXPECT_THAT(run.out, testing::HasSubstr(std::string(t.tool) + " --")) << t.tool;  // usage
+      for (const std::string& flag : t.own)
+        EXPECT_THAT(run.out, testing::HasSubstr("--" + flag + " (")) << t.tool << " " << flag;
+      for (const char* foreign : {"logtostderr", "minloglevel", "flagfile", "tryfromenv", "v ("})
+        EXPECT_THAT(run.out, testing::Not(testing::HasSubstr("--" + std::string(foreign))))
+            << t.tool << " lists " << foreign;
+      EXPECT_THAT(run.out, testing::HasSubstr("--helpfull"));
+    }
+    // --helpfull still lists everything, glog's flags included (gflags exits 1 after help).
+    const testing_util::ToolRun full = testing_util::RunTool(path, "--helpfull", scratch);
+    EXPECT_THAT(full.out + full.err, testing::HasSubstr("logtostderr")) << t.tool;
+  }
+  fs::remove_all(scratch);
+}
+
+}  // namespace
+}  // namespace deformplan

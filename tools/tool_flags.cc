@@ -1,0 +1,60 @@
+#include "tools/tool_flags.h"
+
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <sstream>
+#include <vector>
+
+#include <gflags/gflags.h>
+#include <glog/logging.h>
+
+namespace deformplan {
+namespace {
+
+// The default as a user would type it: strings quoted, doubles in their shortest form (gflags
+// keeps 17 digits: 0.14000000000000001).
+std::string DefaultText(const gflags::CommandLineFlagInfo& flag) {
+  if (flag.type == "string") return "\"" + flag.default_value + "\"";
+  if (flag.type == "double") {
+    std::ostringstream shortest;
+    shortest << std::stod(flag.default_value);
+    return shortest.str();
+  }
+  return flag.default_value;
+}
+
+}  // namespace
+
+std::string ToolHelp(const std::string& usage, const char* source_file) {
+  std::vector<gflags::CommandLineFlagInfo> flags;
+  gflags::GetAllFlags(&flags);  // Sorted by name.
+  std::ostringstream help;
+  help << usage << "\n\nFlags:\n";
+  for (const gflags::CommandLineFlagInfo& flag : flags) {
+    if (flag.filename != source_file) continue;
+    help << "  --" << flag.name << " (" << flag.type << ", default ";
+    help << DefaultText(flag);
+    help << ")\n      " << flag.description << "\n";
+  }
+  help << "\n--helpfull lists every flag, glog's and gflags' included.\n";
+  return help.str();
+}
+
+void InitTool(const std::string& usage, const char* source_file, int* argc, char*** argv) {
+  FLAGS_logtostderr = true;
+  gflags::SetUsageMessage(usage);
+  // -h is gflags' short form too; both get the tool's own list.
+  for (int k = 1; k < *argc; ++k)
+    if (std::strcmp((*argv)[k], "-h") == 0) (*argv)[k] = const_cast<char*>("--help");
+  gflags::ParseCommandLineNonHelpFlags(argc, argv, true);
+  std::string help;
+  if (gflags::GetCommandLineOption("help", &help) && help == "true") {
+    std::cout << ToolHelp(usage, source_file);
+    std::exit(0);
+  }
+  gflags::HandleCommandLineHelpFlags();
+  google::InitGoogleLogging((*argv)[0]);
+}
+
+}  // namespace deformplan
