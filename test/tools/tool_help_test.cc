@@ -21,6 +21,7 @@ std::vector<ToolFlags> Tools() {
   return {{"deformplan_precompute", {"mesh", "out", "modes", "tet_method", "vtk"}},
           {"deformplan_make_fish", {"out", "rings", "segments"}},
           {"deformplan_optimize", {"scene", "out", "body", "outer_iterations", "helpscene"}},
+          {"deformplan_export", {"scene", "trajectory", "out", "format"}},
           {"deformplan_render", {"scene", "trajectory", "out", "width", "strip", "ffmpeg"}}};
 }
 

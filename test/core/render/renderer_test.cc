@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "test/testing/body_pixels.h"
 #include "test/testing/test_meshes.h"
 
 namespace deformplan {
@@ -10,25 +11,8 @@ namespace {
 
 using testing_meshes::MakeBoxSurface;
 
-// The body's orange: red well above green and blue (the ground is grey, the sky blue).
-bool IsBodyPixel(const std::uint8_t* p) { return p[0] > 120 && p[0] > p[1] + 50 && p[1] > p[2] + 20; }
-
-struct BodyPixels {
-  int count = 0;
-  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
-};
-
-BodyPixels FindBody(const RgbImage& image) {
-  BodyPixels body;
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x)
-      if (IsBodyPixel(image.at(x, y))) {
-        ++body.count;
-        body.centroid += Eigen::Vector2d(x + 0.5, y + 0.5);
-      }
-  if (body.count > 0) body.centroid /= body.count;
-  return body;
-}
+using testing_util::BodyPixels;
+using testing_util::FindBody;
 
 // A 0.2 m cube standing on the ground at the origin, seen from the side.
 struct TinyScene {

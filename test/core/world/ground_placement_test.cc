@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include "test/testing/small_linear_model.h"
 
 namespace deformplan {

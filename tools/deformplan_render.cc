@@ -1,0 +1,308 @@
+// deformplan_render: pictures of a planned motion. Loads the scene and its body, deforms the
+// body's render surface through the reduced model at every frame of a trajectory, and
+// ray-casts PNG frames (core/render) of it on the ground among the obstacles, with the centre
+// of mass's path; optionally a strip of evenly spaced frames for a README, and an MP4 made by
+// ffmpeg (run as a separate program) when it is installed.
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <gflags/gflags.h>
+#include <glog/logging.h>
+
+#include "core/base/atomic_file.h"
+#include "core/base/binary_io.h"
+#include "core/base/output_folder.h"
+#include "core/base/run_program.h"
+#include "core/export/surface_animation.h"
+#include "core/render/motion_camera.h"
+#include "core/render/png.h"
+#include "core/render/renderer.h"
+#include "core/scene/scene.h"
+#include "solvers/scene_body.h"
+#include "solvers/scene_plan.h"
+#include "solvers/trajectory_csv.h"
+#include "tools/tool_flags.h"
+
+DEFINE_string(scene, "", "Scene file (JSON) the trajectory was planned for.");
+DEFINE_string(trajectory, "", "trajectory.csv of a deformplan_optimize run (or start.csv).");
+DEFINE_string(out, "", "Output folder (created if missing): frame_NNNN.png, strip.png, video.mp4.");
+DEFINE_string(body, "", "Precomputed body file; default: precompute the scene's body now "
+                        "(it must be the body the trajectory was planned with).");
+DEFINE_string(model, "rs", "Reduced model the trajectory was planned with: rs or linear.");
+DEFINE_int32(width, 640, "Frame width, pixels.");
+DEFINE_int32(height, 480, "Frame height, pixels.");
+DEFINE_int32(every, 1, "Render every N-th frame (> 0); the last frame is always rendered.");
+DEFINE_bool(frames, true, "Write the PNG frames (false: only --strip).");
+DEFINE_int32(strip, 0, "Also write strip.png: this many evenly spaced frames side by side "
+                       "(0: none).");
+DEFINE_int32(strip_height, 180, "Height of each frame of the strip, pixels.");
+DEFINE_double(camera_azimuth, 0, "Turn the default view about up, degrees.");
+DEFINE_double(camera_elevation, 20, "Height of the eye above the side view, degrees.");
+DEFINE_double(fov, 40, "Vertical field of view, degrees.");
+DEFINE_string(camera_eye, "", "Eye position x,y,z (m), instead of the default view (needs "
+                              "--camera_target).");
+DEFINE_string(camera_target, "", "Point looked at x,y,z (m), with --camera_eye.");
+DEFINE_bool(path, true, "Draw the centre of mass's path and a dot at the frame's.");
+DEFINE_bool(shadows, true, "Soft shadows.");
+DEFINE_bool(floor, true, "Without a ground (fluid scenes), draw a reference grid below the "
+                         "motion (not part of the scene).");
+DEFINE_bool(mp4, true, "Make video.mp4 from the frames with ffmpeg when it is installed.");
+DEFINE_string(ffmpeg, "ffmpeg", "The ffmpeg program (name on $PATH or path).");
+DEFINE_double(fps, 0, "Video frame rate; 0: real time (1 / (h · every)).");
+
+namespace deformplan {
+namespace {
+
+int Fail(const std::string& message) {
+  std::cerr << "deformplan_render: " << message << "\n";
+  return 1;
+}
+
+StatusOr<Eigen::Vector3d> ParsePoint(const std::string& flag, const std::string& text) {
+  std::istringstream in(text);
+  Eigen::Vector3d p;
+  char comma1 = 0, comma2 = 0;
+  in >> p.x() >> comma1 >> p.y() >> comma2 >> p.z();
+  if (!in || comma1 != ',' || comma2 != ',' || !(in >> std::ws).eof() || !p.allFinite())
+    return Status::Error("--" + flag + "=" + text + ": expected three numbers x,y,z");
+  return p;
+}
+
+// A grid spacing of 1, 2 or 5 × 10^k near a quarter of the body's size.
+double GridSpacing(double body_size) {
+  const double target = std::max(body_size, 1e-3) / 4;
+  const double decade = std::pow(10.0, std::floor(std::log10(target)));
+  for (double m : {5.0, 2.0, 1.0})
+    if (m * decade <= target) return m * decade;
+  return decade;
+}
+
+std::string FrameName(int frame) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "frame_%04d.png", frame);
+  return name;
+}
+
+struct Inputs {
+  std::unique_ptr<ScenePlan> plan;
+  SurfaceAnimation animation;
+  SceneGeometry geometry;
+  Eigen::Matrix3Xd com_path;  // c_i, every frame.
+  Scene scene;
+};
+
+StatusOr<Inputs> LoadInputs(ModelKind model_kind) {
+  Inputs in;
+  StatusOr<Scene> scene = LoadScene(FLAGS_scene);
+  if (!scene.ok()) return scene.status();
+  in.scene = std::move(scene).value();
+  StatusOr<Body> body = ObtainSceneBody(in.scene, FLAGS_body);
+  if (!body.ok()) return body.status();
+  StatusOr<std::unique_ptr<ScenePlan>> plan =
+      BuildScenePlan(in.scene, body.value(), model_kind, ImportObstacleMesh);
+  if (!plan.ok()) return plan.status();
+  in.plan = std::move(plan).value();
+  StatusOr<std::string> text = ReadWholeFile(FLAGS_trajectory);
+  if (!text.ok()) return Status::Error("--trajectory: " + text.status().message());
+  StatusOr<Trajectory> frames = TrajectoryFromCsv(in.plan->plan, text.value(), FLAGS_trajectory);
+  if (!frames.ok()) return Status::Error("--trajectory: " + frames.status().message());
+  StatusOr<SurfaceAnimation> animation =
+      AnimateSurface(body.value(), *in.plan->model, frames.value());
+  if (!animation.ok()) return animation.status();
+  in.animation = std::move(animation).value();
+  in.geometry = MakeSceneGeometry(in.plan->environment.get(), in.animation);
+  in.com_path = frames.value().middleRows<3>(in.plan->model->layout().c());
+  return in;
+}
+
+Eigen::AlignedBox3d MotionBox(const SurfaceAnimation& animation) {
+  Eigen::AlignedBox3d box;
+  for (const Eigen::Matrix3Xd& x : animation.positions)
+    box.extend(Eigen::AlignedBox3d(x.rowwise().minCoeff(), x.rowwise().maxCoeff()));
+  return box;
+}
+
+StatusOr<Camera> ChooseCamera(const Inputs& in, double aspect, ViewFrame* frame) {
+  const Eigen::Vector3d travel = in.com_path.col(in.com_path.cols() - 1) - in.com_path.col(0);
+  const Scene& scene = in.scene;
+  *frame = ChooseViewFrame(scene.environment.ground
+                               ? std::optional<Eigen::Vector3d>(scene.environment.ground->normal)
+                               : std::nullopt,
+                           scene.gravity, scene.planar_normal, travel);
+  if (!FLAGS_camera_eye.empty() || !FLAGS_camera_target.empty()) {
+    StatusOr<Eigen::Vector3d> eye = ParsePoint("camera_eye", FLAGS_camera_eye);
+    if (!eye.ok()) return eye.status();
+    StatusOr<Eigen::Vector3d> target = ParsePoint("camera_target", FLAGS_camera_target);
+    if (!target.ok()) return target.status();
+    Camera camera;
+    camera.eye = eye.value();
+    camera.target = target.value();
+    camera.up = frame->up;
+    camera.fov_y_deg = FLAGS_fov;
+    std::string why;
+    if (!camera.IsValid(&why)) return Status::Error("--camera_eye/--camera_target: " + why);
+    return camera;
+  }
+  ViewSettings view;
+  view.azimuth_deg = FLAGS_camera_azimuth;
+  view.elevation_deg = FLAGS_camera_elevation;
+  view.fov_y_deg = FLAGS_fov;
+  std::string why;
+  if (!view.IsValid(&why)) return Status::Error("--camera_elevation/--camera_azimuth/--fov: " + why);
+  return MotionCamera(MotionBox(in.animation), *frame, view, aspect);
+}
+
+StatusOr<std::unique_ptr<Renderer>> MakeRenderer(const Inputs& in, const ViewFrame& view,
+                                                 int width, int height) {
+  RenderWorld world;
+  const Eigen::AlignedBox3d box = MotionBox(in.animation);
+  const double body_size = in.plan->plan.body_size;
+  if (in.scene.environment.ground) {
+    world.ground = in.scene.environment.ground;
+  } else if (FLAGS_floor) {
+    // Half a body size below the lowest point of the motion.
+    GroundPlane floor;
+    floor.normal = view.up;
+    Eigen::RowVectorXd heights(8);
+    for (int k = 0; k < 8; ++k)
+      heights[k] = view.up.dot(box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k)));
+    floor.height = heights.minCoeff() - 0.5 * body_size;
+    world.ground = floor;
+  }
+  world.grid_spacing = GridSpacing(body_size);
+  world.obstacles = in.geometry.obstacles;
+  world.body_triangles = in.animation.triangles;
+  world.num_body_vertices = in.animation.num_vertices();
+  RenderOptions options;
+  options.width = width;
+  options.height = height;
+  options.shadows = FLAGS_shadows;
+  return Renderer::Create(std::move(world), options);
+}
+
+StatusOr<RgbImage> RenderFrame(Renderer& renderer, const Camera& camera, const Inputs& in,
+                               int frame) {
+  FrameOverlay overlay;
+  if (FLAGS_path) {
+    overlay.path = in.com_path;
+    overlay.marker = in.com_path.col(frame);
+  }
+  return renderer.Render(camera, in.animation.positions[frame], in.animation.normals[frame],
+                         overlay);
+}
+
+// video.mp4 from the frames; a missing ffmpeg is reported, not an error.
+Status MakeVideo(double fps) {
+  if (FindProgram(FLAGS_ffmpeg).empty()) {
+    std::printf("ffmpeg not found (--ffmpeg=%s): no video.mp4. Install it with "
+                "`apt-get install ffmpeg`, or make one from the frames yourself.\n",
+                FLAGS_ffmpeg.c_str());
+    return Status::Ok();
+  }
+  char rate[32];
+  std::snprintf(rate, sizeof(rate), "%.6g", fps);
+  // yuv420p (what players expect) needs even sizes; the pad filter adds a column or row.
+  const Status made = RunProgram({FLAGS_ffmpeg, "-y", "-loglevel", "error", "-framerate", rate,
+                                  "-pattern_type", "glob", "-i", FLAGS_out + "/frame_*.png",
+                                  "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264",
+                                  "-pix_fmt", "yuv420p", FLAGS_out + "/video.mp4"});
+  if (!made.ok()) return Status::Error("video.mp4: " + made.message());
+  std::printf("%s/video.mp4 at %s frames/s\n", FLAGS_out.c_str(), rate);
+  return Status::Ok();
+}
+
+int Run() {
+  if (FLAGS_scene.empty()) return Fail("--scene is required");
+  if (FLAGS_trajectory.empty()) return Fail("--trajectory is required");
+  if (FLAGS_out.empty()) return Fail("--out is required");
+  if (FLAGS_every < 1) return Fail("--every=" + std::to_string(FLAGS_every) + ": expected > 0");
+  if (FLAGS_strip < 0) return Fail("--strip=" + std::to_string(FLAGS_strip) + ": expected >= 0");
+  if (FLAGS_strip_height < 16 || FLAGS_strip_height > 4096)
+    return Fail("--strip_height=" + std::to_string(FLAGS_strip_height) + ": expected 16 to 4096");
+  if (!(FLAGS_fps >= 0)) return Fail("--fps=" + std::to_string(FLAGS_fps) + ": expected >= 0");
+  RenderOptions size;
+  size.width = FLAGS_width;
+  size.height = FLAGS_height;
+  std::string why;
+  if (!size.IsValid(&why)) return Fail("--width/--height: " + why);
+  StatusOr<ModelKind> model_kind = ParseModelKind(FLAGS_model);
+  if (!model_kind.ok()) return Fail("--model: " + model_kind.status().message());
+  if (Status folder = CreateOutputFolder(FLAGS_out); !folder.ok())
+    return Fail("--out: " + folder.message());
+
+  StatusOr<Inputs> inputs = LoadInputs(model_kind.value());
+  if (!inputs.ok()) return Fail(inputs.status().message());
+  const Inputs& in = inputs.value();
+  const int num_frames = in.animation.num_frames();
+  if (FLAGS_strip > num_frames)
+    return Fail("--strip=" + std::to_string(FLAGS_strip) + ": the trajectory has only " +
+                std::to_string(num_frames) + " frames");
+  ViewFrame view;
+  StatusOr<Camera> camera = ChooseCamera(in, double(FLAGS_width) / FLAGS_height, &view);
+  if (!camera.ok()) return Fail(camera.status().message());
+
+  if (FLAGS_frames) {
+    StatusOr<std::unique_ptr<Renderer>> renderer = MakeRenderer(in, view, FLAGS_width, FLAGS_height);
+    if (!renderer.ok()) return Fail(renderer.status().message());
+    std::vector<int> frames;
+    for (int i = 0; i < num_frames; i += FLAGS_every) frames.push_back(i);
+    if (frames.back() != num_frames - 1) frames.push_back(num_frames - 1);
+    const auto start = std::chrono::steady_clock::now();
+    for (int i : frames) {
+      StatusOr<RgbImage> image = RenderFrame(*renderer.value(), camera.value(), in, i);
+      if (!image.ok()) return Fail("frame " + std::to_string(i) + ": " + image.status().message());
+      StatusOr<std::string> png = EncodePng(image.value());
+      if (!png.ok()) return Fail(FrameName(i) + ": " + png.status().message());
+      if (Status written = WriteFilesAtomically({{FLAGS_out + "/" + FrameName(i), png.value()}});
+          !written.ok())
+        return Fail(written.message());
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("%s: %zu frames of %d x %d in %.2f s (%.1f frames/s, PNG written)\n",
+                FLAGS_out.c_str(), frames.size(), FLAGS_width, FLAGS_height, seconds,
+                frames.size() / seconds);
+    if (FLAGS_mp4) {
+      const double fps = FLAGS_fps > 0 ? FLAGS_fps : 1.0 / (in.scene.horizon.time_step * FLAGS_every);
+      if (Status video = MakeVideo(fps); !video.ok()) return Fail(video.message());
+    }
+  }
+  if (FLAGS_strip > 0) {
+    const int tile_width = static_cast<int>(std::lround(double(FLAGS_strip_height) * FLAGS_width / FLAGS_height));
+    StatusOr<std::unique_ptr<Renderer>> renderer = MakeRenderer(in, view, tile_width, FLAGS_strip_height);
+    if (!renderer.ok()) return Fail(renderer.status().message());
+    std::vector<RgbImage> tiles;
+    for (int i : EvenlySpacedFrames(num_frames, FLAGS_strip)) {
+      StatusOr<RgbImage> tile = RenderFrame(*renderer.value(), camera.value(), in, i);
+      if (!tile.ok()) return Fail("frame " + std::to_string(i) + ": " + tile.status().message());
+      tiles.push_back(std::move(tile).value());
+    }
+    StatusOr<std::string> png = EncodePng(Strip(tiles, 2), 9);
+    if (!png.ok()) return Fail("strip.png: " + png.status().message());
+    if (Status written = WriteFilesAtomically({{FLAGS_out + "/strip.png", png.value()}}); !written.ok())
+      return Fail(written.message());
+    std::printf("%s/strip.png: frames", FLAGS_out.c_str());
+    for (int i : EvenlySpacedFrames(num_frames, FLAGS_strip)) std::printf(" %d", i);
+    std::printf("\n");
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace deformplan
+
+int main(int argc, char** argv) {
+  deformplan::InitTool(
+      "renders a planned motion: deformplan_render --scene=FILE --trajectory=FILE --out=DIR "
+      "[flags]",
+      __FILE__, &argc, &argv);
+  if (argc > 1) return deformplan::Fail(std::string("unexpected argument ") + argv[1]);
+  return deformplan::Run();
+}
