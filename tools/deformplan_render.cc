@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -129,21 +130,32 @@ Eigen::AlignedBox3d MotionBox(const SurfaceAnimation& animation) {
   return box;
 }
 
-StatusOr<Camera> ChooseCamera(const Inputs& in, double aspect, ViewFrame* frame) {
+// The camera of --camera_eye and --camera_target (both or neither), parsed before any work.
+struct FixedCamera {
+  Eigen::Vector3d eye, target;
+};
+
+StatusOr<std::optional<FixedCamera>> ParseFixedCamera() {
+  if (FLAGS_camera_eye.empty() && FLAGS_camera_target.empty()) return std::optional<FixedCamera>();
+  StatusOr<Eigen::Vector3d> eye = ParsePoint("camera_eye", FLAGS_camera_eye);
+  if (!eye.ok()) return eye.status();
+  StatusOr<Eigen::Vector3d> target = ParsePoint("camera_target", FLAGS_camera_target);
+  if (!target.ok()) return target.status();
+  return std::optional<FixedCamera>(FixedCamera{eye.value(), target.value()});
+}
+
+StatusOr<Camera> ChooseCamera(const Inputs& in, const std::optional<FixedCamera>& fixed,
+                              double aspect, ViewFrame* frame) {
   const Eigen::Vector3d travel = in.com_path.col(in.com_path.cols() - 1) - in.com_path.col(0);
   const Scene& scene = in.scene;
   *frame = ChooseViewFrame(scene.environment.ground
                                ? std::optional<Eigen::Vector3d>(scene.environment.ground->normal)
                                : std::nullopt,
                            scene.gravity, scene.planar_normal, travel);
-  if (!FLAGS_camera_eye.empty() || !FLAGS_camera_target.empty()) {
-    StatusOr<Eigen::Vector3d> eye = ParsePoint("camera_eye", FLAGS_camera_eye);
-    if (!eye.ok()) return eye.status();
-    StatusOr<Eigen::Vector3d> target = ParsePoint("camera_target", FLAGS_camera_target);
-    if (!target.ok()) return target.status();
+  if (fixed) {
     Camera camera;
-    camera.eye = eye.value();
-    camera.target = target.value();
+    camera.eye = fixed->eye;
+    camera.target = fixed->target;
     camera.up = frame->up;
     camera.fov_y_deg = FLAGS_fov;
     std::string why;
@@ -237,6 +249,9 @@ int Run() {
   if (Status folder = CreateOutputFolder(FLAGS_out); !folder.ok())
     return Fail("--out: " + folder.message());
 
+  StatusOr<std::optional<FixedCamera>> fixed = ParseFixedCamera();
+  if (!fixed.ok()) return Fail(fixed.status().message());
+
   StatusOr<Inputs> inputs = LoadInputs(model_kind.value());
   if (!inputs.ok()) return Fail(inputs.status().message());
   const Inputs& in = inputs.value();
@@ -245,7 +260,8 @@ int Run() {
     return Fail("--strip=" + std::to_string(FLAGS_strip) + ": the trajectory has only " +
                 std::to_string(num_frames) + " frames");
   ViewFrame view;
-  StatusOr<Camera> camera = ChooseCamera(in, double(FLAGS_width) / FLAGS_height, &view);
+  StatusOr<Camera> camera =
+      ChooseCamera(in, fixed.value(), double(FLAGS_width) / FLAGS_height, &view);
   if (!camera.ok()) return Fail(camera.status().message());
 
   if (FLAGS_frames) {
@@ -254,21 +270,25 @@ int Run() {
     std::vector<int> frames;
     for (int i = 0; i < num_frames; i += FLAGS_every) frames.push_back(i);
     if (frames.back() != num_frames - 1) frames.push_back(num_frames - 1);
-    const auto start = std::chrono::steady_clock::now();
+    using Clock = std::chrono::steady_clock;
+    double render_seconds = 0, write_seconds = 0;
     for (int i : frames) {
+      const auto start = Clock::now();
       StatusOr<RgbImage> image = RenderFrame(*renderer.value(), camera.value(), in, i);
       if (!image.ok()) return Fail("frame " + std::to_string(i) + ": " + image.status().message());
+      const auto rendered = Clock::now();
       StatusOr<std::string> png = EncodePng(image.value());
       if (!png.ok()) return Fail(FrameName(i) + ": " + png.status().message());
       if (Status written = WriteFilesAtomically({{FLAGS_out + "/" + FrameName(i), png.value()}});
           !written.ok())
         return Fail(written.message());
+      render_seconds += std::chrono::duration<double>(rendered - start).count();
+      write_seconds += std::chrono::duration<double>(Clock::now() - rendered).count();
     }
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("%s: %zu frames of %d x %d in %.2f s (%.1f frames/s, PNG written)\n",
-                FLAGS_out.c_str(), frames.size(), FLAGS_width, FLAGS_height, seconds,
-                frames.size() / seconds);
+    std::printf("%s: %zu frames of %d x %d: ray casting %.2f s (%.1f frames/s), PNG encoding "
+                "and writing %.2f s\n",
+                FLAGS_out.c_str(), frames.size(), FLAGS_width, FLAGS_height, render_seconds,
+                frames.size() / render_seconds, write_seconds);
     if (FLAGS_mp4) {
       const double fps = FLAGS_fps > 0 ? FLAGS_fps : 1.0 / (in.scene.horizon.time_step * FLAGS_every);
       if (Status video = MakeVideo(fps); !video.ok()) return Fail(video.message());

@@ -4,22 +4,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/base/xml_text.h"
+
 namespace deformplan {
 namespace {
-
-std::string EscapeHtml(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 // JSON text safe inside <script type="application/json">: '<' only occurs inside JSON strings,
 // where \u003c means the same character.
@@ -51,7 +39,7 @@ void SummaryRows(const nlohmann::ordered_json& value, const std::string& key, st
     return;
   }
   const std::string text = value.is_string() ? value.get<std::string>() : value.dump();
-  *out << "<tr><th>" << EscapeHtml(key) << "</th><td>" << EscapeHtml(text) << "</td></tr>\n";
+  *out << "<tr><th>" << EscapeXml(key) << "</th><td>" << EscapeXml(text) << "</td></tr>\n";
 }
 
 constexpr char kStyle[] = R"(
@@ -83,8 +71,8 @@ StatusOr<std::string> ReportPage(const ReportPageInputs& inputs) {
 
   std::ostringstream page;
   page << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-       << "<title>deformplan: " << EscapeHtml(inputs.title) << "</title>\n<style>" << kStyle
-       << "</style>\n</head>\n<body>\n<h1>deformplan: " << EscapeHtml(inputs.title) << "</h1>\n"
+       << "<title>deformplan: " << EscapeXml(inputs.title) << "</title>\n<style>" << kStyle
+       << "</style>\n</head>\n<body>\n<h1>deformplan: " << EscapeXml(inputs.title) << "</h1>\n"
        << "<h2>Animation</h2>\n<div id=\"viewer\"></div>\n"
        << "<div id=\"viewer-controls\"><button id=\"play\">pause</button>"
        << "<input id=\"frame\" type=\"range\" min=\"0\" max=\"0\" step=\"1\" value=\"0\">"
@@ -93,7 +81,7 @@ StatusOr<std::string> ReportPage(const ReportPageInputs& inputs) {
   if (!inputs.plots.empty()) {
     page << "<h2>Plots</h2>\n";
     for (const auto& [caption, svg] : inputs.plots)
-      page << "<figure>" << SvgElement(svg) << "<figcaption>" << EscapeHtml(caption)
+      page << "<figure>" << SvgElement(svg) << "<figcaption>" << EscapeXml(caption)
            << "</figcaption></figure>\n";
   }
   if (!inputs.summary_json.empty())

@@ -8,6 +8,8 @@
 
 #include <glog/logging.h>
 
+#include "core/base/xml_text.h"
+
 namespace deformplan {
 namespace {
 
@@ -17,20 +19,6 @@ const char* const kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#94
                                 "#393b79", "#637939", "#843c39", "#7b4173"};
 constexpr int kLegendWidth = 170;
 constexpr int kLeft = 70, kTop = 36, kBottom = 50;
-
-std::string Escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::string Number(double value) {
   char text[32];
@@ -108,7 +96,7 @@ std::string PlotSvg(const std::vector<PlotSeries>& series, const PlotOptions& op
       << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
   svg << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   svg << "<text x=\"" << options.width / 2 << "\" y=\"22\" text-anchor=\"middle\" "
-         "font-size=\"15\">" << Escape(options.title) << "</text>\n";
+         "font-size=\"15\">" << EscapeXml(options.title) << "</text>\n";
   // Grid and tick labels.
   svg << "<g stroke=\"#e0e0e0\" fill=\"none\">\n";
   std::ostringstream labels;
@@ -132,9 +120,9 @@ std::string PlotSvg(const std::vector<PlotSeries>& series, const PlotOptions& op
   svg << "<rect x=\"" << kLeft << "\" y=\"" << kTop << "\" width=\"" << plot_w << "\" height=\""
       << plot_h << "\" fill=\"none\" stroke=\"black\"/>\n";
   svg << "<text x=\"" << kLeft + plot_w / 2 << "\" y=\"" << options.height - 12
-      << "\" text-anchor=\"middle\">" << Escape(options.x_label) << "</text>\n";
+      << "\" text-anchor=\"middle\">" << EscapeXml(options.x_label) << "</text>\n";
   svg << "<text transform=\"translate(16," << kTop + plot_h / 2
-      << ") rotate(-90)\" text-anchor=\"middle\">" << Escape(options.y_label) << "</text>\n";
+      << ") rotate(-90)\" text-anchor=\"middle\">" << EscapeXml(options.y_label) << "</text>\n";
 
   // One polyline per drawn series, then the legend.
   const double floor_value = ys.lo;
@@ -148,7 +136,7 @@ std::string PlotSvg(const std::vector<PlotSeries>& series, const PlotOptions& op
     }
     const char* color = kPalette[s % (sizeof(kPalette) / sizeof(kPalette[0]))];
     svg << "<polyline fill=\"none\" stroke=\"" << color << "\" stroke-width=\"1.6\" "
-           "data-series=\"" << Escape(series[s].name) << "\" points=\"";
+           "data-series=\"" << EscapeXml(series[s].name) << "\" points=\"";
     for (size_t k = 0; k < series[s].x.size(); ++k) {
       const double x = series[s].x[k], y = series[s].y[k];
       if (!std::isfinite(x) || !std::isfinite(y)) continue;
@@ -160,7 +148,7 @@ std::string PlotSvg(const std::vector<PlotSeries>& series, const PlotOptions& op
     svg << "<line x1=\"" << legend_x << "\" y1=\"" << y << "\" x2=\"" << legend_x + 22
         << "\" y2=\"" << y << "\" stroke=\"" << color << "\" stroke-width=\"3\"/>\n";
     svg << "<text x=\"" << legend_x + 28 << "\" y=\"" << y + 4 << "\">"
-        << Escape(series[s].name) << "</text>\n";
+        << EscapeXml(series[s].name) << "</text>\n";
   }
   if (!undrawn.empty()) {
     double y = kTop + 16 + 18 * legend_row;
@@ -169,7 +157,7 @@ std::string PlotSvg(const std::vector<PlotSeries>& series, const PlotOptions& op
     for (const std::string& name : undrawn) {
       y += 15;
       svg << "<text x=\"" << legend_x + 8 << "\" y=\"" << y << "\" fill=\"#555\">"
-          << Escape(name) << "</text>\n";
+          << EscapeXml(name) << "</text>\n";
     }
   }
   svg << "</svg>\n";

@@ -64,7 +64,7 @@ bool ValidTriangles(const Eigen::Matrix3Xi& triangles, int num_vertices) {
 // width `line` that the line covers (box filter), faded to the mean coverage line/spacing
 // where pixels grow to a quarter of the spacing, so that far grid lines do not alias.
 float GridLineCoverage(double coordinate, double spacing, double line, double footprint) {
-  const double offset = std::abs(coordinate - spacing * std::round(coordinate / spacing));
+  const double offset = std::abs(coordinate - spacing * std::floor(coordinate / spacing + 0.5));
   const double overlap = std::max(0.0, std::min(offset + 0.5 * footprint, 0.5 * line) -
                                            std::max(offset - 0.5 * footprint, -0.5 * line));
   const double coverage = std::min(1.0, overlap / footprint);
@@ -247,8 +247,10 @@ StatusOr<RgbImage> Renderer::Render(const Camera& camera, const Eigen::Matrix3Xd
       const float cb = GridLineCoverage(p.dot(ground_e2), world.grid_spacing, grid_line, footprint);
       const float line = 1 - (1 - ca) * (1 - cb);
       s.albedo = (1 - line) * kGroundAlbedo + line * kGridAlbedo;
+      // Haze 1 − exp(−(t / 6D)²); below 0.05 the first-order term is exact to 2e-6.
       const double haze = t / (6 * view_distance);
-      s.fog = static_cast<float>(1 - std::exp(-haze * haze));
+      const double h2 = haze * haze;
+      s.fog = static_cast<float>(h2 < 0.05 ? h2 : 1 - std::exp(-h2));
     } else if (t < kInf) {
       if (rh.hit.geomID == impl_->body_id) {
         s.surface = Surface::kBody;
@@ -307,17 +309,21 @@ StatusOr<RgbImage> Renderer::Render(const Camera& camera, const Eigen::Matrix3Xd
     for (int x = 0; x < width; ++x) {
       const PixelSample& s = samples[static_cast<size_t>(y) * width + x];
       if (s.surface == Surface::kSky) continue;
-      float sum = 0;
-      int count = 0;
-      for (int yy = std::max(0, y - 1); yy <= std::min(height - 1, y + 1); ++yy) {
-        for (int xx = std::max(0, x - 1); xx <= std::min(width - 1, x + 1); ++xx) {
-          const size_t k = static_cast<size_t>(yy) * width + xx;
-          if (surfaces[k] != s.surface) continue;
-          sum += lit[k];
-          ++count;
+      float fraction_lit = 1;
+      if (options.shadows && s.direct > 0) {  // Only a lit face has a shadow to filter.
+        float sum = 0;
+        int count = 0;
+        for (int yy = std::max(0, y - 1); yy <= std::min(height - 1, y + 1); ++yy) {
+          for (int xx = std::max(0, x - 1); xx <= std::min(width - 1, x + 1); ++xx) {
+            const size_t k = static_cast<size_t>(yy) * width + xx;
+            if (surfaces[k] != s.surface) continue;
+            sum += lit[k];
+            ++count;
+          }
         }
+        fraction_lit = sum / count;
       }
-      const Eigen::Vector3f color = s.albedo * (s.ambient + s.direct * sum / count);
+      const Eigen::Vector3f color = s.albedo * (s.ambient + s.direct * fraction_lit);
       frame.color[static_cast<size_t>(y) * width + x] = (1 - s.fog) * color + s.fog * kHorizon;
     }
   });
@@ -331,9 +337,10 @@ StatusOr<RgbImage> Renderer::Render(const Camera& camera, const Eigen::Matrix3Xd
   for (const auto& [tail, head] : overlay.arrows) DrawArrow(view, tail, head, arrow_style, &frame);
 
   RgbImage image(width, height);
-  for (int y = 0; y < height; ++y)
+  tbb::parallel_for(0, height, [&](int y) {
     for (int x = 0; x < width; ++x)
       image.SetLinear(x, y, frame.color[static_cast<size_t>(y) * width + x]);
+  });
   return image;
 }
 

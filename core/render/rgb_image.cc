@@ -20,21 +20,24 @@ std::uint8_t SrgbByteOfLevel(int level) {
   return static_cast<std::uint8_t>(std::lround(255.0 * s));
 }
 
-std::uint8_t ToSrgbByte(float linear) {
+const std::vector<std::uint8_t>& SrgbTable() {
   static const std::vector<std::uint8_t> table = [] {
     std::vector<std::uint8_t> t(kLevels);
     for (int k = 0; k < kLevels; ++k) t[k] = SrgbByteOfLevel(k);
     return t;
   }();
-  const float c = std::clamp(linear, 0.0f, 1.0f);
-  return table[static_cast<int>(c * (kLevels - 1) + 0.5f)];
+  return table;
 }
 
 }  // namespace
 
 void RgbImage::SetLinear(int x, int y, const Eigen::Vector3f& linear) {
+  const std::uint8_t* table = SrgbTable().data();
   std::uint8_t* p = at(x, y);
-  for (int k = 0; k < 3; ++k) p[k] = ToSrgbByte(linear[k]);
+  for (int k = 0; k < 3; ++k) {
+    const float c = std::clamp(linear[k], 0.0f, 1.0f);
+    p[k] = table[static_cast<int>(c * (kLevels - 1) + 0.5f)];
+  }
 }
 
 std::vector<int> EvenlySpacedFrames(int num_frames, int count) {

@@ -161,6 +161,7 @@ TEST_F(RenderTool, NamesABadFlagValue) {
                                   " --camera_eye=1,2",
                               dir_);
   EXPECT_NE(run.exit_code, 0);
+  EXPECT_THAT(run.err, testing::HasSubstr("--camera_eye=1,2"));
   const ToolRun missing = RunTool(kBin + "deformplan_render", "--scene=" + (dir_ / "scene.json").string() +
                                   " --trajectory=" + (dir_ / "none.csv").string() + " --out=" + (dir_ / "o").string(), dir_);
   EXPECT_NE(missing.exit_code, 0);
