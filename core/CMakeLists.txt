@@ -21,7 +21,8 @@ function(deformplan_core_add folder)
   target_link_libraries(${target}
     PUBLIC Eigen3::Eigen glog::glog ${deps} ${ARG_PUBLIC}
     PRIVATE deformplan_warnings ${ARG_PRIVATE})
-  set_property(GLOBAL APPEND PROPERTY DEFORMPLAN_CORE_LAYERS "${folder}:${ARG_DEPENDS}")
+  list(JOIN ARG_DEPENDS " " allowed)
+  set_property(GLOBAL APPEND PROPERTY DEFORMPLAN_CORE_LAYERS "${folder}: ${allowed}")
 endfunction()
 
 set(DEFORMPLAN_SPD_SOLVER_DEPS)
@@ -65,8 +66,6 @@ target_link_libraries(deformplan_core INTERFACE
 get_property(_core_layers GLOBAL PROPERTY DEFORMPLAN_CORE_LAYERS)
 set(_layers "tools: solvers residuals core\nsolvers: residuals core\nresiduals: core\n")
 foreach(_layer ${_core_layers})
-  string(REPLACE ":" ": " _line "${_layer}")
-  string(REPLACE ";" " " _line "${_line}")
-  string(APPEND _layers "core/${_line}\n")
+  string(APPEND _layers "core/${_layer}\n")
 endforeach()
 file(WRITE ${PROJECT_BINARY_DIR}/layers.txt "${_layers}")

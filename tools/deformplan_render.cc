@@ -52,8 +52,8 @@ DEFINE_string(camera_eye, "", "Eye position x,y,z (m), instead of the default vi
 DEFINE_string(camera_target, "", "Point looked at x,y,z (m), with --camera_eye.");
 DEFINE_bool(path, true, "Draw the centre of mass's path and a dot at the frame's.");
 DEFINE_bool(shadows, true, "Soft shadows.");
-DEFINE_bool(floor, true, "Without a ground (fluid scenes), draw a reference grid below the "
-                         "motion (not part of the scene).");
+DEFINE_bool(floor, true, "Without a ground (fluid scenes), draw a reference grid behind the "
+                         "motion as the camera sees it (not part of the scene).");
 DEFINE_bool(mp4, true, "Make video.mp4 from the frames with ffmpeg when it is installed.");
 DEFINE_string(ffmpeg, "ffmpeg", "The ffmpeg program (name on $PATH or path).");
 DEFINE_double(fps, 0, "Video frame rate; 0: real time (1 / (h · every)).");
@@ -179,12 +179,13 @@ StatusOr<std::unique_ptr<Renderer>> MakeRenderer(const Inputs& in, const ViewFra
   if (in.scene.environment.ground) {
     world.ground = in.scene.environment.ground;
   } else if (FLAGS_floor) {
-    // Half a body size below the lowest point of the motion.
+    // Facing the camera's side of the motion, half a body size behind its farthest point: a
+    // swimmer seen from above its plane swims over it.
     GroundPlane floor;
-    floor.normal = view.up;
+    floor.normal = view.side;
     Eigen::RowVectorXd heights(8);
     for (int k = 0; k < 8; ++k)
-      heights[k] = view.up.dot(box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k)));
+      heights[k] = view.side.dot(box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k)));
     floor.height = heights.minCoeff() - 0.5 * body_size;
     world.ground = floor;
   }
