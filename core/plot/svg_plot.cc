@@ -100,7 +100,12 @@ std::string PlotSvg(const std::vector<PlotSeries>& series, const PlotOptions& op
   // Grid and tick labels.
   svg << "<g stroke=\"#e0e0e0\" fill=\"none\">\n";
   std::ostringstream labels;
-  const double x_step = NiceStep(xs.hi - xs.lo, 8);
+  // Whole steps when every x is whole (iterations, frames).
+  bool whole_x = true;
+  for (const PlotSeries& one : series)
+    for (double x : one.x) whole_x = whole_x && (!std::isfinite(x) || x == std::floor(x));
+  const double x_step = whole_x ? std::max(1.0, NiceStep(xs.hi - xs.lo, 8))
+                                : NiceStep(xs.hi - xs.lo, 8);
   for (double x = std::ceil(xs.lo / x_step) * x_step; x <= xs.hi + 1e-9 * x_step; x += x_step) {
     svg << "<line x1=\"" << px(x) << "\" y1=\"" << kTop << "\" x2=\"" << px(x) << "\" y2=\""
         << kTop + plot_h << "\"/>\n";

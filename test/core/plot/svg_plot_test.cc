@@ -90,6 +90,12 @@ TEST(PlotSvg, LinearScaleSkipsNonFinitePointsAndEscapesNames) {
   EXPECT_THAT(svg, testing::HasSubstr("|q| &lt;N&gt;"));
 }
 
+TEST(PlotSvg, WholeNumbersOfIterationsGetWholeTicks) {
+  const std::string svg = PlotSvg({PlotSeries{"total", {0, 1, 2}, {30, 20, 10}}}, PlotOptions());
+  EXPECT_THAT(svg, testing::HasSubstr(">1</text>"));
+  EXPECT_THAT(svg, testing::Not(testing::HasSubstr(">0.5</text>")));
+}
+
 TEST(PlotOptions, RejectsTinySizes) {
   PlotOptions options;
   options.width = 10;
