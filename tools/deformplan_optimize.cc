@@ -30,6 +30,7 @@
 #include "core/base/output_folder.h"
 #include "core/scene/scene.h"
 #include "core/scene/scene_schema.h"
+#include "solvers/contact_forces_csv.h"
 #include "solvers/controller_replay.h"
 #include "solvers/hybrid_optimizer.h"
 #include "solvers/initial_guess.h"
@@ -339,6 +340,9 @@ int Run() {
       {FLAGS_out + "/log.csv", LogCsv(result.log, /*phases=*/!lbfgs)},
       {FLAGS_out + "/summary.json", summary},
   };
+  if (!plan.contact_candidates.empty() && !result.state.forces.empty())
+    files.push_back({FLAGS_out + "/contact_forces.csv",
+                     ContactForcesToCsv(plan, result.state.forces)});
   files.push_back({FLAGS_out + "/plot_costs.svg", CostPlotSvg(result.log)});
   if (result.state.dmp_targets.cols() > 0)
     files.push_back({FLAGS_out + "/plot_controls.svg",

@@ -4,6 +4,7 @@
 // of mass's path; optionally a strip of evenly spaced frames for a README, and an MP4 made by
 // ffmpeg (run as a separate program) when it is installed.
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -26,6 +27,7 @@
 #include "core/render/png.h"
 #include "core/render/renderer.h"
 #include "core/scene/scene.h"
+#include "solvers/contact_forces_csv.h"
 #include "solvers/scene_body.h"
 #include "solvers/scene_plan.h"
 #include "solvers/trajectory_csv.h"
@@ -50,6 +52,8 @@ DEFINE_double(fov, 40, "Vertical field of view, degrees.");
 DEFINE_string(camera_eye, "", "Eye position x,y,z (m), instead of the default view (needs "
                               "--camera_target).");
 DEFINE_string(camera_target, "", "Point looked at x,y,z (m), with --camera_eye.");
+DEFINE_string(forces, "", "contact_forces.csv of the same run: draw each frame's contact forces "
+                          "as arrows at their vertices, the largest half the body's size.");
 DEFINE_bool(path, true, "Draw the centre of mass's path and a dot at the frame's.");
 DEFINE_bool(shadows, true, "Soft shadows.");
 DEFINE_bool(floor, true, "Without a ground (fluid scenes), draw a reference grid behind the "
@@ -96,6 +100,8 @@ struct Inputs {
   SurfaceAnimation animation;
   SceneGeometry geometry;
   Eigen::Matrix3Xd com_path;  // c_i, every frame.
+  // Per frame: (tail, head) of each contact-force arrow; empty without --forces.
+  std::vector<std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>> arrows;
   Scene scene;
 };
 
@@ -120,6 +126,25 @@ StatusOr<Inputs> LoadInputs(ModelKind model_kind) {
   in.animation = std::move(animation).value();
   in.geometry = MakeSceneGeometry(in.plan->environment.get(), in.animation);
   in.com_path = frames.value().middleRows<3>(in.plan->model->layout().c());
+  in.arrows.resize(in.animation.num_frames());
+  if (!FLAGS_forces.empty()) {
+    StatusOr<std::string> csv = ReadWholeFile(FLAGS_forces);
+    if (!csv.ok()) return Status::Error("--forces: " + csv.status().message());
+    StatusOr<std::vector<ContactForceRow>> rows =
+        ContactForcesFromCsv(csv.value(), in.plan->model->num_vertices(),
+                             in.animation.num_frames() - 1, FLAGS_forces);
+    if (!rows.ok()) return Status::Error("--forces: " + rows.status().message());
+    double largest = 0;
+    for (const ContactForceRow& row : rows.value()) largest = std::max(largest, row.force.norm());
+    const double scale = largest > 0 ? 0.5 * in.plan->plan.body_size / largest : 0;
+    for (const ContactForceRow& row : rows.value()) {
+      VertexEvaluation vertex;
+      in.plan->model->EvaluateVertices(frames.value().col(row.frame), {row.vertex},
+                                       Derivatives::kNone, &vertex);
+      const Eigen::Vector3d tail = vertex.positions.col(0);
+      in.arrows[row.frame].push_back({tail, tail + scale * row.force});
+    }
+  }
   return in;
 }
 
@@ -207,6 +232,7 @@ StatusOr<RgbImage> RenderFrame(Renderer& renderer, const Camera& camera, const I
     overlay.path = in.com_path;
     overlay.marker = in.com_path.col(frame);
   }
+  overlay.arrows = in.arrows[frame];
   return renderer.Render(camera, in.animation.positions[frame], in.animation.normals[frame],
                          overlay);
 }

@@ -140,6 +140,31 @@ TEST_F(RenderTool, FramesShowTheBodyMovingAsItsCentreOfMassDoes) {
   EXPECT_EQ(strip.width, 3 * 80 + 2 * 2);  // three 80 x 60 frames, 2-pixel gaps
 }
 
+TEST_F(RenderTool, DrawsTheOptimizersContactForcesAsArrows) {
+  PlanAndMove(0);
+  const fs::path run = dir_ / "run";
+  ASSERT_TRUE(fs::exists(run / "contact_forces.csv"));
+  const std::string common = "--scene=" + (dir_ / "scene.json").string() + " --trajectory=" +
+                             (run / "trajectory.csv").string() +
+                             " --width=160 --height=120 --mp4=false --path=false";
+  ASSERT_EQ(RunTool(kBin + "deformplan_render", common + " --out=" + (dir_ / "plain").string(), dir_).exit_code, 0);
+  const ToolRun arrows = RunTool(kBin + "deformplan_render",
+                                 common + " --out=" + (dir_ / "arrows").string() +
+                                     " --forces=" + (run / "contact_forces.csv").string(),
+                                 dir_);
+  ASSERT_EQ(arrows.exit_code, 0) << arrows.err;
+  // The body rests on the ground at frame 1, so the optimizer loads contacts there.
+  const RgbImage plain = Png(dir_ / "plain" / "frame_0001.png");
+  const RgbImage drawn = Png(dir_ / "arrows" / "frame_0001.png");
+  int red = 0;
+  for (int y = 0; y < drawn.height; ++y)
+    for (int x = 0; x < drawn.width; ++x) {
+      const std::uint8_t* p = drawn.at(x, y);
+      if (p[0] > p[1] + 100 && p[0] > p[2] + 100 && p[0] != plain.at(x, y)[0]) ++red;
+    }
+  EXPECT_GT(red, 10);
+}
+
 TEST_F(RenderTool, MakesAnMp4WhenFfmpegIsInstalled) {
   if (FindProgram("ffmpeg").empty()) GTEST_SKIP() << "ffmpeg is not installed";
   const std::string trajectory = PlanAndMove(0.02);
