@@ -47,7 +47,9 @@ std::vector<std::string> Split(const std::string& line) {
 class RenderTool : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) / "render_tool";
+    // One folder per test: ctest runs the tests in parallel processes.
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::path(::testing::TempDir()) / (std::string("render_tool_") + info->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     std::ofstream(dir_ / "scene.json") << TinyScene();

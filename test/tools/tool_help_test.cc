@@ -26,7 +26,7 @@ std::vector<ToolFlags> Tools() {
 }
 
 TEST(ToolHelp, ListsTheToolsOwnFlagsAndNotGlogs) {
-  const fs::path scratch = fs::path(::testing::TempDir()) / "tool_help";
+  const fs::path scratch = fs::path(::testing::TempDir()) / "tool_help_test";
   fs::create_directories(scratch);
   for (const ToolFlags& t : Tools()) {
     const std::string path = std::string(DEFORMPLAN_BINARY_DIR) + "/tools/" + t.tool;
