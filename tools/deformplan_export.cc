@@ -16,6 +16,7 @@
 #include "solvers/scene_body.h"
 #include "solvers/scene_plan.h"
 #include "solvers/trajectory_csv.h"
+#include "tools/tool_flags.h"
 
 DEFINE_string(scene, "", "Scene file (JSON) the trajectory was planned for.");
 DEFINE_string(trajectory, "", "trajectory.csv written by deformplan_optimize for --scene.");
@@ -76,11 +77,9 @@ int Run() {
 }  // namespace deformplan
 
 int main(int argc, char** argv) {
-  gflags::SetUsageMessage(
-      "deformplan_export --scene=FILE --trajectory=trajectory.csv --out=DIR "
-      "[--format=glb,obj,vtu,report|all] [--body=BODY]");
-  gflags::ParseCommandLineFlags(&argc, &argv, true);
-  FLAGS_logtostderr = true;
-  google::InitGoogleLogging(argv[0]);
+  deformplan::InitTool(
+      "exports a plan: deformplan_export --scene=FILE --trajectory=trajectory.csv --out=DIR "
+      "[--format=glb,obj,vtu,report|all] [--body=BODY]",
+      __FILE__, &argc, &argv);
   return deformplan::Run();
 }

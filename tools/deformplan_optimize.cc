@@ -1,7 +1,8 @@
 // deformplan_optimize: spacetime optimization of a scene (docs/method.md §5). Loads the scene,
 // precomputes its body (or loads --body), runs the hybrid optimizer (or, with --solver=lbfgs,
 // the L-BFGS baseline over all variables jointly) with progress on the terminal, and writes
-// the trajectory, the controller, the per-iteration log and a summary into --out.
+// the trajectory, the controller, the per-iteration log, a summary and two plots (every cost
+// term per iteration, the control force over time) into --out.
 //
 // log.csv has one row per outer iteration (hybrid) or per L-BFGS iteration (lbfgs). For lbfgs
 // the columns of the hybrid's phases do not apply and are left empty: candidates,
@@ -30,16 +31,19 @@
 #include "core/base/output_folder.h"
 #include "core/scene/scene.h"
 #include "core/scene/scene_schema.h"
+#include "solvers/contact_forces_csv.h"
 #include "solvers/controller_replay.h"
 #include "solvers/hybrid_optimizer.h"
 #include "solvers/initial_guess.h"
 #include "solvers/lbfgs_baseline.h"
 #include "solvers/plan_export.h"
 #include "solvers/plan_metrics.h"
+#include "solvers/plan_plots.h"
 #include "solvers/scene_body.h"
 #include "solvers/scene_options.h"
 #include "solvers/scene_plan.h"
 #include "solvers/trajectory_csv.h"
+#include "tools/tool_flags.h"
 
 DEFINE_string(scene, "", "Scene file (JSON); see --helpscene.");
 DEFINE_string(out, "", "Output folder (created if missing).");
@@ -345,6 +349,13 @@ Status WriteOutputs(const RunInputs& in, const RunStatus& run_status, const Plan
       {FLAGS_out + "/log.csv", LogCsv(result.log, /*phases=*/!in.lbfgs)},
       {FLAGS_out + "/summary.json", *summary},
   };
+  if (!plan.contact_candidates.empty() && !result.state.forces.empty())
+    files.push_back({FLAGS_out + "/contact_forces.csv",
+                     ContactForcesToCsv(plan, result.state.forces)});
+  files.push_back({FLAGS_out + "/plot_costs.svg", CostPlotSvg(result.log)});
+  if (result.state.dmp_targets.cols() > 0)
+    files.push_back({FLAGS_out + "/plot_controls.svg",
+                     ControlPlotSvg(result.state.dmp_targets, plan.time_step)});
   if (replay != nullptr && replay->frames.cols() == plan.num_frames + 1)
     files.push_back({FLAGS_out + "/replay.csv", TrajectoryToCsv(plan, replay->frames, {})});
   return WriteFilesAtomically(files);
@@ -407,14 +418,9 @@ int Run() {
 }  // namespace deformplan
 
 int main(int argc, char** argv) {
-  gflags::SetUsageMessage("deformplan_optimize --scene=FILE --out=DIR [flags]");
-  gflags::ParseCommandLineFlags(&argc, &argv, true);
-  if (argc > 1) {
-    std::cerr << "deformplan_optimize: unexpected argument '" << argv[1]
-              << "' (flags are --name=value; see --help)\n";
-    return 1;
-  }
-  FLAGS_logtostderr = true;
-  google::InitGoogleLogging(argv[0]);
+  deformplan::InitTool(
+      "plans a scene by spacetime optimization: deformplan_optimize --scene=FILE --out=DIR "
+      "[flags]",
+      __FILE__, &argc, &argv);
   return deformplan::Run();
 }

@@ -8,7 +8,7 @@ set -euo pipefail
 DEPS=(cmake g++ make pkg-config
       libceres-dev libeigen3-dev libgoogle-glog-dev libgflags-dev
       libembree-dev libtbb-dev libassimp-dev assimp-testmodels
-      libspectra-dev libtet1.5-dev nlohmann-json3-dev libtinygltf-dev
+      libspectra-dev libtet1.5-dev nlohmann-json3-dev libtinygltf-dev libpng-dev
       chromium  # The report page's browser test (driven by playwright-core, never downloaded).
       libgtest-dev libgmock-dev libbenchmark-dev
       coinor-libipopt-dev)  # Ipopt: test-only reference solver for the QCQP.

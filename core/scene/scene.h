@@ -77,6 +77,10 @@ struct WaveSettings {
 struct InitialPose {
   Eigen::Vector3d translation;  // c_0, centre of mass, m.
   Eigen::Vector3d rotation;     // w_0, rotation vector, rad.
+  // Resting on the ground: c_0's component along the ground normal is replaced, once the body
+  // is built, so that the lowest vertex is ground_gap (m) above the ground.
+  bool on_ground;
+  double ground_gap;
   InitialGuess guess;
   WaveSettings wave;
 };
