@@ -47,11 +47,10 @@ bool EomResidual::Evaluate(double const* const* parameters, double* residuals,
   const bool want_jacobians = jacobians != nullptr;
   const double inv_h2 = 1.0 / (frame_.time_step * frame_.time_step);
 
-  // Frame i+1: kinetic and contact vertices, with second derivatives if Jacobians are wanted.
+  // Frame i+1: kinetic and contact vertices (their curvature is contracted below).
   std::vector<VertexEvaluation> eval(num_blocks);
-  model_.EvaluateVertices(Eigen::Map<const Eigen::VectorXd>(parameters[0], n), vertices_,
-                          want_jacobians ? Derivatives::kFirstAndSecond : Derivatives::kFirst,
-                          &eval[0]);
+  const Eigen::Map<const Eigen::VectorXd> next(parameters[0], n);
+  model_.EvaluateVertices(next, vertices_, Derivatives::kFirst, &eval[0]);
   for (int b = 1; b < num_blocks; ++b)
     model_.EvaluateVertices(Eigen::Map<const Eigen::VectorXd>(parameters[b], n),
                             weights_.kinetic_vertices,
@@ -59,7 +58,7 @@ bool EomResidual::Evaluate(double const* const* parameters, double* residuals,
 
   Eigen::VectorXd potential_gradient;
   Eigen::MatrixXd potential_hessian;
-  model_.Potential(Eigen::Map<const Eigen::VectorXd>(parameters[0], n), &potential_gradient,
+  model_.Potential(next, &potential_gradient,
                    want_jacobians ? &potential_hessian : nullptr);
 
   Eigen::VectorXd g = potential_gradient;
@@ -67,6 +66,8 @@ bool EomResidual::Evaluate(double const* const* parameters, double* residuals,
   std::vector<Eigen::MatrixXd> d(num_blocks, Eigen::MatrixXd::Zero(n, n));  // ∂g/∂block.
   if (want_jacobians) d[0] = potential_hessian;
 
+  // ∂/∂p_{i+1} of Σ_k J_kᵀ W_k with W_k held: Σ_k Σ_a W_ka ∂²v_ka/∂p², one contraction.
+  Eigen::Matrix3Xd curvature_weights(3, vertices_.size());
   const Eigen::VectorXd& masses = model_.vertex_masses();
   for (int k = 0; k < num_kinetic; ++k) {
     const double wm = weights_.kinetic_weights[k] * masses[weights_.kinetic_vertices[k]] * inv_h2;
@@ -76,9 +77,8 @@ bool EomResidual::Evaluate(double const* const* parameters, double* residuals,
     g.noalias() += wm * j_next.transpose() * a;
     if (!want_jacobians) continue;
     // ∂/∂p_{i+1} of J_kᵀ A_k: the Gauss–Newton part J_kᵀ J_k (coefficient 1) plus the
-    // curvature Σ_a A_ka ∂²v_ka/∂p².
-    const Eigen::MatrixXd& hessian = eval[0].hessians[k];
-    for (int axis = 0; axis < 3; ++axis) d[0] += wm * a[axis] * hessian.middleRows(axis * n, n);
+    // curvature Σ_a A_ka ∂²v_ka/∂p² (contracted below).
+    curvature_weights.col(k) = wm * a;
     for (int b = 0; b < num_blocks; ++b)
       d[b].noalias() += wm * coefficients_[b] * j_next.transpose() * eval[b].jacobians[k];
   }
@@ -86,15 +86,18 @@ bool EomResidual::Evaluate(double const* const* parameters, double* residuals,
     const int e = num_kinetic + c;
     const Eigen::Vector3d f = frame_.contact_forces.col(c);
     g.noalias() -= eval[0].jacobians[e].transpose() * f;
-    if (!want_jacobians) continue;
-    for (int axis = 0; axis < 3; ++axis)
-      d[0] -= f[axis] * eval[0].hessians[e].middleRows(axis * n, n);
+    curvature_weights.col(e) = -f;
+  }
+  if (want_jacobians && !vertices_.empty()) {
+    Eigen::MatrixXd curvature;
+    model_.ContractVertexHessians(next, vertices_, curvature_weights, &curvature);
+    d[0] += curvature;
   }
 
   if (frame_.external_force != nullptr) {
     Eigen::VectorXd q;
     Eigen::MatrixXd d_next, d_now;
-    frame_.external_force->Evaluate(Eigen::Map<const Eigen::VectorXd>(parameters[0], n),
+    frame_.external_force->Evaluate(next,
                                     Eigen::Map<const Eigen::VectorXd>(parameters[1], n), &q,
                                     want_jacobians ? &d_next : nullptr,
                                     want_jacobians ? &d_now : nullptr);

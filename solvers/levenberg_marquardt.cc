@@ -59,6 +59,7 @@ StatusOr<MinimizerSummary> SolveLevenbergMarquardt(const LevenbergMarquardtOptio
       << "LevenbergMarquardtOptions translate to invalid Ceres options: " << why;
   ceres::Solver::Summary ceres_summary;
   ceres::Solve(ceres_options, problem, &ceres_summary);
+  VLOG(2) << ceres_summary.FullReport();
 
   return SummaryFromCeres(ceres_summary);
 }

@@ -95,6 +95,8 @@ PlanObjective::PlanObjective(const PlanProblem& problem, const PlanState& state,
     cached_model_ = std::make_unique<CachedReducedModel>(*cache_);
     callback_ = std::make_unique<FrameCacheCallback>(cache_.get(), frames);
     options.evaluation_callback = callback_.get();
+    if (problem.external_force != nullptr)
+      cached_force_ = problem.external_force->WithModel(*cached_model_);
   }
   problem_ = std::make_unique<ceres::Problem>(options);
   for (int i = 0; i <= problem.num_frames; ++i)
@@ -132,9 +134,16 @@ void PlanObjective::AddEquationsOfMotion(const PlanState& state) {
   for (int i = 0; i < plan_.num_frames; ++i) {
     EomFrameData frame = MakeEomFrameData(plan_, state, i, state.dmp_targets.col(i));
     const bool first = i == 0;
-    // Orders read with Jacobians: curvature at p_{i+1}, velocities' Jacobians at p_i, p_{i−1}.
-    requests_[i + 1].Need(kinetic, Derivatives::kFirstAndSecond);
-    requests_[i + 1].Need(frame.contact_vertices, Derivatives::kFirstAndSecond);
+    if (frame.external_force != nullptr) {
+      if (cached_force_) frame.external_force = cached_force_.get();
+      requests_[i + 1].NeedWithAndWithoutJacobians(frame.external_force->vertices(),
+                                                   Derivatives::kFirst);
+      requests_[i].Need(frame.external_force->vertices(), Derivatives::kFirst);
+    }
+    // Orders read: first derivatives at p_{i+1} with and without Jacobians (the curvature is
+    // contracted by the model), velocities' Jacobians at p_i, p_{i−1}.
+    requests_[i + 1].NeedWithAndWithoutJacobians(kinetic, Derivatives::kFirst);
+    requests_[i + 1].NeedWithAndWithoutJacobians(frame.contact_vertices, Derivatives::kFirst);
     requests_[i + 1].NeedPotential(Derivatives::kFirstAndSecond);
     requests_[i].Need(kinetic, Derivatives::kFirst);
     if (!first) requests_[i - 1].Need(kinetic, Derivatives::kFirst);

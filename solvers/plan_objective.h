@@ -103,6 +103,8 @@ class PlanObjective {
   const ReducedModel& model() const;
 
   const PlanProblem& plan_;
+  // The plan's external force read through the cached model (null without a cache or force).
+  std::unique_ptr<GeneralizedForce> cached_force_;
   Trajectory* frames_;
   std::unique_ptr<FrameCache> cache_;
   std::unique_ptr<CachedReducedModel> cached_model_;

@@ -71,7 +71,8 @@ const char* ToString(ModelKind kind) {
 
 StatusOr<std::unique_ptr<ScenePlan>> BuildScenePlan(const Scene& scene, const Body& body,
                                                     ModelKind kind,
-                                                    const SurfaceMeshLoader& load_mesh) {
+                                                    const SurfaceMeshLoader& load_mesh,
+                                                    const SceneDragOptions& drag_options) {
   auto result = std::make_unique<ScenePlan>();
   StatusOr<FemModel> fem = BuildFemModel(body.mesh, body.material);
   if (!fem.ok()) return fem.status();
@@ -136,11 +137,15 @@ StatusOr<std::unique_ptr<ScenePlan>> BuildScenePlan(const Scene& scene, const Bo
     FluidDragOptions drag;
     drag.density = world.fluid->density;
     drag.fluid_velocity = world.fluid->velocity;
-    StatusOr<FluidDrag> fluid =
+    StatusOr<FluidDrag> full =
         FluidDrag::Create(m, patches.value().triangles,
                           Eigen::VectorXd::Ones(patches.value().num_patches()), drag, plan.time_step);
+    if (!full.ok()) return full.status();
+    StatusOr<SceneDrag> fluid =
+        BuildSceneDrag(full.value(), body.mesh.rest, body.modes, body.eigenvalues, drag_options);
     if (!fluid.ok()) return fluid.status();
-    result->drag = std::make_unique<FluidDrag>(std::move(fluid).value());
+    result->drag = std::make_unique<FluidDrag>(std::move(fluid.value().drag));
+    result->drag_cubature = std::move(fluid.value().trained);
     plan.external_force = result->drag.get();
   }
   std::string why;

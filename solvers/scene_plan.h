@@ -4,6 +4,7 @@
 #define DEFORMPLAN_SOLVERS_SCENE_PLAN_H_
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "core/body/body.h"
@@ -13,6 +14,7 @@
 #include "core/scene/scene.h"
 #include "core/scene/scene_environment.h"
 #include "solvers/plan_problem.h"
+#include "solvers/scene_drag.h"
 
 namespace deformplan {
 
@@ -29,7 +31,8 @@ struct ScenePlan {
   FemModel fem;
   std::unique_ptr<ReducedModel> model;
   std::unique_ptr<Environment> environment;  // Null for a fluid scene without ground.
-  std::unique_ptr<FluidDrag> drag;           // Fluid scenes: drag on every surface patch.
+  std::unique_ptr<FluidDrag> drag;           // Fluid scenes: the drag the plan evaluates.
+  std::optional<CubatureResult> drag_cubature;  // Its trained set (DragSum::kCubature).
   PlanProblem plan;
 
   ScenePlan() = default;
@@ -42,10 +45,12 @@ struct ScenePlan {
 // scene.initial), contact candidates (the boundary vertices of the tet mesh), the boundary
 // triangles for self-collision (when its weight is positive), regularizers, kinetic set
 // (the body's "kinetic" cubature, or every vertex), weights with F_ref = M max(|g|, L/t_end²),
-// the task, the DMP and planar mode. `load_mesh` reads obstacle meshes.
+// the task, the DMP and planar mode, and for a fluid the drag on the tet mesh's boundary
+// triangles as `drag` says (BuildSceneDrag). `load_mesh` reads obstacle meshes.
 StatusOr<std::unique_ptr<ScenePlan>> BuildScenePlan(const Scene& scene, const Body& body,
                                                     ModelKind kind,
-                                                    const SurfaceMeshLoader& load_mesh);
+                                                    const SurfaceMeshLoader& load_mesh,
+                                                    const SceneDragOptions& drag = {});
 
 }  // namespace deformplan
 

@@ -48,6 +48,9 @@ DEFINE_string(solver, "", "Override solver.method: hybrid or lbfgs (the L-BFGS b
 DEFINE_int32(outer_iterations, 0, "Override solver.outer_iterations (> 0).");
 DEFINE_int32(lm_iterations, 0, "Override solver.lm_iterations (> 0).");
 DEFINE_int32(threads, -1, "Override solver.threads (0 = all cores).");
+DEFINE_string(drag, "cubature",
+              "Fluid scenes: the drag sum, cubature (the trained patch subset) or full (every "
+              "surface patch, for checking).");
 DEFINE_string(model, "rs", "Reduced model: rs (rotation-strain) or linear (linear modal).");
 DEFINE_double(relative_tolerance, 1e-4,
               "Stop when the cost falls by less than this fraction over --patience iterations.");
@@ -302,10 +305,21 @@ int Run() {
     if (!mesh.ok()) return mesh.status();
     return std::move(mesh).value().mesh;
   };
+  SceneDragOptions drag_options;
+  StatusOr<DragSum> drag_sum = ParseDragSum(FLAGS_drag);
+  if (!drag_sum.ok()) return Fail("--drag: " + drag_sum.status().message());
+  drag_options.sum = drag_sum.value();
   StatusOr<std::unique_ptr<ScenePlan>> scene_plan =
-      BuildScenePlan(scene.value(), body.value(), model_kind.value(), load);
+      BuildScenePlan(scene.value(), body.value(), model_kind.value(), load, drag_options);
   if (!scene_plan.ok()) return Fail(scene_plan.status().message());
   const PlanProblem& plan = scene_plan.value()->plan;
+  if (const FluidDrag* drag = scene_plan.value()->drag.get()) {
+    std::printf("drag: %d surface patches (%s)", drag->num_patches(), FLAGS_drag.c_str());
+    if (const auto& set = scene_plan.value()->drag_cubature)
+      std::printf(", %.2f%% of all, training error %.1f%%, held-out error %.1f%%",
+                  100 * set->fraction, 100 * set->train_error, 100 * set->heldout_error);
+    std::printf("\n");
+  }
   std::printf("body: %d vertices, %d tets, %.3f kg, r = %d (%s model), %zu contact candidates, "
               "%zu kinetic vertices; horizon %d frames x %.3f s\n",
               body.value().mesh.num_vertices(), body.value().mesh.num_tets(),

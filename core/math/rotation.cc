@@ -24,21 +24,25 @@ constexpr int kSeriesTerms = 12;
 RodriguesCoefficients SeriesCoefficients(double s) {
   RodriguesCoefficients k{0, 0, 0, 0, 0, 0};
   double factorial = 1.0;  // (2n+1)!
+  // Running powers s^n, s^(n−1), s^(n−2) (std::pow per term was a tenth of a P-step).
+  double sn = 1.0, sn1 = 0.0, sn2 = 0.0;
   for (int n = 0; n < kSeriesTerms; ++n) {
-    if (n > 0) factorial *= (2.0 * n) * (2.0 * n + 1.0);
+    if (n > 0) {
+      factorial *= (2.0 * n) * (2.0 * n + 1.0);
+      sn2 = sn1;
+      sn1 = sn;
+      sn *= s;
+    }
     const double sign = (n % 2 == 0) ? 1.0 : -1.0;
     const double alpha = sign / factorial;                 // coefficient of s^n in a
     const double beta = sign / (factorial * (2.0 * n + 2.0));  // coefficient of s^n in b
-    const double sn = std::pow(s, n);
     k.a += alpha * sn;
     k.b += beta * sn;
     if (n >= 1) {
-      const double sn1 = std::pow(s, n - 1);
       k.da += n * alpha * sn1;
       k.db += n * beta * sn1;
     }
     if (n >= 2) {
-      const double sn2 = std::pow(s, n - 2);
       k.dda += n * (n - 1) * alpha * sn2;
       k.ddb += n * (n - 1) * beta * sn2;
     }

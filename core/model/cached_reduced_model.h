@@ -29,6 +29,11 @@ class CachedReducedModel final : public ReducedModel {
                         Derivatives derivatives, VertexEvaluation* out) const override;
   double Potential(const Eigen::VectorXd& p, Eigen::VectorXd* gradient,
                    Eigen::MatrixXd* hessian) const override;
+  // The wrapped model's contraction (equal results; the cache holds no contracted Hessians).
+  void ContractVertexHessians(const Eigen::VectorXd& p, const std::vector<int>& vertices,
+                              const Eigen::Matrix3Xd& weights, Eigen::MatrixXd* out) const override {
+    cache_.model().ContractVertexHessians(p, vertices, weights, out);
+  }
 
  private:
   const FrameCache& cache_;

@@ -37,12 +37,21 @@ void FrameRequest::NeedPotential(Derivatives order) {
   if (!potential || Order(order) > Order(*potential)) potential = order;
 }
 
+void FrameRequest::NeedWithAndWithoutJacobians(const std::vector<int>& list, Derivatives order) {
+  Need(list, order);
+  for (int j : list) {
+    auto [it, inserted] = residual_vertices.emplace(j, order);
+    if (!inserted && Order(order) > Order(it->second)) it->second = order;
+  }
+}
+
 FrameRequest OneOrderLower(const FrameRequest& request) {
   auto lower = [](Derivatives d) {
     return d == Derivatives::kFirstAndSecond ? Derivatives::kFirst : Derivatives::kNone;
   };
   FrameRequest out;
   for (const auto& [vertex, order] : request.vertices) out.vertices.emplace(vertex, lower(order));
+  for (const auto& [vertex, order] : request.residual_vertices) out.Need(vertex, order);
   if (request.potential) out.potential = lower(*request.potential);
   return out;
 }

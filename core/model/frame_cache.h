@@ -24,15 +24,20 @@ namespace deformplan {
 struct FrameRequest {
   std::map<int, Derivatives> vertices;
   std::optional<Derivatives> potential;
+  // Orders a residual-only evaluation reads above the one-lower rule of OneOrderLower (e.g.
+  // C_EOM's residual Σ_k (∂v_k/∂p)ᵀ A_k reads ∂v_k with and without Jacobians).
+  std::map<int, Derivatives> residual_vertices;
 
   // Adds `vertex` (or raises its order) / the potential at `order`.
   void Need(int vertex, Derivatives order);
   void Need(const std::vector<int>& vertices, Derivatives order);
   void NeedPotential(Derivatives order);
+  // Adds the vertices at `order` for both kinds of evaluation.
+  void NeedWithAndWithoutJacobians(const std::vector<int>& vertices, Derivatives order);
 };
 
-// The request with every order one lower: a residual-only evaluation reads one derivative
-// less than the same residual with its Jacobian (v_j for r = f(v_j), ∂v_j for ∂r/∂p).
+// The request for a residual-only evaluation: every order one lower (v_j for r = f(v_j),
+// ∂v_j for ∂r/∂p), raised to residual_vertices where those ask more.
 FrameRequest OneOrderLower(const FrameRequest& request);
 
 // One frame's cached data: the request's vertices in groups by derivative order.

@@ -3,7 +3,12 @@
 #ifndef DEFORMPLAN_CORE_MODEL_GENERALIZED_FORCE_H_
 #define DEFORMPLAN_CORE_MODEL_GENERALIZED_FORCE_H_
 
+#include <memory>
+#include <vector>
+
 #include <Eigen/Core>
+
+#include "core/model/reduced_model.h"
 
 namespace deformplan {
 
@@ -20,6 +25,15 @@ class GeneralizedForce {
   virtual void Evaluate(const Eigen::VectorXd& p_next, const Eigen::VectorXd& p_now,
                         Eigen::VectorXd* force, Eigen::MatrixXd* d_next,
                         Eigen::MatrixXd* d_now) const = 0;
+
+  // The mesh vertices Evaluate reads through the model: at p_{i+1} to first order, and at p_i
+  // to first order with Jacobians and positions only without (the curvature at p_{i+1} goes
+  // through ReducedModel::ContractVertexHessians), so that an objective can ask a FrameCache.
+  virtual const std::vector<int>& vertices() const = 0;
+
+  // The same force read through `model` (e.g. a CachedReducedModel over a FrameCache, whose
+  // answers equal the original model's); `model` must outlive the copy.
+  virtual std::unique_ptr<GeneralizedForce> WithModel(const ReducedModel& model) const = 0;
 };
 
 }  // namespace deformplan

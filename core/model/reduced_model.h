@@ -52,6 +52,13 @@ class ReducedModel {
   // Hessian (n × n) when the pointers are non-null.
   virtual double Potential(const Eigen::VectorXd& p, Eigen::VectorXd* gradient,
                            Eigen::MatrixXd* hessian) const = 0;
+
+  // H = Σ_k Σ_a weights(a, k) ∂²(v_{vertices[k]})_a/∂p² (n × n, symmetric; `weights` 3 × K):
+  // the curvature a force-weighted vertex sum adds to its Jacobian (C_EOM's kinetic, contact
+  // and drag sums). The default contracts EvaluateVertices' per-vertex Hessians; a model may
+  // contract first and never form them. `out` is resized.
+  virtual void ContractVertexHessians(const Eigen::VectorXd& p, const std::vector<int>& vertices,
+                                      const Eigen::Matrix3Xd& weights, Eigen::MatrixXd* out) const;
 };
 
 }  // namespace deformplan

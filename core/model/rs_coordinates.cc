@@ -32,6 +32,42 @@ Eigen::Matrix<double, 9, 6> VecStretchMap() {
   return map;
 }
 
+// The factors of ∂²F̃_c/∂u² = B_ωᵀ W_c B_ω + B_ωᵀ X_c B_σ + (B_ωᵀ X_c B_σ)ᵀ, with
+// W_c = ∂²F̃_c/∂ω² (from ∂²R (I + S)) and X_c = ∂²F̃_c/∂ω∂σ (from ∂R/∂ω_k ∂S/∂σ_m);
+// ∂²F̃/∂σ² = 0. `rotation` holds R(ω) to second order.
+struct SecondOrderFactors {
+  std::array<Eigen::Matrix3d, 9> w;              // w[c](k, l)
+  std::array<Eigen::Matrix<double, 3, 6>, 9> x;  // x[c](k, m)
+};
+
+SecondOrderFactors MakeSecondOrderFactors(const RotationJet& rotation,
+                                          const Eigen::Matrix3d& stretch) {
+  SecondOrderFactors f;
+  for (int k = 0; k < 3; ++k) {
+    for (int l = 0; l < 3; ++l) {
+      const Eigen::Matrix<double, 9, 1> v = Vec(rotation.second[k][l] * stretch);
+      for (int c = 0; c < 9; ++c) f.w[c](k, l) = v[c];
+    }
+    for (int m = 0; m < 6; ++m) {
+      const Eigen::Matrix<double, 9, 1> v = Vec(rotation.first[k] * StretchGenerator(m));
+      for (int c = 0; c < 9; ++c) f.x[c](k, m) = v[c];
+    }
+  }
+  return f;
+}
+
+// B_ωᵀ W B_ω + B_ωᵀ X B_σ + (B_ωᵀ X B_σ)ᵀ (r × r).
+Eigen::MatrixXd AssembleSecondOrder(const RsElementMap& map, const Eigen::Matrix3d& w,
+                                    const Eigen::Matrix<double, 3, 6>& x) {
+  const auto b_rotation = map.topRows<3>();
+  const auto b_stretch = map.bottomRows<6>();
+  const Eigen::Matrix<double, 3, Eigen::Dynamic> x_b = x * b_stretch;
+  const Eigen::Matrix<double, 3, Eigen::Dynamic> w_b = w * b_rotation;
+  Eigen::MatrixXd hessian = b_rotation.transpose() * (w_b + x_b);
+  hessian.noalias() += x_b.transpose() * b_rotation;
+  return hessian;
+}
+
 }  // namespace
 
 Eigen::Matrix<double, 12, Eigen::Dynamic> ElementBasis(const TetMesh& mesh, int e,
@@ -80,40 +116,35 @@ void EvaluateRsElement(const RsElementMap& map, const Eigen::VectorXd& u, Deriva
 
   // ∂F̃/∂y (9 × 9): ∂/∂ω_k = ∂R/∂ω_k (I + S), ∂/∂σ_m = R ∂S/∂σ_m.
   Eigen::Matrix<double, 9, 9> dy;
-  std::array<Eigen::Matrix3d, 6> generators;
   for (int k = 0; k < 3; ++k) dy.col(k) = Vec(rotation.first[k] * stretch);
-  for (int m = 0; m < 6; ++m) {
-    generators[m] = StretchGenerator(m);
-    dy.col(3 + m) = Vec(rotation.rotation * generators[m]);
-  }
+  for (int m = 0; m < 6; ++m) dy.col(3 + m) = Vec(rotation.rotation * StretchGenerator(m));
   jet->first = dy * map;
   if (order == 1) return;
 
-  // ∂²F̃_c/∂u² = B_ωᵀ W_c B_ω + B_ωᵀ X_c B_σ + (B_ωᵀ X_c B_σ)ᵀ with W_c = ∂²F̃_c/∂ω² (from
-  // ∂²R (I + S)) and X_c = ∂²F̃_c/∂ω∂σ (from ∂R/∂ω_k ∂S/∂σ_m); ∂²F̃/∂σ² = 0.
-  const auto b_rotation = map.topRows<3>();
-  const auto b_stretch = map.bottomRows<6>();
-  std::array<Eigen::Matrix3d, 9> w;   // w[c](k, l)
-  std::array<Eigen::Matrix<double, 3, 6>, 9> x;  // x[c](k, m)
-  for (int k = 0; k < 3; ++k) {
-    for (int l = 0; l < 3; ++l) {
-      const Eigen::Matrix<double, 9, 1> v = Vec(rotation.second[k][l] * stretch);
-      for (int c = 0; c < 9; ++c) w[c](k, l) = v[c];
-    }
-    for (int m = 0; m < 6; ++m) {
-      const Eigen::Matrix<double, 9, 1> v = Vec(rotation.first[k] * generators[m]);
-      for (int c = 0; c < 9; ++c) x[c](k, m) = v[c];
-    }
-  }
+  const SecondOrderFactors factors = MakeSecondOrderFactors(rotation, stretch);
   jet->second.resize(9, PackedSymmetricSize(r));
-  Eigen::MatrixXd hessian(r, r);
   for (int c = 0; c < 9; ++c) {
-    const Eigen::MatrixXd mixed = b_rotation.transpose() * (x[c] * b_stretch);
-    hessian.noalias() = b_rotation.transpose() * (w[c] * b_rotation);
-    hessian += mixed + mixed.transpose();
+    const Eigen::MatrixXd hessian = AssembleSecondOrder(map, factors.w[c], factors.x[c]);
     for (int j = 0; j < r; ++j)
       for (int i = 0; i <= j; ++i) jet->second(c, PackedSymmetricIndex(i, j)) = hessian(i, j);
   }
+}
+
+Eigen::MatrixXd ContractRsElementHessian(const RsElementMap& map, const Eigen::VectorXd& u,
+                                         const Eigen::Matrix<double, 9, 1>& coefficients) {
+  CHECK_EQ(u.size(), map.cols());
+  const Eigen::Matrix<double, 9, 1> y = map * u;
+  RotationJet rotation;
+  EvaluateRotation(y.head<3>(), 2, &rotation);
+  const Eigen::Matrix3d stretch = Eigen::Matrix3d::Identity() + StretchMatrix(y.tail<6>());
+  const SecondOrderFactors factors = MakeSecondOrderFactors(rotation, stretch);
+  Eigen::Matrix3d w = Eigen::Matrix3d::Zero();
+  Eigen::Matrix<double, 3, 6> x = Eigen::Matrix<double, 3, 6>::Zero();
+  for (int c = 0; c < 9; ++c) {
+    w += coefficients[c] * factors.w[c];
+    x += coefficients[c] * factors.x[c];
+  }
+  return AssembleSecondOrder(map, w, x);
 }
 
 Eigen::MatrixXd RsStiffness(const FemModel& fem, const Eigen::MatrixXd& basis) {

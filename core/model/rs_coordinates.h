@@ -46,6 +46,11 @@ struct RsElementJet {
 void EvaluateRsElement(const RsElementMap& map, const Eigen::VectorXd& u, Derivatives derivatives,
                        RsElementJet* jet);
 
+// Σ_c coefficients_c ∂²(vec F̃)_c/∂u² (r × r), without forming the 9 Hessians: the factors of
+// ∂²F̃ are contracted first, so one call costs about one ninth of the second order above.
+Eigen::MatrixXd ContractRsElementHessian(const RsElementMap& map, const Eigen::VectorXd& u,
+                                         const Eigen::Matrix<double, 9, 1>& coefficients);
+
 // The RS strain energy Σ_e V_e (μ |S_e|² + λ/2 tr(S_e)²) is quadratic in u, ½ uᵀ K_RS u, because
 // σ_e = B_σ,e u is linear: returns the r × r K_RS over all elements of `fem` for a 3V × r basis.
 // Rotation-invariant by construction; equals Φᵀ K Φ (the linear stiffness) for the same basis.

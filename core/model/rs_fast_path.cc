@@ -84,7 +84,7 @@ StatusOr<std::unique_ptr<RsFastPath>> RsFastPath::Create(const FemModel& fem,
         "RsFastPath: Uᵀ L U is singular; subspace_basis has dependent columns or columns that "
         "are translations");
   }
-  out->inverse_subspace_laplacian_ = ldlt.solve(Eigen::MatrixXd::Identity(m, m));
+  const Eigen::MatrixXd inverse_subspace_laplacian = ldlt.solve(Eigen::MatrixXd::Identity(m, m));
 
   if (elements.empty()) {
     out->elements_.resize(fem.num_tets());
@@ -101,6 +101,10 @@ StatusOr<std::unique_ptr<RsFastPath>> RsFastPath::Create(const FemModel& fem,
     out->maps_.push_back(MakeRsElementMap(g, ElementBasis(fem.mesh, e, rs_basis)));
     out->projections_.push_back(fem.element_volumes[e] * g * ElementBasis(fem.mesh, e, u));
   }
+  out->stacked_projection_.resize(m, 9 * static_cast<Eigen::Index>(out->elements_.size()));
+  for (size_t k = 0; k < out->elements_.size(); ++k)
+    out->stacked_projection_.middleCols<9>(9 * k) =
+        out->weights_[k] * inverse_subspace_laplacian * out->projections_[k].transpose();
   out->subspace_basis_ = std::move(u);
   return out;
 }
@@ -119,25 +123,25 @@ void RsFastPath::ElementContributions(const Eigen::VectorXd& u,
 
 void RsFastPath::EvaluateSubspaceCoordinates(const Eigen::VectorXd& u, Derivatives derivatives,
                                              SubspaceJet* jet) const {
-  const int r = num_modes_, m = subspace_dimension();
+  const int r = num_modes_;
   CHECK_EQ(u.size(), r);
   const bool first = derivatives != Derivatives::kNone;
   const bool second = derivatives == Derivatives::kFirstAndSecond;
-  Eigen::VectorXd sum = Eigen::VectorXd::Zero(m);
-  Eigen::MatrixXd sum_first = Eigen::MatrixXd::Zero(m, first ? r : 0);
-  Eigen::MatrixXd sum_second = Eigen::MatrixXd::Zero(m, second ? PackedSymmetricSize(r) : 0);
+  const Eigen::Index rows = 9 * static_cast<Eigen::Index>(elements_.size());
+  Eigen::VectorXd deformation(rows);
+  Eigen::MatrixXd stacked_first(rows, first ? r : 0);
+  Eigen::MatrixXd stacked_second(rows, second ? PackedSymmetricSize(r) : 0);
   RsElementJet element;
   for (size_t k = 0; k < elements_.size(); ++k) {
     EvaluateRsElement(maps_[k], u, derivatives, &element);
     SubtractVecIdentity(&element.deformation);
-    const Eigen::MatrixXd weighted = weights_[k] * projections_[k].transpose();  // m × 9
-    sum.noalias() += weighted * element.deformation;
-    if (first) sum_first.noalias() += weighted * element.first;
-    if (second) sum_second.noalias() += weighted * element.second;
+    deformation.segment<9>(9 * k) = element.deformation;
+    if (first) stacked_first.middleRows<9>(9 * k) = element.first;
+    if (second) stacked_second.middleRows<9>(9 * k) = element.second;
   }
-  jet->z.noalias() = inverse_subspace_laplacian_ * sum;
-  if (first) jet->first.noalias() = inverse_subspace_laplacian_ * sum_first;
-  if (second) jet->second.noalias() = inverse_subspace_laplacian_ * sum_second;
+  jet->z.noalias() = stacked_projection_ * deformation;
+  if (first) jet->first.noalias() = stacked_projection_ * stacked_first;
+  if (second) jet->second.noalias() = stacked_projection_ * stacked_second;
 }
 
 void RsFastPath::EvaluateShape(const Eigen::VectorXd& u, const std::vector<int>& vertices,
@@ -175,6 +179,26 @@ void RsFastPath::EvaluateShape(const Eigen::VectorXd& u, const std::vector<int>&
     if (first) shape->jacobians[a] = basis_rows * jet.first;
     if (second) UnpackVertexHessian(basis_rows * jet.second, r, &shape->hessians[a]);
   }
+}
+
+Eigen::MatrixXd RsFastPath::ContractShapeHessians(const Eigen::VectorXd& u,
+                                                  const std::vector<int>& vertices,
+                                                  const Eigen::Matrix3Xd& weights) const {
+  const int r = num_modes_;
+  CHECK_EQ(u.size(), r);
+  CHECK_EQ(weights.cols(), static_cast<Eigen::Index>(vertices.size()));
+  Eigen::VectorXd nu = Eigen::VectorXd::Zero(subspace_dimension());
+  for (size_t k = 0; k < vertices.size(); ++k) {
+    const int j = vertices[k];
+    CHECK(j >= 0 && j < num_vertices()) << "vertex " << j;
+    nu.noalias() += subspace_basis_.middleRows<3>(3 * j).transpose() * weights.col(k);
+  }
+  // The coefficients of element k: (w_k (UᵀLU)⁻¹ P_kᵀ)ᵀ ν, all at once.
+  const Eigen::VectorXd coefficients = stacked_projection_.transpose() * nu;
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(r, r);
+  for (size_t k = 0; k < elements_.size(); ++k)
+    out += ContractRsElementHessian(maps_[k], u, coefficients.segment<9>(9 * k));
+  return out;
 }
 
 uint64_t RsFastPath::NextId() {

@@ -34,7 +34,7 @@ class RsFastPath final : public RsReconstruction {
   // subspace_basis: 3V × m Euclidean basis U (its mass-weighted mean is removed, so the centre of
   //   mass stays at the origin); Uᵀ L U must be positive definite.
   // elements, weights: the element subset T and its cubature weights (> 0); both empty means
-  //   every element with weight 1 (exact within the subspace). Memory: 8 (9 r + 9 m) bytes per
+  //   every element with weight 1 (exact within the subspace). Memory: 8 (9 r + 18 m) bytes per
   //   kept element plus 8 · 3V m for U.
   static StatusOr<std::unique_ptr<RsFastPath>> Create(const FemModel& fem,
                                                       const Eigen::MatrixXd& rs_basis,
@@ -50,6 +50,13 @@ class RsFastPath final : public RsReconstruction {
 
   void EvaluateShape(const Eigen::VectorXd& u, const std::vector<int>& vertices,
                      Derivatives derivatives, BodyShape* shape) const override;
+
+  // Contracts before differentiating twice: with x̂_j = X_j + U_j z, Σ_j λ_jᵀ ∂²x̂_j/∂u² =
+  // νᵀ ∂²z/∂u² with ν = Σ_j U_jᵀ λ_j, and νᵀ (UᵀLU)⁻¹ Σ_e w_e P_eᵀ ∂²vec F̃_e/∂u² is a sum of
+  // 9-vectors times the element Hessians, each contracted before it is formed
+  // (ContractRsElementHessian): O(|T| r²) instead of O(|T| 9 m r² + K m r²).
+  Eigen::MatrixXd ContractShapeHessians(const Eigen::VectorXd& u, const std::vector<int>& vertices,
+                                        const Eigen::Matrix3Xd& weights) const override;
 
   // z(u) and its derivatives from the weighted element sum.
   void EvaluateSubspaceCoordinates(const Eigen::VectorXd& u, Derivatives derivatives,
@@ -74,7 +81,9 @@ class RsFastPath final : public RsReconstruction {
   Eigen::VectorXd weights_;          // |T|
   std::vector<RsElementMap> maps_;   // |T| of B_e (9 × r)
   std::vector<Eigen::Matrix<double, 9, Eigen::Dynamic>> projections_;  // |T| of V_e G_e U_e (9 × m)
-  Eigen::MatrixXd inverse_subspace_laplacian_;  // (Uᵀ L U)⁻¹, m × m (dense: m is small)
+  // m × 9|T|: block k is w_k (Uᵀ L U)⁻¹ P_kᵀ, P_k = projections_[k], so z and its derivatives
+  // are each one product with the elements' stacked jets (one large GEMM, not |T| small ones).
+  Eigen::MatrixXd stacked_projection_;
 };
 
 }  // namespace deformplan

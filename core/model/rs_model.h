@@ -58,6 +58,10 @@ class RsModel final : public ReducedModel {
                         Derivatives derivatives, VertexEvaluation* out) const override;
   double Potential(const Eigen::VectorXd& p, Eigen::VectorXd* gradient,
                    Eigen::MatrixXd* hessian) const override;
+  // With v = R(w) x̂(u) + c: the uu block is the reconstruction's contraction with the weights
+  // in the body frame (Rᵀ W), the uw and ww blocks need only first derivatives of x̂.
+  void ContractVertexHessians(const Eigen::VectorXd& p, const std::vector<int>& vertices,
+                              const Eigen::Matrix3Xd& weights, Eigen::MatrixXd* out) const override;
 
   const RsReconstruction& reconstruction() const { return *reconstruction_; }
   const Eigen::MatrixXd& rs_stiffness() const { return stiffness_; }  // r × r K_RS.

@@ -6,6 +6,19 @@
 
 namespace deformplan {
 
+Eigen::MatrixXd RsReconstruction::ContractShapeHessians(const Eigen::VectorXd& u,
+                                                        const std::vector<int>& vertices,
+                                                        const Eigen::Matrix3Xd& weights) const {
+  CHECK_EQ(weights.cols(), static_cast<Eigen::Index>(vertices.size()));
+  const int r = num_modes();
+  BodyShape shape;
+  EvaluateShape(u, vertices, Derivatives::kFirstAndSecond, &shape);
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(r, r);
+  for (size_t k = 0; k < vertices.size(); ++k)
+    for (int a = 0; a < 3; ++a) out += weights(a, k) * shape.hessians[k].middleRows(a * r, r);
+  return out;
+}
+
 void UnpackVertexHessian(const Eigen::Ref<const Eigen::MatrixXd>& rows, int r,
                          Eigen::MatrixXd* hessian) {
   CHECK_EQ(rows.rows(), 3);

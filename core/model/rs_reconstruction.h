@@ -25,6 +25,12 @@ class RsReconstruction {
   // Hessians are always filled (the shape is not linear in u).
   virtual void EvaluateShape(const Eigen::VectorXd& u, const std::vector<int>& vertices,
                              Derivatives derivatives, BodyShape* shape) const = 0;
+
+  // Σ_k Σ_a weights(a, k) ∂²(x̂_{vertices[k]})_a/∂u² (r × r; body-frame `weights`, 3 × K).
+  // The default contracts EvaluateShape's Hessians.
+  virtual Eigen::MatrixXd ContractShapeHessians(const Eigen::VectorXd& u,
+                                                const std::vector<int>& vertices,
+                                                const Eigen::Matrix3Xd& weights) const;
 };
 
 // Writes the second derivatives of one vertex, given as 3 rows of r(r+1)/2 (row a: the packed

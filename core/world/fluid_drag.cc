@@ -125,6 +125,14 @@ FluidDrag::FluidDrag(const ReducedModel& model, Eigen::Matrix3Xi triangles, Eige
                            vertices_.begin());
 }
 
+std::unique_ptr<GeneralizedForce> FluidDrag::WithModel(const ReducedModel& model) const {
+  CHECK_EQ(model.dof(), model_->dof());
+  CHECK_EQ(model.num_vertices(), model_->num_vertices());
+  auto copy = std::make_unique<FluidDrag>(*this);
+  copy->model_ = &model;
+  return copy;
+}
+
 Eigen::Matrix3d FluidDrag::Corners(const Eigen::Matrix3Xd& positions, int k) const {
   Eigen::Matrix3d corners;
   for (int a = 0; a < 3; ++a) corners.col(a) = positions.col(slots_(a, k));
@@ -136,9 +144,7 @@ void FluidDrag::Evaluate(const Eigen::VectorXd& p_next, const Eigen::VectorXd& p
                          Eigen::MatrixXd* d_now) const {
   const int n = model_->dof();
   VertexEvaluation next, now;
-  model_->EvaluateVertices(p_next, vertices_,
-                           d_next != nullptr ? Derivatives::kFirstAndSecond : Derivatives::kFirst,
-                           &next);
+  model_->EvaluateVertices(p_next, vertices_, Derivatives::kFirst, &next);
   model_->EvaluateVertices(p_now, vertices_,
                            d_now != nullptr ? Derivatives::kFirst : Derivatives::kNone, &now);
   if (d_next != nullptr) d_next->setZero(n, n);
@@ -169,13 +175,13 @@ void FluidDrag::Evaluate(const Eigen::VectorXd& p_next, const Eigen::VectorXd& p
     }
   }
   force->setZero(n);
-  for (size_t j = 0; j < vertices_.size(); ++j) {
+  for (size_t j = 0; j < vertices_.size(); ++j)
     force->noalias() += next.jacobians[j].transpose() * vertex_forces.col(j);
-    if (d_next == nullptr) continue;
-    // The curvature part Σ_axis F_j,axis ∂²v_j,axis/∂p².
-    for (int axis = 0; axis < 3; ++axis)
-      *d_next += vertex_forces(axis, j) * next.hessians[j].middleRows(axis * n, n);
-  }
+  if (d_next == nullptr || vertices_.empty()) return;
+  // The curvature part Σ_j Σ_axis F_j,axis ∂²v_j,axis/∂p², one contraction.
+  Eigen::MatrixXd curvature;
+  model_->ContractVertexHessians(p_next, vertices_, vertex_forces, &curvature);
+  *d_next += curvature;
 }
 
 Eigen::Matrix3Xd FluidDrag::PatchForces(const Eigen::VectorXd& p_next,

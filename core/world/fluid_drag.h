@@ -24,6 +24,7 @@
 #define DEFORMPLAN_CORE_WORLD_FLUID_DRAG_H_
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,8 @@ class FluidDrag final : public GeneralizedForce {
 
   void Evaluate(const Eigen::VectorXd& p_next, const Eigen::VectorXd& p_now, Eigen::VectorXd* force,
                 Eigen::MatrixXd* d_next, Eigen::MatrixXd* d_now) const override;
+  const std::vector<int>& vertices() const override { return vertices_; }
+  std::unique_ptr<GeneralizedForce> WithModel(const ReducedModel& model) const override;
 
   // 3 × K: each patch's world-frame drag f_abc (unweighted).
   Eigen::Matrix3Xd PatchForces(const Eigen::VectorXd& p_next, const Eigen::VectorXd& p_now) const;

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 #include <numeric>
+#include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -136,6 +137,47 @@ TEST_F(RsModelTest, FastPathDerivativesMatchCentralDifferences) {
   for (unsigned seed = 30; seed < 33; ++seed) {
     const Eigen::VectorXd p = testing::RandomConfiguration(*model, seed, 0.6);
     EXPECT_TRUE(testing::CheckReducedModelDerivatives(*model, p, vertices)) << "seed " << seed;
+  }
+}
+
+// ContractVertexHessians against central differences of the gradient it differentiates,
+// g(p) = Σ_k J_k(p)ᵀ W_k with W held (the numeric side reads only first derivatives).
+::testing::AssertionResult ContractionMatchesCentralDifferences(const ReducedModel& model,
+                                                               const Eigen::VectorXd& p,
+                                                               const std::vector<int>& vertices,
+                                                               const Eigen::Matrix3Xd& weights) {
+  const auto gradient = [&](const Eigen::VectorXd& x) {
+    VertexEvaluation eval;
+    model.EvaluateVertices(x, vertices, Derivatives::kFirst, &eval);
+    Eigen::VectorXd g = Eigen::VectorXd::Zero(model.dof());
+    for (size_t k = 0; k < vertices.size(); ++k) g += eval.jacobians[k].transpose() * weights.col(k);
+    return g;
+  };
+  Eigen::MatrixXd contracted;
+  model.ContractVertexHessians(p, vertices, weights, &contracted);
+  return testing::CheckJacobian(gradient, contracted, p, testing::DerivativeCheckOptions(),
+                                "contracted vertex Hessians");
+}
+
+TEST_F(RsModelTest, ContractedVertexHessiansMatchCentralDifferences) {
+  const auto exact = Exact(fem_, basis_);
+  // The fast path on a subspace of modes and an element subset with non-unit weights.
+  std::vector<int> elements;
+  for (int e = 0; e < fem_.num_tets(); e += 3) elements.push_back(e);
+  const Eigen::VectorXd weights = Eigen::VectorXd::LinSpaced(elements.size(), 2.0, 4.0);
+  auto subset = RsModel::CreateFast(fem_, basis_, UnitModes(fem_, 8), elements, weights, {});
+  ASSERT_TRUE(subset.ok()) << subset.status().message();
+  const std::vector<int> vertices = {0, 5, 9, fem_.num_vertices() - 1};
+  std::mt19937 rng(7);
+  std::normal_distribution<double> normal;
+  for (const ReducedModel* model : {static_cast<const ReducedModel*>(exact.get()),
+                                    static_cast<const ReducedModel*>(subset.value().get())}) {
+    for (unsigned seed = 50; seed < 53; ++seed) {
+      const Eigen::VectorXd p = testing::RandomConfiguration(*model, seed, 0.6);
+      const Eigen::Matrix3Xd w = Eigen::Matrix3Xd::NullaryExpr(
+          3, vertices.size(), [&] { return normal(rng); });
+      EXPECT_TRUE(ContractionMatchesCentralDifferences(*model, p, vertices, w)) << "seed " << seed;
+    }
   }
 }
 
