@@ -21,7 +21,9 @@ function(deformplan_core_add folder)
   target_link_libraries(${target}
     PUBLIC Eigen3::Eigen glog::glog ${deps} ${ARG_PUBLIC}
     PRIVATE deformplan_warnings ${ARG_PRIVATE})
-  set_property(GLOBAL APPEND PROPERTY DEFORMPLAN_CORE_LAYERS "${folder}:${ARG_DEPENDS}")
+  # Joined by spaces: a ";"-list would be appended as several entries, one per dependency.
+  string(REPLACE ";" " " deps_text "${ARG_DEPENDS}")
+  set_property(GLOBAL APPEND PROPERTY DEFORMPLAN_CORE_LAYERS "${folder}:${deps_text}")
 endfunction()
 
 set(DEFORMPLAN_SPD_SOLVER_DEPS)

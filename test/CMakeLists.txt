@@ -45,6 +45,9 @@ endfunction()
 foreach(folder base math control mesh fem model world cubature body scene)
   deformplan_add_tests(core/${folder} deformplan_core)
 endforeach()
+# fluid_drag_test checks the drag's Jacobians with Ceres' cost-function fixture
+# (test/testing/generalized_force_cost.h).
+target_link_libraries(core_world_tests PRIVATE Ceres::ceres)
 deformplan_add_tests(residuals deformplan_residuals)
 deformplan_add_tests(solvers deformplan_solvers)
 deformplan_add_tests(tools deformplan_solvers)

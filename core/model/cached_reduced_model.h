@@ -29,10 +29,10 @@ class CachedReducedModel final : public ReducedModel {
                         Derivatives derivatives, VertexEvaluation* out) const override;
   double Potential(const Eigen::VectorXd& p, Eigen::VectorXd* gradient,
                    Eigen::MatrixXd* hessian) const override;
-  // The wrapped model's contraction (equal results; the cache holds no contracted Hessians).
-  void ContractVertexHessians(const Eigen::VectorXd& p, const std::vector<int>& vertices,
-                              const Eigen::Matrix3Xd& weights, Eigen::MatrixXd* out) const override {
-    cache_.model().ContractVertexHessians(p, vertices, weights, out);
+  // The wrapped model's (the cache holds no second derivatives of the shape).
+  Eigen::MatrixXd ContractShapeHessians(const Eigen::VectorXd& p, const std::vector<int>& vertices,
+                                        const Eigen::Matrix3Xd& body_weights) const override {
+    return cache_.model().ContractShapeHessians(p, vertices, body_weights);
   }
 
  private:

@@ -41,6 +41,11 @@ class LinearModalModel final : public ReducedModel {
                         Derivatives derivatives, VertexEvaluation* out) const override;
   double Potential(const Eigen::VectorXd& p, Eigen::VectorXd* gradient,
                    Eigen::MatrixXd* hessian) const override;
+  // x̂ = X + Φu is linear in u: no curvature.
+  Eigen::MatrixXd ContractShapeHessians(const Eigen::VectorXd&, const std::vector<int>&,
+                                        const Eigen::Matrix3Xd&) const override {
+    return Eigen::MatrixXd::Zero(num_modes(), num_modes());
+  }
 
   const Eigen::Matrix3Xd& centred_rest() const { return rest_; }  // 3 × V, centre of mass at 0.
   const Eigen::MatrixXd& basis() const { return basis_; }         // 3V × r, mass-centred.

@@ -55,10 +55,18 @@ class ReducedModel {
 
   // H = Σ_k Σ_a weights(a, k) ∂²(v_{vertices[k]})_a/∂p² (n × n, symmetric; `weights` 3 × K):
   // the curvature a force-weighted vertex sum adds to its Jacobian (C_EOM's kinetic, contact
-  // and drag sums). The default contracts EvaluateVertices' per-vertex Hessians; a model may
-  // contract first and never form them. `out` is resized.
-  virtual void ContractVertexHessians(const Eigen::VectorXd& p, const std::vector<int>& vertices,
-                                      const Eigen::Matrix3Xd& weights, Eigen::MatrixXd* out) const;
+  // and drag sums), without per-vertex Hessians. With v = R(w) x̂(u) + c the blocks with w
+  // need only first derivatives (EvaluateVertices, which a cache answers): ∂²v/∂u∂w_l =
+  // ∂R/∂w_l ∂x̂/∂u and ∂²v/∂w_l∂w_m = ∂²R/∂w_l∂w_m x̂; the uu block is
+  // ContractShapeHessians with the weights in the body frame (Rᵀ W). `out` is resized.
+  void ContractVertexHessians(const Eigen::VectorXd& p, const std::vector<int>& vertices,
+                              const Eigen::Matrix3Xd& weights, Eigen::MatrixXd* out) const;
+
+  // Σ_k Σ_a body_weights(a, k) ∂²(x̂_{vertices[k]})_a/∂u² (r × r) at p's u. The default reads
+  // the uu blocks of EvaluateVertices' Hessians at p's u with w = 0, c = 0.
+  virtual Eigen::MatrixXd ContractShapeHessians(const Eigen::VectorXd& p,
+                                                const std::vector<int>& vertices,
+                                                const Eigen::Matrix3Xd& body_weights) const;
 };
 
 }  // namespace deformplan

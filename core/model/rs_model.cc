@@ -5,7 +5,6 @@
 
 #include <glog/logging.h>
 
-#include "core/math/rotation.h"
 #include "core/model/modal_potential.h"
 #include "core/model/rigid_motion.h"
 #include "core/model/rs_coordinates.h"
@@ -72,34 +71,6 @@ void RsModel::EvaluateVertices(const Eigen::VectorXd& p, const std::vector<int>&
   BodyShape shape;
   reconstruction_->EvaluateShape(p.head(num_modes()), vertices, derivatives, &shape);
   ApplyRigidMotion(shape, p, derivatives, out);
-}
-
-void RsModel::ContractVertexHessians(const Eigen::VectorXd& p, const std::vector<int>& vertices,
-                                     const Eigen::Matrix3Xd& weights, Eigen::MatrixXd* out) const {
-  CHECK_EQ(p.size(), dof());
-  CHECK_EQ(weights.cols(), static_cast<Eigen::Index>(vertices.size()));
-  const FrameLayout layout = this->layout();
-  const int r = layout.r;
-  RotationJet rotation;
-  EvaluateRotation(p.segment<3>(layout.w()), 2, &rotation);
-  BodyShape shape;
-  reconstruction_->EvaluateShape(p.head(r), vertices, Derivatives::kFirst, &shape);
-  out->setZero(dof(), dof());
-  out->topLeftCorner(r, r) = reconstruction_->ContractShapeHessians(
-      p.head(r), vertices, rotation.rotation.transpose() * weights);
-  // ∂²v/∂u∂w_l = ∂R/∂w_l ∂x̂/∂u; ∂²v/∂w_l∂w_m = ∂²R/∂w_l∂w_m x̂, contracted through
-  // M = Σ_k W_k x̂_kᵀ.
-  Eigen::Matrix3d moment = Eigen::Matrix3d::Zero();
-  for (size_t k = 0; k < vertices.size(); ++k) {
-    moment.noalias() += weights.col(k) * shape.positions.col(k).transpose();
-    for (int l = 0; l < 3; ++l)
-      out->block(0, layout.w() + l, r, 1).noalias() +=
-          shape.jacobians[k].transpose() * (rotation.first[l].transpose() * weights.col(k));
-  }
-  out->block(layout.w(), 0, 3, r) = out->block(0, layout.w(), r, 3).transpose();
-  for (int l = 0; l < 3; ++l)
-    for (int m = 0; m < 3; ++m)
-      (*out)(layout.w() + l, layout.w() + m) = rotation.second[l][m].cwiseProduct(moment).sum();
 }
 
 double RsModel::Potential(const Eigen::VectorXd& p, Eigen::VectorXd* gradient,

@@ -58,10 +58,11 @@ class RsModel final : public ReducedModel {
                         Derivatives derivatives, VertexEvaluation* out) const override;
   double Potential(const Eigen::VectorXd& p, Eigen::VectorXd* gradient,
                    Eigen::MatrixXd* hessian) const override;
-  // With v = R(w) x̂(u) + c: the uu block is the reconstruction's contraction with the weights
-  // in the body frame (Rᵀ W), the uw and ww blocks need only first derivatives of x̂.
-  void ContractVertexHessians(const Eigen::VectorXd& p, const std::vector<int>& vertices,
-                              const Eigen::Matrix3Xd& weights, Eigen::MatrixXd* out) const override;
+  // The reconstruction's contraction (RsFastPath contracts before differentiating twice).
+  Eigen::MatrixXd ContractShapeHessians(const Eigen::VectorXd& p, const std::vector<int>& vertices,
+                                        const Eigen::Matrix3Xd& body_weights) const override {
+    return reconstruction_->ContractShapeHessians(p.head(num_modes()), vertices, body_weights);
+  }
 
   const RsReconstruction& reconstruction() const { return *reconstruction_; }
   const Eigen::MatrixXd& rs_stiffness() const { return stiffness_; }  // r × r K_RS.
