@@ -55,6 +55,9 @@ DEFINE_string(solver, "", "Overrides solver.method: hybrid or lbfgs (the L-BFGS 
 DEFINE_int32(outer_iterations, 0, "Overrides solver.outer_iterations.");
 DEFINE_int32(lm_iterations, 0, "Overrides solver.lm_iterations.");
 DEFINE_int32(threads, 0, "Overrides solver.threads (0 = all cores).");
+DEFINE_string(drag, "cubature",
+              "Fluid scenes: the drag sum, cubature (the trained patch subset) or full (every "
+              "surface patch, for checking).");
 DEFINE_string(model, "rs", "Reduced model: rs (rotation-strain) or linear (linear modal).");
 DEFINE_double(relative_tolerance, 1e-4,
               "Stop when the cost falls by less than this fraction over --patience iterations.");
@@ -286,11 +289,22 @@ StatusOr<std::unique_ptr<RunInputs>> LoadInputs() {
   StatusOr<Body> body = ObtainSceneBody(in->scene, FLAGS_body);
   if (!body.ok()) return body.status();
   in->body = std::move(body).value();
+  SceneDragOptions drag_options;
+  StatusOr<DragSum> drag_sum = ParseDragSum(FLAGS_drag);
+  if (!drag_sum.ok()) return Status::Error("--drag: " + drag_sum.status().message());
+  drag_options.sum = drag_sum.value();
   StatusOr<std::unique_ptr<ScenePlan>> scene_plan =
-      BuildScenePlan(in->scene, in->body, model_kind.value(), ImportObstacleMesh);
+      BuildScenePlan(in->scene, in->body, model_kind.value(), ImportObstacleMesh, drag_options);
   if (!scene_plan.ok()) return scene_plan.status();
   in->scene_plan = std::move(scene_plan).value();
   const PlanProblem& plan = in->scene_plan->plan;
+  if (const FluidDrag* drag = in->scene_plan->drag.get()) {
+    std::printf("drag: %d surface patches (%s)", drag->num_patches(), FLAGS_drag.c_str());
+    if (const auto& set = in->scene_plan->drag_cubature)
+      std::printf(", %.2f%% of all, training error %.1f%%, held-out error %.1f%%",
+                  100 * set->fraction, 100 * set->train_error, 100 * set->heldout_error);
+    std::printf("\n");
+  }
   std::printf("body: %d vertices, %d tets, %.3f kg, r = %d (%s model), %zu contact candidates, "
               "%zu kinetic vertices; horizon %d frames x %.3f s\n",
               in->body.mesh.num_vertices(), in->body.mesh.num_tets(), plan.model->total_mass(),

@@ -58,6 +58,11 @@ class RsModel final : public ReducedModel {
                         Derivatives derivatives, VertexEvaluation* out) const override;
   double Potential(const Eigen::VectorXd& p, Eigen::VectorXd* gradient,
                    Eigen::MatrixXd* hessian) const override;
+  // The reconstruction's contraction (RsFastPath contracts before differentiating twice).
+  Eigen::MatrixXd ContractShapeHessians(const Eigen::VectorXd& p, const std::vector<int>& vertices,
+                                        const Eigen::Matrix3Xd& body_weights) const override {
+    return reconstruction_->ContractShapeHessians(p.head(num_modes()), vertices, body_weights);
+  }
 
   const RsReconstruction& reconstruction() const { return *reconstruction_; }
   const Eigen::MatrixXd& rs_stiffness() const { return stiffness_; }  // r × r K_RS.
