@@ -53,11 +53,14 @@ StatusOr<QcqpProblem> ContactForceStep::BuildFrame(const Trajectory& frames,
         plan.weights.env * nearest->signed_distance * nearest->signed_distance +
         plan.weights.shuffle * tangential.squaredNorm() / (plan.time_step * plan.time_step));
   }
-  Eigen::MatrixXd hessian = 2.0 * b.transpose() * b;
-  hessian.diagonal() += 2.0 * penalty;
-  hessian.diagonal().array() += kRelativeRegularization * hessian.diagonal().maxCoeff() + 1e-300;
+  // H = 2 BᵀB + 2 diag(penalty) + regularization, kept as diagonal plus low rank (F = √2 Bᵀ).
+  Eigen::MatrixXd factor = std::sqrt(2.0) * b.transpose();
+  Eigen::VectorXd diagonal = 2.0 * penalty;
+  const double largest = (diagonal + factor.rowwise().squaredNorm()).maxCoeff();
+  diagonal.array() += kRelativeRegularization * largest + 1e-300;
   Eigen::VectorXd gradient = -2.0 * b.transpose() * r0;
-  return QcqpProblem::Create(std::move(hessian), std::move(gradient), std::move(normals),
+  return QcqpProblem::Create(QcqpHessian::LowRank(std::move(diagonal), std::move(factor)),
+                             std::move(gradient), std::move(normals),
                              Eigen::VectorXd::Constant(k, plan.friction));
 }
 

@@ -324,7 +324,7 @@ bool ForwardSimulator::SolveContactForces(const ContactProgram& program,
   const double objective_scale = program.delassus.diagonal().mean();
   CHECK_GT(objective_scale, 0.0);
   StatusOr<QcqpProblem> problem =
-      QcqpProblem::Create(program.delassus / objective_scale, program.shifted / objective_scale,
+      QcqpProblem::Create(QcqpHessian::Dense(program.delassus / objective_scale), program.shifted / objective_scale,
                           program.normals, Eigen::VectorXd::Constant(k, options_.friction));
   CHECK(problem.ok()) << problem.status().message();
   StatusOr<QcqpResult> solved =

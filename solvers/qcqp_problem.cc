@@ -11,8 +11,6 @@ namespace {
 
 // Normals are unit to this accuracy; a looser vector means the caller forgot to normalize.
 constexpr double kUnitNormalTolerance = 1e-9;
-// Relative asymmetry of H accepted as rounding (H is typically assembled as JᵀJ sums).
-constexpr double kSymmetryTolerance = 1e-12;
 
 Status Error(const std::string& field, const std::string& detail) {
   return Status::Error("QcqpProblem." + field + ": " + detail);
@@ -24,27 +22,19 @@ std::string Shape(const Eigen::MatrixXd& m) {
   return s.str();
 }
 
-Status ValidateObjective(const Eigen::MatrixXd& hessian, const Eigen::VectorXd& gradient,
+Status ValidateObjective(const QcqpHessian& hessian, const Eigen::VectorXd& gradient,
                          int num_variables) {
-  if (hessian.rows() != num_variables || hessian.cols() != num_variables)
-    return Error("hessian", "is " + Shape(hessian) +
-                                ", expected 3k x 3k = " + std::to_string(num_variables) + " x " +
-                                std::to_string(num_variables));
+  if (Status s = hessian.Validate(num_variables, "QcqpProblem.hessian"); !s.ok()) return s;
   if (gradient.size() != num_variables)
     return Error("gradient", "has " + std::to_string(gradient.size()) +
                                  " entries, expected 3k = " + std::to_string(num_variables));
-  if (!hessian.allFinite()) return Error("hessian", "has a non-finite entry");
   if (!gradient.allFinite()) return Error("gradient", "has a non-finite entry");
-  if (num_variables == 0) return Status::Ok();
-  const double asymmetry = (hessian - hessian.transpose()).cwiseAbs().maxCoeff();
-  if (asymmetry > kSymmetryTolerance * std::max(1.0, hessian.cwiseAbs().maxCoeff()))
-    return Error("hessian", "is not symmetric (max |H - H^T| = " + std::to_string(asymmetry) + ")");
   return Status::Ok();
 }
 
 }  // namespace
 
-StatusOr<QcqpProblem> QcqpProblem::Create(Eigen::MatrixXd hessian, Eigen::VectorXd gradient,
+StatusOr<QcqpProblem> QcqpProblem::Create(QcqpHessian hessian, Eigen::VectorXd gradient,
                                           Eigen::Matrix3Xd normals, Eigen::VectorXd friction,
                                           Eigen::MatrixXd linear_rows,
                                           Eigen::VectorXd linear_bounds) {
@@ -93,7 +83,7 @@ StatusOr<QcqpProblem> QcqpProblem::Create(Eigen::MatrixXd hessian, Eigen::Vector
   return problem;
 }
 
-Status QcqpProblem::UpdateObjective(Eigen::MatrixXd hessian, Eigen::VectorXd gradient) {
+Status QcqpProblem::UpdateObjective(QcqpHessian hessian, Eigen::VectorXd gradient) {
   if (Status s = ValidateObjective(hessian, gradient, num_variables()); !s.ok()) return s;
   hessian_ = std::move(hessian);
   gradient_ = std::move(gradient);
@@ -111,7 +101,7 @@ Eigen::Matrix3d QcqpProblem::ContactFrame(int contact) const {
 
 double QcqpProblem::Objective(const Eigen::VectorXd& forces) const {
   CHECK_EQ(forces.size(), num_variables());
-  return 0.5 * forces.dot(hessian_ * forces) + gradient_.dot(forces);
+  return 0.5 * forces.dot(hessian_.Times(forces)) + gradient_.dot(forces);
 }
 
 }  // namespace deformplan

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "core/base/status.h"
+#include "solvers/qcqp_hessian.h"
 
 namespace deformplan {
 
@@ -15,25 +16,26 @@ namespace deformplan {
 // n_j is the unit environment normal at contact j and μ_j > 0 its friction coefficient; μ = 0
 // (frictionless) is rejected because that cone has no interior for an interior-point method.
 // H must be symmetric positive semidefinite (symmetry is checked, definiteness is not: an
-// indefinite H ends in kNumericalError or a wrong certificate). Immutable except through
+// indefinite H ends in kNumericalError or a wrong certificate); it is dense or, when the caller
+// has it in that form, diagonal plus low rank (QcqpHessian), which the solver exploits. Immutable except through
 // UpdateObjective, which the outer optimizer calls when only H and g change between iterations.
 class QcqpProblem {
  public:
   // hessian: 3k × 3k H; gradient: 3k g; normals: 3 × k unit n_j; friction: k μ_j;
   // linear_rows: m × 3k A and linear_bounds: m b (both may be empty). Errors name the field.
-  static StatusOr<QcqpProblem> Create(Eigen::MatrixXd hessian, Eigen::VectorXd gradient,
+  static StatusOr<QcqpProblem> Create(QcqpHessian hessian, Eigen::VectorXd gradient,
                                       Eigen::Matrix3Xd normals, Eigen::VectorXd friction,
                                       Eigen::MatrixXd linear_rows = Eigen::MatrixXd(),
                                       Eigen::VectorXd linear_bounds = Eigen::VectorXd());
 
   // Replaces H and g (same sizes and checks as Create); contacts and constraints are kept.
-  Status UpdateObjective(Eigen::MatrixXd hessian, Eigen::VectorXd gradient);
+  Status UpdateObjective(QcqpHessian hessian, Eigen::VectorXd gradient);
 
   int num_contacts() const { return static_cast<int>(normals_.cols()); }
   int num_variables() const { return 3 * num_contacts(); }
   int num_linear_constraints() const { return static_cast<int>(linear_rows_.rows()); }
 
-  const Eigen::MatrixXd& hessian() const { return hessian_; }
+  const QcqpHessian& hessian() const { return hessian_; }
   const Eigen::VectorXd& gradient() const { return gradient_; }
   const Eigen::Matrix3Xd& normals() const { return normals_; }
   const Eigen::VectorXd& friction() const { return friction_; }
@@ -48,7 +50,7 @@ class QcqpProblem {
  private:
   QcqpProblem() = default;
 
-  Eigen::MatrixXd hessian_;        // 3k × 3k
+  QcqpHessian hessian_;            // 3k × 3k
   Eigen::VectorXd gradient_;       // 3k
   Eigen::Matrix3Xd normals_;       // 3 × k
   Eigen::VectorXd friction_;       // k

@@ -109,7 +109,7 @@ class InteriorPointMethod {
 
   Residuals ComputeResiduals() const {
     Residuals r;
-    r.px = problem_.hessian() * it_.x;
+    r.px = problem_.hessian().Times(it_.x);
     r.gtz = program_.ApplyGTranspose(it_.z);
     r.gx = program_.ApplyG(it_.x);
     r.xpx = it_.x.dot(r.px);
@@ -264,9 +264,9 @@ class InteriorPointMethod {
     result.objective = problem_.Objective(result.forces);
     const Eigen::VectorXd slack = it_.s / t;
     result.primal_residual = InfNorm(program_.ApplyG(result.forces) + slack - program_.h());
-    result.dual_residual = InfNorm(problem_.hessian() * result.forces + problem_.gradient() +
+    result.dual_residual = InfNorm(problem_.hessian().Times(result.forces) + problem_.gradient() +
                                    program_.ApplyGTranspose(result.conic_duals));
-    const double dual_objective = -0.5 * result.forces.dot(problem_.hessian() * result.forces) -
+    const double dual_objective = -0.5 * result.forces.dot(problem_.hessian().Times(result.forces)) -
                                   program_.h().dot(result.conic_duals);
     result.duality_gap = std::abs(result.objective - dual_objective);
     return result;

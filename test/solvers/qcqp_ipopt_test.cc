@@ -71,7 +71,7 @@ class FrictionConeNlp : public Ipopt::TNLP {
 
   bool eval_grad_f(Index n, const Number* x, bool, Number* grad_f) override {
     Eigen::Map<Eigen::VectorXd>(grad_f, n) =
-        problem_.hessian() * Eigen::Map<const Eigen::VectorXd>(x, n) + problem_.gradient();
+        problem_.hessian().Times(Eigen::Map<const Eigen::VectorXd>(x, n)) + problem_.gradient();
     return true;
   }
 
@@ -123,7 +123,7 @@ class FrictionConeNlp : public Ipopt::TNLP {
               Index, Index* i_row, Index* j_col, Number* values) override {
     Eigen::MatrixXd hessian;
     if (values != nullptr) {
-      hessian = obj_factor * problem_.hessian();
+      hessian = obj_factor * problem_.hessian().ToDense();
       for (int j = 0; j < problem_.num_contacts(); ++j)
         hessian.block<3, 3>(3 * j, 3 * j) += 2 * lambda[2 * j + 1] * ConeQuadric(j);
     }

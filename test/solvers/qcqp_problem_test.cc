@@ -20,7 +20,7 @@ struct Inputs {
 
   Inputs() { normals.row(2).setOnes(); }
   StatusOr<QcqpProblem> Create() const {
-    return QcqpProblem::Create(hessian, gradient, normals, friction, linear_rows, linear_bounds);
+    return QcqpProblem::Create(QcqpHessian::Dense(hessian), gradient, normals, friction, linear_rows, linear_bounds);
   }
 };
 
@@ -116,13 +116,15 @@ TEST(QcqpProblem, UpdateObjectiveChecksSizesAndKeepsTheOldDataOnError) {
   StatusOr<QcqpProblem> problem = Inputs().Create();
   ASSERT_TRUE(problem.ok());
   const Status bad =
-      problem.value().UpdateObjective(Eigen::MatrixXd::Identity(3, 3), Eigen::VectorXd::Zero(3));
+      problem.value().UpdateObjective(QcqpHessian::Dense(Eigen::MatrixXd::Identity(3, 3)),
+                                      Eigen::VectorXd::Zero(3));
   EXPECT_FALSE(bad.ok());
-  EXPECT_EQ(problem.value().hessian().rows(), 6);
+  EXPECT_EQ(problem.value().hessian().size(), 6);
   ASSERT_TRUE(problem.value()
-                  .UpdateObjective(2 * Eigen::MatrixXd::Identity(6, 6), Eigen::VectorXd::Zero(6))
+                  .UpdateObjective(QcqpHessian::Dense(2 * Eigen::MatrixXd::Identity(6, 6)),
+                                   Eigen::VectorXd::Zero(6))
                   .ok());
-  EXPECT_EQ(problem.value().hessian()(0, 0), 2);
+  EXPECT_EQ(problem.value().hessian().dense()(0, 0), 2);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "solvers/qcqp_kkt.h"
 #include "solvers/qcqp_problem.h"
 #include "solvers/qcqp_settings.h"
 #include "test/testing/contact_test_problems.h"
@@ -97,7 +98,7 @@ TEST(QcqpSolver, ForcePushedFarBeyondTheBoundaryLandsOnIt) {
 // {|w_t| ≤ w_n / μ}, complementarity w_jᵀ f_j = 0, y ≥ 0 and y_i (b − A f)_i = 0.
 void ExpectKktConditions(const QcqpProblem& problem, const QcqpResult& result, double tolerance) {
   const Eigen::VectorXd& f = result.forces;
-  Eigen::VectorXd stationarity = problem.hessian() * f + problem.gradient();
+  Eigen::VectorXd stationarity = problem.hessian().Times(f) + problem.gradient();
   for (int j = 0; j < problem.num_contacts(); ++j) {
     const Eigen::Vector3d n = problem.normals().col(j), fj = f.segment<3>(3 * j);
     const Eigen::Vector3d wj = result.contact_duals.col(j);
@@ -138,7 +139,7 @@ QcqpProblem BoundedContact(double f_max) {
   rows << 0, 0, 1,  // n·f ≤ f_max
       -1, 0, 0;     // −f_x ≤ −3
   const Eigen::Vector2d bounds(f_max, -3);
-  return QcqpProblem::Create(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, -20),
+  return QcqpProblem::Create(QcqpHessian::Dense(Eigen::Matrix3d::Identity()), Eigen::Vector3d(0, 0, -20),
                              Eigen::Vector3d::UnitZ(), Eigen::VectorXd::Constant(1, 0.5), rows,
                              bounds)
       .value();
@@ -166,7 +167,7 @@ TEST(QcqpSolver, SemidefiniteHessianWithADescentRayIsDualInfeasible) {
   Eigen::Matrix3d hessian = Eigen::Matrix3d::Zero();
   hessian(0, 0) = 1;
   const QcqpProblem problem =
-      QcqpProblem::Create(hessian, Eigen::Vector3d(0.1, 0, -1), Eigen::Vector3d::UnitZ(),
+      QcqpProblem::Create(QcqpHessian::Dense(hessian), Eigen::Vector3d(0.1, 0, -1), Eigen::Vector3d::UnitZ(),
                           Eigen::VectorXd::Constant(1, 0.5))
           .value();
   EXPECT_EQ(SolveOrDie(problem).status, QcqpStatus::kDualInfeasible);
@@ -177,7 +178,7 @@ TEST(QcqpSolver, SemidefiniteHessianWithABoundedOptimumIsSolved) {
   Eigen::Matrix3d hessian = Eigen::Matrix3d::Zero();
   hessian(0, 0) = 1;
   const QcqpProblem problem =
-      QcqpProblem::Create(hessian, Eigen::Vector3d(0.1, 0, 1), Eigen::Vector3d::UnitZ(),
+      QcqpProblem::Create(QcqpHessian::Dense(hessian), Eigen::Vector3d(0.1, 0, 1), Eigen::Vector3d::UnitZ(),
                           Eigen::VectorXd::Constant(1, 0.5))
           .value();
   const QcqpResult result = SolveOrDie(problem);
@@ -215,6 +216,73 @@ TEST(QcqpSolver, WarmStartFromThePreviousOuterIterationSavesIterations) {
   }
   LOG(INFO) << "iterations over 8 frames: cold " << cold_total << ", warm " << warm_total;
   EXPECT_LE(warm_total, 0.7 * cold_total);
+}
+
+// The Woodbury path (H = D + F Fᵀ with few columns) reaches the solution of the same problem
+// with H formed densely, cold and warm, with and without binding linear rows.
+TEST(QcqpSolver, LowRankHessianReachesTheDenseSolution) {
+  std::mt19937 rng(17);
+  std::normal_distribution<double> normal;
+  QcqpSettings settings;
+  settings.feasibility_tolerance = 1e-12;
+  settings.gap_tolerance = 1e-12;
+  for (const int k : {1, 3, 8, 20}) {
+    for (const int rank : {0, 2, 6}) {
+      for (const bool bounded : {false, true}) {
+        SCOPED_TRACE(testing::Message() << "k " << k << ", rank " << rank << ", bounded "
+                                        << bounded);
+        QcqpProblem low_rank = RandomContactFrame(k, bounded, &rng, rank);
+        EXPECT_EQ(KktSystem::UseLowRank(low_rank), rank < 3 * k);  // per-contact rows only
+        const QcqpResult woodbury = SolveOrDie(low_rank, settings);
+        const QcqpResult dense = SolveOrDie(WithDenseHessian(low_rank), settings);
+        ASSERT_EQ(woodbury.status, QcqpStatus::kSolved) << woodbury.BriefReport();
+        ASSERT_EQ(dense.status, QcqpStatus::kSolved) << dense.BriefReport();
+        // H ≥ 0.01 I, so the optimum is unique; equal objectives (to the gap tolerance) and the
+        // KKT conditions at the Woodbury solution pin it.
+        EXPECT_NEAR(woodbury.objective, dense.objective, 1e-9 * std::abs(dense.objective));
+        ExpectKktConditions(low_rank, woodbury, 1e-7 * std::max(1.0, dense.forces.norm()));
+
+        // A warm start after the objective moved a little (a late outer iteration).
+        const double step = 1e-3 * low_rank.gradient().norm() / std::sqrt(3.0 * k);
+        const Eigen::VectorXd g = low_rank.gradient() + step * Eigen::VectorXd::NullaryExpr(
+                                                                   3 * k, [&] { return normal(rng); });
+        ASSERT_TRUE(low_rank.UpdateObjective(low_rank.hessian(), g).ok());
+        const QcqpWarmStart warm_start = QcqpWarmStart::FromResult(woodbury);
+        const QcqpResult warm = SolveOrDie(low_rank, settings, &warm_start);
+        const QcqpResult cold = SolveOrDie(WithDenseHessian(low_rank), settings);
+        ASSERT_EQ(warm.status, QcqpStatus::kSolved) << warm.BriefReport();
+        EXPECT_NEAR(warm.objective, cold.objective, 1e-9 * std::abs(cold.objective));
+      }
+    }
+  }
+}
+
+TEST(QcqpSolver, LowRankHessianWithACouplingRowTakesTheDensePath) {
+  std::mt19937 rng(19);
+  const QcqpProblem frame = RandomContactFrame(4, false, &rng, 2);
+  // Σ_j n_jᵀ f_j ≤ 10: one row over every contact's normal force.
+  Eigen::MatrixXd rows(1, 12);
+  for (int j = 0; j < 4; ++j) rows.block<1, 3>(0, 3 * j) = frame.normals().col(j).transpose();
+  const QcqpProblem coupled = QcqpProblem::Create(frame.hessian(), frame.gradient(),
+                                                  frame.normals(), frame.friction(), rows,
+                                                  Eigen::VectorXd::Constant(1, 10))
+                                  .value();
+  EXPECT_FALSE(KktSystem::UseLowRank(coupled));
+  const QcqpResult result = SolveOrDie(coupled);
+  ASSERT_EQ(result.status, QcqpStatus::kSolved) << result.BriefReport();
+  EXPECT_NEAR((rows * result.forces)(0), 10, 1e-6);  // the bound binds
+  ExpectKktConditions(coupled, result, 1e-6);
+}
+
+TEST(QcqpSolver, LowRankSemidefiniteHessianStillCertifiesUnboundedness) {
+  // H = diag(1, 0, 0) with no low-rank columns, g pushing into the cone: unbounded, as with
+  // the dense form (SemidefiniteHessianWithADescentRayIsDualInfeasible).
+  const QcqpProblem problem =
+      QcqpProblem::Create(QcqpHessian::LowRank(Eigen::Vector3d(1, 0, 0), Eigen::MatrixXd(3, 0)),
+                          Eigen::Vector3d(0.1, 0, -1), Eigen::Vector3d::UnitZ(),
+                          Eigen::VectorXd::Constant(1, 0.5))
+          .value();
+  EXPECT_EQ(SolveOrDie(problem).status, QcqpStatus::kDualInfeasible);
 }
 
 TEST(QcqpSolver, RejectsAWarmStartOfTheWrongSize) {

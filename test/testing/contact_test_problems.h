@@ -30,15 +30,17 @@ inline QcqpProblem OneContactProblem(const Eigen::Vector3d& f_desired,
                                      Eigen::MatrixXd linear_rows = Eigen::MatrixXd(),
                                      Eigen::VectorXd linear_bounds = Eigen::VectorXd()) {
   const double weight = 1 / (mass * mass);
-  return QcqpProblem::Create(weight * Eigen::Matrix3d::Identity(), -weight * f_desired, normal,
+  return QcqpProblem::Create(QcqpHessian::Dense(weight * Eigen::Matrix3d::Identity()), -weight * f_desired, normal,
                              Eigen::VectorXd::Constant(1, mu), linear_rows, linear_bounds)
       .value();
 }
 
-// k contacts with tilted normals and μ ∈ [0.3, 0.9], H = BᵀB with B random (3k × 3k), g = −H f°
-// with f° a target that loads every contact and lies outside about half of the cones; with
-// `bounded`, an upper bound on each normal force below its target, so those rows bind.
-inline QcqpProblem RandomContactFrame(int k, bool bounded, std::mt19937* rng) {
+// k contacts with tilted normals and μ ∈ [0.3, 0.9], g = −H f° with f° a target that loads every
+// contact and lies outside about half of the cones; with `bounded`, an upper bound on each
+// normal force below its target, so those rows bind. rank < 0: H = BᵀB with B random
+// (3k × 3k), dense. rank ≥ 0: H = D + F Fᵀ with F random 3k × rank and D a random diagonal in
+// [0.01, 0.1] (the planner's form), low-rank.
+inline QcqpProblem RandomContactFrame(int k, bool bounded, std::mt19937* rng, int rank = -1) {
   std::uniform_real_distribution<double> uniform(-1, 1);
   const auto random_matrix = [&](int rows, int cols) {
     return Eigen::MatrixXd::NullaryExpr(rows, cols, [&]() { return uniform(*rng); }).eval();
@@ -61,9 +63,24 @@ inline QcqpProblem RandomContactFrame(int k, bool bounded, std::mt19937* rng) {
       bounds[j] = 0.8 * normal_force;
     }
   }
-  const Eigen::MatrixXd b = random_matrix(3 * k, 3 * k);
-  const Eigen::MatrixXd hessian = b.transpose() * b;
-  return QcqpProblem::Create(hessian, -hessian * target, normals, mu, rows, bounds).value();
+  QcqpHessian hessian = QcqpHessian::Dense(Eigen::MatrixXd());
+  if (rank < 0) {
+    const Eigen::MatrixXd b = random_matrix(3 * k, 3 * k);
+    hessian = QcqpHessian::Dense(b.transpose() * b);
+  } else {
+    const Eigen::VectorXd diagonal = (random_matrix(3 * k, 1).array() * 0.045 + 0.055).matrix();
+    hessian = QcqpHessian::LowRank(diagonal, random_matrix(3 * k, rank));
+  }
+  const Eigen::VectorXd gradient = -hessian.Times(target);
+  return QcqpProblem::Create(std::move(hessian), gradient, normals, mu, rows, bounds).value();
+}
+
+// The same problem with H formed densely.
+inline QcqpProblem WithDenseHessian(const QcqpProblem& problem) {
+  return QcqpProblem::Create(QcqpHessian::Dense(problem.hessian().ToDense()), problem.gradient(),
+                             problem.normals(), problem.friction(), problem.linear_rows(),
+                             problem.linear_bounds())
+      .value();
 }
 
 }  // namespace deformplan
