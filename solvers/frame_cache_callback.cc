@@ -27,8 +27,8 @@ void FrameCacheCallback::PrepareForEvaluation(bool evaluate_jacobians,
   std::vector<const double*> columns(frames_->cols());
   for (Eigen::Index i = 0; i < frames_->cols(); ++i) columns[i] = frames_->col(i).data();
   if (cache_->Holds(columns) && (holds_jacobian_orders_ || !evaluate_jacobians)) return;
-  cache_->Update(columns, evaluate_jacobians ? requests_ : lower_requests_);
-  holds_jacobian_orders_ = evaluate_jacobians;
+  cache_->Update(columns, requests_);
+  holds_jacobian_orders_ = true;
 }
 
 }  // namespace deformplan
