@@ -56,16 +56,16 @@ SecondOrderFactors MakeSecondOrderFactors(const RotationJet& rotation,
   return f;
 }
 
-// B_ωᵀ W B_ω + B_ωᵀ X B_σ + (B_ωᵀ X B_σ)ᵀ (r × r).
-Eigen::MatrixXd AssembleSecondOrder(const RsElementMap& map, const Eigen::Matrix3d& w,
-                                    const Eigen::Matrix<double, 3, 6>& x) {
+// *out += B_ωᵀ W B_ω + B_ωᵀ X B_σ + (B_ωᵀ X B_σ)ᵀ (r × r).
+void AccumulateSecondOrder(const RsElementMap& map, const Eigen::Matrix3d& w,
+                           const Eigen::Matrix<double, 3, 6>& x, Eigen::MatrixXd* out) {
   const auto b_rotation = map.topRows<3>();
   const auto b_stretch = map.bottomRows<6>();
   const Eigen::Matrix<double, 3, Eigen::Dynamic> x_b = x * b_stretch;
-  const Eigen::Matrix<double, 3, Eigen::Dynamic> w_b = w * b_rotation;
-  Eigen::MatrixXd hessian = b_rotation.transpose() * (w_b + x_b);
-  hessian.noalias() += x_b.transpose() * b_rotation;
-  return hessian;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> w_b = x_b;
+  w_b.noalias() += w * b_rotation;
+  out->noalias() += b_rotation.transpose() * w_b;
+  out->noalias() += x_b.transpose() * b_rotation;
 }
 
 }  // namespace
@@ -123,28 +123,41 @@ void EvaluateRsElement(const RsElementMap& map, const Eigen::VectorXd& u, Deriva
 
   const SecondOrderFactors factors = MakeSecondOrderFactors(rotation, stretch);
   jet->second.resize(9, PackedSymmetricSize(r));
+  Eigen::MatrixXd hessian(r, r);
   for (int c = 0; c < 9; ++c) {
-    const Eigen::MatrixXd hessian = AssembleSecondOrder(map, factors.w[c], factors.x[c]);
+    hessian.setZero();
+    AccumulateSecondOrder(map, factors.w[c], factors.x[c], &hessian);
     for (int j = 0; j < r; ++j)
       for (int i = 0; i <= j; ++i) jet->second(c, PackedSymmetricIndex(i, j)) = hessian(i, j);
   }
 }
 
-Eigen::MatrixXd ContractRsElementHessian(const RsElementMap& map, const Eigen::VectorXd& u,
-                                         const Eigen::Matrix<double, 9, 1>& coefficients) {
+void AccumulateContractedRsElementHessian(const RsElementMap& map, const Eigen::VectorXd& u,
+                                         const Eigen::Matrix<double, 9, 1>& coefficients,
+                                         Eigen::MatrixXd* out) {
   CHECK_EQ(u.size(), map.cols());
+  CHECK(out->rows() == map.cols() && out->cols() == map.cols());
   const Eigen::Matrix<double, 9, 1> y = map * u;
   RotationJet rotation;
   EvaluateRotation(y.head<3>(), 2, &rotation);
   const Eigen::Matrix3d stretch = Eigen::Matrix3d::Identity() + StretchMatrix(y.tail<6>());
-  const SecondOrderFactors factors = MakeSecondOrderFactors(rotation, stretch);
-  Eigen::Matrix3d w = Eigen::Matrix3d::Zero();
-  Eigen::Matrix<double, 3, 6> x = Eigen::Matrix<double, 3, 6>::Zero();
-  for (int c = 0; c < 9; ++c) {
-    w += coefficients[c] * factors.w[c];
-    x += coefficients[c] * factors.x[c];
+  // The coefficients as the 3 × 3 C with vec C = coefficients. Contracting first,
+  //   W_kl = Σ_c C_c ∂²F̃_c/∂ω_k∂ω_l = ⟨C, ∂²R/∂ω_k∂ω_l (I + S)⟩ = ⟨C (I + S), ∂²R/∂ω_k∂ω_l⟩,
+  //   X_km = ⟨C, ∂R/∂ω_k ∂S/∂σ_m⟩ = ⟨∂R/∂ω_kᵀ C, ∂S/∂σ_m⟩ (I + S symmetric),
+  // costs 3 × 3 products instead of the 9 factors MakeSecondOrderFactors forms.
+  const Eigen::Map<const Eigen::Matrix3d> c(coefficients.data());
+  const Eigen::Matrix3d c_stretch = c * stretch;
+  Eigen::Matrix3d w;
+  Eigen::Matrix<double, 3, 6> x;
+  for (int k = 0; k < 3; ++k) {
+    for (int l = 0; l < 3; ++l) w(k, l) = rotation.second[k][l].cwiseProduct(c_stretch).sum();
+    const Eigen::Matrix3d a = rotation.first[k].transpose() * c;
+    for (int m = 0; m < 6; ++m) {
+      const int i = kStretchPairs[m][0], j = kStretchPairs[m][1];
+      x(k, m) = i == j ? a(i, i) : a(i, j) + a(j, i);  // ⟨A, ∂S/∂σ_m⟩
+    }
   }
-  return AssembleSecondOrder(map, w, x);
+  AccumulateSecondOrder(map, w, x, out);
 }
 
 Eigen::MatrixXd RsStiffness(const FemModel& fem, const Eigen::MatrixXd& basis) {

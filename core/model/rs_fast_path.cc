@@ -197,7 +197,7 @@ Eigen::MatrixXd RsFastPath::ContractShapeHessians(const Eigen::VectorXd& u,
   const Eigen::VectorXd coefficients = stacked_projection_.transpose() * nu;
   Eigen::MatrixXd out = Eigen::MatrixXd::Zero(r, r);
   for (size_t k = 0; k < elements_.size(); ++k)
-    out += ContractRsElementHessian(maps_[k], u, coefficients.segment<9>(9 * k));
+    AccumulateContractedRsElementHessian(maps_[k], u, coefficients.segment<9>(9 * k), &out);
   return out;
 }
 

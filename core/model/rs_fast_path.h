@@ -54,7 +54,7 @@ class RsFastPath final : public RsReconstruction {
   // Contracts before differentiating twice: with x̂_j = X_j + U_j z, Σ_j λ_jᵀ ∂²x̂_j/∂u² =
   // νᵀ ∂²z/∂u² with ν = Σ_j U_jᵀ λ_j, and νᵀ (UᵀLU)⁻¹ Σ_e w_e P_eᵀ ∂²vec F̃_e/∂u² is a sum of
   // 9-vectors times the element Hessians, each contracted before it is formed
-  // (ContractRsElementHessian): O(|T| r²) instead of O(|T| 9 m r² + K m r²).
+  // (AccumulateContractedRsElementHessian): O(|T| r²) instead of O(|T| 9 m r² + K m r²).
   Eigen::MatrixXd ContractShapeHessians(const Eigen::VectorXd& u, const std::vector<int>& vertices,
                                         const Eigen::Matrix3Xd& weights) const override;
 
