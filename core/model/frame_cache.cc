@@ -10,13 +10,21 @@ namespace {
 
 int Order(Derivatives d) { return static_cast<int>(d); }
 
-// FNV-1a over the bytes of p: equal vectors hash equally (−0 and +0 differ, which only costs
-// a miss).
+// FNV-1a over the 64-bit words of p (not its bytes: every term's lookup hashes a
+// configuration, and per byte that was 3% of a P-step), each word first scrambled by
+// SplitMix64's finalizer so that nearby doubles spread. Equal vectors hash equally (−0 and +0
+// differ, which only costs a miss).
 uint64_t HashConfiguration(const double* p, int n) {
   uint64_t hash = 14695981039346656037ull;
-  const auto* bytes = reinterpret_cast<const unsigned char*>(p);
-  for (size_t b = 0; b < n * sizeof(double); ++b) {
-    hash ^= bytes[b];
+  for (int i = 0; i < n; ++i) {
+    uint64_t word;
+    std::memcpy(&word, p + i, sizeof word);
+    word ^= word >> 30;
+    word *= 0xbf58476d1ce4e5b9ull;
+    word ^= word >> 27;
+    word *= 0x94d049bb133111ebull;
+    word ^= word >> 31;
+    hash ^= word;
     hash *= 1099511628211ull;
   }
   return hash;
