@@ -44,6 +44,7 @@ deformplan_core_add(scene DEPENDS base math mesh fem world PUBLIC nlohmann_json:
 deformplan_core_add(render DEPENDS base mesh world PUBLIC TBB::tbb PRIVATE PNG::PNG)
 deformplan_core_add(export DEPENDS base mesh model world body
                     PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+deformplan_core_add(study DEPENDS base scene)
 
 if(TARGET SuiteSparse::CHOLMOD)
   target_compile_definitions(deformplan_core_math PRIVATE DEFORMPLAN_HAVE_CHOLMOD)
@@ -59,7 +60,7 @@ target_link_libraries(deformplan_core INTERFACE
   deformplan_core_base deformplan_core_math deformplan_core_control deformplan_core_mesh
   deformplan_core_fem deformplan_core_model deformplan_core_world deformplan_core_cubature
   deformplan_core_body deformplan_core_scene deformplan_core_export
-  deformplan_core_render deformplan_core_plot)
+  deformplan_core_render deformplan_core_plot deformplan_core_study)
 
 # The allowed include directions, written for test/layering_test.cc: one line per layer,
 # "<folder>: <folders it may include>". Top-level folders first, then core's sub-folders.

@@ -43,7 +43,7 @@ endfunction()
 
 # Core's tests link the whole of core (fixtures in test/testing/ build bodies end to end) and
 # Ceres, which the derivative checker of test/testing/ uses.
-foreach(folder base math control mesh fem model world cubature body scene export render plot)
+foreach(folder base math control mesh fem model world cubature body scene export render plot study)
   deformplan_add_tests(core/${folder} deformplan_core Ceres::ceres)
 endforeach()
 # fluid_drag_test checks the drag's Jacobians with Ceres' cost-function fixture

@@ -10,8 +10,11 @@
 // iteration's time inside L-BFGS, and contacts_added / contacts_removed are set on the first
 // iteration after a contact-set update (which restarts L-BFGS).
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -375,7 +378,21 @@ Status WriteOutputs(const RunInputs& in, const RunStatus& run_status, const Plan
   return WriteFilesAtomically(files);
 }
 
+// Test hook for studies (core/study/run_executor.h passes it to one run): with
+// DEFORMPLAN_TEST_FAULT=abort the run aborts, with =hang it sleeps until it is killed, so that
+// a sweep's failure and deadline handling is tested on real optimizer processes.
+void InjectTestFault() {
+  const char* fault = std::getenv("DEFORMPLAN_TEST_FAULT");
+  if (fault == nullptr) return;
+  const std::string name = fault;
+  if (name == "abort") std::abort();
+  if (name == "hang")
+    for (;;) ::pause();
+  LOG(FATAL) << "DEFORMPLAN_TEST_FAULT=" << name << " is not abort or hang";
+}
+
 int Run() {
+  InjectTestFault();
   if (FLAGS_helpscene) {
     std::cout << SceneSchemaHelp();
     return 0;

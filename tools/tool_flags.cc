@@ -41,7 +41,8 @@ std::string ToolHelp(const std::string& usage, const char* source_file) {
   return help.str();
 }
 
-void InitTool(const std::string& usage, const char* source_file, int* argc, char*** argv) {
+void InitTool(const std::string& usage, const char* source_file, int* argc, char*** argv,
+              int max_positional) {
   FLAGS_logtostderr = true;
   gflags::SetUsageMessage(usage);
   // -h is gflags' short form too; both get the tool's own list.
@@ -54,9 +55,9 @@ void InitTool(const std::string& usage, const char* source_file, int* argc, char
     std::exit(0);
   }
   gflags::HandleCommandLineHelpFlags();
-  // No tool takes positional arguments: a stray word is a mistyped flag, never ignored.
-  if (*argc > 1) {
-    std::cerr << (*argv)[0] << ": unexpected argument '" << (*argv)[1]
+  // A stray word beyond the tool's positional arguments is a mistyped flag, never ignored.
+  if (*argc > 1 + max_positional) {
+    std::cerr << (*argv)[0] << ": unexpected argument '" << (*argv)[1 + max_positional]
               << "' (flags are --name=value; see --help)\n";
     std::exit(1);
   }

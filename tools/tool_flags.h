@@ -13,9 +13,11 @@ std::string ToolHelp(const std::string& usage, const char* source_file);
 
 // Sets glog to log to stderr (before parsing, so --logtostderr=false still wins), parses the
 // flags (removing them from argv), prints ToolHelp to stdout and exits 0 on --help or -h,
-// handles gflags' other help flags (--helpfull, --helpon=…, --version), exits 1 on a
-// positional argument (no tool takes one), then starts glog.
-void InitTool(const std::string& usage, const char* source_file, int* argc, char*** argv);
+// handles gflags' other help flags (--helpfull, --helpon=…, --version), exits 1 on more than
+// `max_positional` positional arguments (most tools take none; deformplan_sweep takes a verb
+// and a path), which are left in argv[1…], then starts glog.
+void InitTool(const std::string& usage, const char* source_file, int* argc, char*** argv,
+              int max_positional = 0);
 
 }  // namespace deformplan
 
