@@ -11,7 +11,8 @@ DEPS=(cmake g++ make pkg-config
       libspectra-dev libtet1.5-dev nlohmann-json3-dev libtinygltf-dev libpng-dev
       chromium  # The report page's browser test (driven by playwright-core, never downloaded).
       libgtest-dev libgmock-dev libbenchmark-dev
-      coinor-libipopt-dev)  # Ipopt: test-only reference solver for the QCQP.
+      coinor-libipopt-dev  # Ipopt: test-only reference solver for the QCQP.
+      slurmctld slurmd slurm-client munge)  # The sweep's test on a private one-node Slurm.
 
 missing=()
 for p in "${DEPS[@]}"; do

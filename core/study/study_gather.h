@@ -1,7 +1,7 @@
 // A study's results side by side: one CSV row per run (its overrides, state, the sweep's wall
-// time of the run (run_wall_seconds) and
-// every scalar of its summary.json, by dotted path), the best ok run by the study's ranking
-// figure, and an SVG table of the runs with the best one marked.
+// time of the run as run_wall_seconds, and every scalar of its summary.json by dotted path),
+// the best ok run by the study's ranking figure, and an SVG table of the runs with the best
+// one marked.
 #ifndef DEFORMPLAN_CORE_STUDY_STUDY_GATHER_H_
 #define DEFORMPLAN_CORE_STUDY_STUDY_GATHER_H_
 

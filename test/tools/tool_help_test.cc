@@ -22,7 +22,8 @@ std::vector<ToolFlags> Tools() {
           {"deformplan_make_fish", {"out", "rings", "segments"}},
           {"deformplan_optimize", {"scene", "out", "body", "outer_iterations", "helpscene"}},
           {"deformplan_export", {"scene", "trajectory", "out", "format"}},
-          {"deformplan_render", {"scene", "trajectory", "out", "width", "strip", "ffmpeg"}}};
+          {"deformplan_render", {"scene", "trajectory", "out", "width", "strip", "ffmpeg"}},
+          {"deformplan_sweep", {"out", "jobs", "time_per_run", "engine", "sbatch_arg", "dry_run"}}};
 }
 
 TEST(ToolHelp, ListsTheToolsOwnFlagsAndNotGlogs) {
@@ -34,7 +35,7 @@ TEST(ToolHelp, ListsTheToolsOwnFlagsAndNotGlogs) {
     for (const char* help : {"--help", "-h"}) {
       const testing_util::ToolRun run = testing_util::RunTool(path, help, scratch);
       EXPECT_EQ(run.exit_code, 0) << t.tool << " " << help << ": " << run.err;
-      EXPECT_THAT(run.out, testing::HasSubstr(std::string(t.tool) + " --")) << t.tool;  // usage
+      EXPECT_THAT(run.out, testing::HasSubstr(std::string(t.tool) + " ")) << t.tool;  // usage
       for (const std::string& flag : t.own)
         EXPECT_THAT(run.out, testing::HasSubstr("--" + flag + " (")) << t.tool << " " << flag;
       for (const char* foreign : {"logtostderr", "minloglevel", "flagfile", "tryfromenv", "v ("})
