@@ -39,7 +39,9 @@ StatusOr<pid_t> StartProcessGroup(const ProcessSpec& spec) {
   CHECK(!spec.argv.empty());
   const int log = ::open(spec.log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (log < 0) return Status::Error(spec.log_path + ": cannot open the run's log: " + std::strerror(errno));
-  const std::vector<char*> argv = CArgv(spec.argv);  // Built before fork: no allocation after.
+  // Built before fork: the child allocates nothing (another thread may hold malloc's lock).
+  const std::vector<char*> argv = CArgv(spec.argv);
+  const std::string exec_failed = spec.argv[0] + ": cannot execute: ";
   const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) {
@@ -56,8 +58,11 @@ StatusOr<pid_t> StartProcessGroup(const ProcessSpec& spec) {
     ::dup2(log, 2);
     for (const std::string& e : spec.env) ::putenv(const_cast<char*>(e.c_str()));
     ::execv(argv[0], argv.data());
-    const std::string why = spec.argv[0] + ": cannot execute: " + std::strerror(errno) + "\n";
-    if (::write(2, why.data(), why.size()) < 0) {}  // Nothing more to do on failure.
+    const char* reason = std::strerror(errno);
+    // Nothing more to do if the log cannot be written.
+    if (::write(2, exec_failed.data(), exec_failed.size()) < 0 ||
+        ::write(2, reason, std::strlen(reason)) < 0 || ::write(2, "\n", 1) < 0) {
+    }
     ::_exit(127);
   }
   ::setpgid(pid, pid);  // Also in the parent: no race with an early EndProcessGroup.

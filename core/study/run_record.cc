@@ -33,6 +33,7 @@ StatusOr<std::optional<Json>> ReadRecord(const std::string& path) {
 const char* ToString(RunState state) {
   switch (state) {
     case RunState::kPending: return "pending";
+    case RunState::kQueued: return "queued";
     case RunState::kRunning: return "running";
     case RunState::kOk: return "ok";
     case RunState::kFailed: return "failed";

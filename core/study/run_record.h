@@ -15,6 +15,7 @@ namespace deformplan {
 
 enum class RunState {
   kPending,  // Never started (or its records were cleared for a retry).
+  kQueued,   // Submitted to Slurm; its array task has not started it yet.
   kRunning,  // Started; its process (or Slurm task) is still alive.
   kOk,       // The optimizer exited 0 and wrote summary.json.
   kFailed,   // Exited non-zero, was killed by a signal, or could not start.

@@ -1,5 +1,6 @@
 #include "core/study/slurm_batch.h"
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <regex>
@@ -165,6 +166,22 @@ StatusOr<std::string> SubmitSlurmBatch(const std::string& dir, int number) {
   const std::string job = match[1];
   if (Status s = WriteFilesAtomically({{BatchFile(dir, number, ".job"), job + "\n"}}); !s.ok()) return s;
   return job;
+}
+
+std::map<int, std::string> SubmittedSlurmTasks(const StudyManifest& m) {
+  std::map<int, std::string> latest;
+  for (int number = 0; number < NextBatchNumber(m.dir); ++number) {
+    StatusOr<std::string> job = ReadWholeFile(BatchFile(m.dir, number, ".job"), 256);
+    if (!job.ok()) continue;  // Written but not submitted (--dry-run), or sbatch failed.
+    std::string id = job.value();
+    while (!id.empty() && std::isspace(static_cast<unsigned char>(id.back()))) id.pop_back();
+    for (int task = 0;; ++task) {
+      StatusOr<std::vector<int>> runs = ReadBatchTask(m, number, task);
+      if (!runs.ok()) break;
+      for (int index : runs.value()) latest[index] = id + "_" + std::to_string(task);
+    }
+  }
+  return latest;
 }
 
 std::optional<std::set<std::string>> LiveSlurmTasks() {

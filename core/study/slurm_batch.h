@@ -7,6 +7,7 @@
 #ifndef DEFORMPLAN_CORE_STUDY_SLURM_BATCH_H_
 #define DEFORMPLAN_CORE_STUDY_SLURM_BATCH_H_
 
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -57,6 +58,11 @@ StatusOr<std::vector<int>> ReadBatchTask(const StudyManifest& manifest, int numb
 
 // Submits the script with `sbatch --parsable` and records the job id in batch_<n>.job.
 StatusOr<std::string> SubmitSlurmBatch(const std::string& dir, int number);
+
+// For every run of a submitted batch (one with batch_<n>.job): the "<array job>_<task>" of the
+// latest batch that holds it. Unreadable batch files are skipped: they only make status
+// less precise.
+std::map<int, std::string> SubmittedSlurmTasks(const StudyManifest& manifest);
 
 // The ids "<array job>_<task>" of every array task squeue lists (pending or running), or
 // nullopt when squeue is missing or fails.

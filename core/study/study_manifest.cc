@@ -35,7 +35,12 @@ std::string ManifestJson(const StudyManifest& m, const std::string& base_scene) 
   for (const StudyRun& run : m.runs) {
     Json overrides = Json::object();
     for (const auto& [key, value] : run.overrides) overrides[key] = Json::parse(value);
-    runs.push_back({{"index", run.index}, {"id", run.id}, {"overrides", overrides}});
+    // The folders relative to the study's, for people and scripts; the loader checks them.
+    runs.push_back({{"index", run.index},
+                    {"id", run.id},
+                    {"scene", "runs/" + run.id + "/scene.json"},
+                    {"out", "runs/" + run.id + "/out"},
+                    {"overrides", overrides}});
   }
   doc["runs"] = runs;
   return doc.dump(2) + "\n";
@@ -70,6 +75,8 @@ StatusOr<StudyManifest> ManifestFromJson(const Json& doc, const std::string& sou
       return bad(at);
     StudyRun run{static_cast<int>(m.runs.size()), r["id"], {}};
     if (run.id.find_first_not_of("0123456789abcdef") != std::string::npos) return bad(at + ".id");
+    if (r.value("scene", "") != "runs/" + run.id + "/scene.json") return bad(at + ".scene");
+    if (r.value("out", "") != "runs/" + run.id + "/out") return bad(at + ".out");
     for (const auto& [key, value] : r["overrides"].items()) run.overrides.emplace_back(key, value.dump());
     m.runs.push_back(std::move(run));
   }

@@ -1,6 +1,6 @@
-// Where every run of a study stands, from its records (and squeue for Slurm-run ones), and
-// which runs each verb may start: run and submit take the pending ones, retry every run
-// without an ok result that is not running.
+// Where every run of a study stands, from its records (and, where squeue answers, the
+// submitted batches' array tasks), and which runs each verb may start: run and submit take
+// the pending ones, retry every run without an ok result that is neither queued nor running.
 #ifndef DEFORMPLAN_CORE_STUDY_STUDY_STATUS_H_
 #define DEFORMPLAN_CORE_STUDY_STUDY_STATUS_H_
 

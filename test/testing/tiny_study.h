@@ -58,6 +58,14 @@ inline std::map<std::string, std::string> OkRunFiles(const std::filesystem::path
   return files;
 }
 
+// How many runs OkRunFiles holds (one result.json each).
+inline int OkRunCount(const std::map<std::string, std::string>& files) {
+  int count = 0;
+  for (const auto& entry : files)
+    count += std::filesystem::path(entry.first).filename() == "result.json";
+  return count;
+}
+
 }  // namespace testing_util
 }  // namespace deformplan
 

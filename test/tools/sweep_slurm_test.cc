@@ -68,11 +68,15 @@ TEST(SweepSlurm, ArrayRecordsAbortAndHangAndRetryResubmitsOnlyThose) {
     ASSERT_EQ(submit.exit_code, 0) << submit.err;
     const std::string job = JobId(submit.out);
     ASSERT_FALSE(job.empty()) << submit.out;
+    // Submitted runs are queued or running until their task ends: never submitted twice.
+    const ToolRun twice = RunTool(sweep, "submit " + study.string() + submit_flags, dir);
+    EXPECT_THAT(twice.out, HasSubstr("nothing to submit")) << twice.out << twice.err;
     ASSERT_TRUE(WaitForJob(job, dir, 90)) << slurm.Log("slurmctld.log");
     const ToolRun status = RunTool(sweep, "status " + study.string(), dir);
     EXPECT_THAT(status.out, HasSubstr("\n4 ok, 1 failed, 1 timeout\n"))
         << status.out << status.err << testing_util::ReadFile(study / "slurm/batch_0_task_1.out");
     const std::map<std::string, std::string> finished = testing_util::OkRunFiles(study);
+    EXPECT_EQ(testing_util::OkRunCount(finished), 4);
 
     const ToolRun retry = RunTool(sweep, "retry " + study.string() + submit_flags, dir);
     ASSERT_EQ(retry.exit_code, 0) << retry.err;
@@ -81,7 +85,6 @@ TEST(SweepSlurm, ArrayRecordsAbortAndHangAndRetryResubmitsOnlyThose) {
     ASSERT_TRUE(WaitForJob(retry_job, dir, 60)) << slurm.Log("slurmctld.log");
     EXPECT_THAT(RunTool(sweep, "status " + study.string(), dir).out, HasSubstr("\n6 ok\n"));
     const std::map<std::string, std::string> after = testing_util::OkRunFiles(study);
-    EXPECT_EQ(finished.size(), 4 * (finished.size() / 4));
     for (const auto& [path, bytes] : finished) {
       ASSERT_TRUE(after.count(path)) << path;
       EXPECT_EQ(after.at(path), bytes) << path << " changed";

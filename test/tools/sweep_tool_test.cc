@@ -98,7 +98,7 @@ TEST_F(SweepTool, LocalEngineRecordsAbortAndHangAndRetryRunsOnlyThose) {
   EXPECT_THAT(StatusLine(status.out, 4), HasSubstr("timeout")) << status.out;
   EXPECT_THAT(StatusLine(status.out, 4), HasSubstr("deadline of 10 s")) << status.out;
   const std::map<std::string, std::string> finished = testing_util::OkRunFiles(study_);
-  ASSERT_FALSE(finished.empty());
+  EXPECT_EQ(testing_util::OkRunCount(finished), 4);
 
   // `run` starts pending runs only: there are none.
   const ToolRun again = Sweep("run " + study_.string());
