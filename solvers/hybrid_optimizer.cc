@@ -43,6 +43,7 @@ bool HybridOptions::IsValid(std::string* why) const {
 
 const char* ToString(HybridStatus status) {
   switch (status) {
+    case HybridStatus::kStopped: return "stopped";
     case HybridStatus::kConverged: return "converged";
     case HybridStatus::kMaxIterations: return "max_iterations";
     case HybridStatus::kFailed: return "failed";
@@ -150,6 +151,10 @@ StatusOr<HybridResult> RunHybridOptimizer(
     entry.seconds_total = SecondsSince(iteration_start);
     result.log.push_back(entry);
     if (progress) progress(entry);
+    if (options.stop_requested && options.stop_requested()) {
+      result.status = HybridStatus::kStopped;
+      break;
+    }
     if (ShouldStop(result.log, options)) {
       result.status = HybridStatus::kConverged;
       break;

@@ -26,11 +26,15 @@ struct HybridOptions {
   LevenbergMarquardtOptions lm;  // The P-step; max_iterations from solver.lm_iterations.
   QcqpSettings qcqp;
   ControllerStepOptions controller;
+  // If set, asked after every outer iteration; true stops the run with kStopped and the state
+  // so far (deformplan_optimize on SIGTERM, so that a deadline keeps the best state reached).
+  std::function<bool()> stop_requested;
 
   bool IsValid(std::string* why) const;
 };
 
 enum class HybridStatus {
+  kStopped,        // HybridOptions::stop_requested said so after an outer iteration.
   kConverged,      // Relative decrease below relative_tolerance over `patience` iterations.
   kMaxIterations,  // outer_iterations done without converging.
   kFailed,         // A step failed (message in the result).

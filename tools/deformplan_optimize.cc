@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -104,11 +105,21 @@ std::vector<SceneOverride> FlagOverrides() {
   return overrides;
 }
 
+// Set by SIGTERM (a study's deadline, Slurm's time limit): the hybrid optimizer stops after
+// the outer iteration in flight and the outputs are written with the state so far. The
+// handler restores the default action, so a second SIGTERM kills at once.
+volatile std::sig_atomic_t g_stop_requested = 0;
+void RequestStop(int) {
+  g_stop_requested = 1;
+  std::signal(SIGTERM, SIG_DFL);
+}
+
 // The scene's options plus the tool-level knobs that are not scene keys.
 HybridOptions HybridOptionsFor(const Scene& scene) {
   HybridOptions options = HybridOptionsFromScene(scene);
   options.relative_tolerance = FLAGS_relative_tolerance;
   options.patience = FLAGS_patience;
+  options.stop_requested = [] { return g_stop_requested != 0; };
   return options;
 }
 
@@ -124,6 +135,7 @@ struct RunStatus {
   std::string solver;  // "hybrid" or "lbfgs".
   std::string status;
   bool failed = false;
+  bool stopped = false;  // By SIGTERM, before its stopping rule.
   nlohmann::ordered_json details;  // Solver-specific summary entries.
 };
 
@@ -132,6 +144,7 @@ RunStatus StatusOf(const HybridResult& result) {
   run.solver = "hybrid";
   run.status = ToString(result.status);
   run.failed = result.status == HybridStatus::kFailed;
+  run.stopped = result.status == HybridStatus::kStopped;
   return run;
 }
 
@@ -414,6 +427,8 @@ int Run() {
   const RunInputs& in = *inputs.value();
   const PlanProblem& plan = in.scene_plan->plan;
 
+  // Only the hybrid optimizer asks for the stop; the L-BFGS baseline keeps SIGTERM's default.
+  if (!in.lbfgs) std::signal(SIGTERM, RequestStop);
   StatusOr<std::pair<RunStatus, PlanResult>> optimized = Optimize(in);
   if (!optimized.ok()) return Fail(optimized.status().message());
   const auto& [run_status, result] = optimized.value();
@@ -442,7 +457,8 @@ int Run() {
   std::printf("%s: %s (%s) after %zu iterations, %.1f s\n%s", FLAGS_out.c_str(),
               run_status.status.c_str(), run_status.solver.c_str(), result.log.size(),
               result.wall_seconds, summary.c_str());
-  return run_status.failed ? 2 : 0;
+  if (run_status.failed) return 2;
+  return run_status.stopped ? 3 : 0;
 }
 
 }  // namespace

@@ -73,11 +73,16 @@ RunResult ResultOf(const StudyManifest& m, const StudyRun& run, int status, doub
   return r;
 }
 
-RunResult TimeoutResult(double seconds, const std::string& why) {
+// After the group was ended: the optimizer stops on SIGTERM with the state so far, which
+// its summary.json then holds.
+RunResult TimeoutResult(const StudyManifest& m, const StudyRun& run, double seconds,
+                        const std::string& why) {
   RunResult r;
   r.state = RunState::kTimeout;
   r.wall_seconds = seconds;
   r.message = why;
+  if (std::filesystem::exists(m.OutFolder(run) + "/summary.json"))
+    r.message += "; out/ holds the state at the stop";
   return r;
 }
 
@@ -160,7 +165,8 @@ StatusOr<ExecutionCounts> ExecuteRuns(const StudyManifest& m, const std::vector<
       const std::string why = std::string("runner stopped by ") + strsignal(g_stop_signal);
       for (const ActiveRun& a : active) {
         EndProcessGroup(a.pid, o.kill_grace_s);
-        if (Status s = finish(a, TimeoutResult(SecondsSince(a.start), why)); !s.ok()) return s;
+        const RunResult r = TimeoutResult(m, *a.run, SecondsSince(a.start), why);
+        if (Status s = finish(a, r); !s.ok()) return s;
       }
       return counts;
     }
@@ -187,7 +193,7 @@ StatusOr<ExecutionCounts> ExecuteRuns(const StudyManifest& m, const std::vector<
         EndProcessGroup(a.pid, o.kill_grace_s);
         std::ostringstream text;
         text << "deadline of " << o.time_per_run_s << " s";
-        r = TimeoutResult(SecondsSince(a.start), text.str());
+        r = TimeoutResult(m, *a.run, SecondsSince(a.start), text.str());
       } else {
         ++k;
         continue;
