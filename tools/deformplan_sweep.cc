@@ -57,13 +57,16 @@ int Fail(const std::string& message) {
   return 1;
 }
 
-// Every --sbatch-arg / --sbatch_arg on the command line (gflags keeps only the last).
+// Every --sbatch-arg / --sbatch_arg on the command line, "=value" or " value" (gflags keeps
+// only the last).
 std::vector<std::string> SbatchArgs(int argc, char** argv) {
   std::vector<std::string> args;
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
-    for (const std::string prefix : {"--sbatch-arg=", "--sbatch_arg=", "-sbatch-arg=", "-sbatch_arg="})
-      if (a.rfind(prefix, 0) == 0) args.push_back(a.substr(prefix.size()));
+    for (const std::string name : {"--sbatch-arg", "--sbatch_arg", "-sbatch-arg", "-sbatch_arg"}) {
+      if (a.rfind(name + "=", 0) == 0) args.push_back(a.substr(name.size() + 1));
+      if (a == name && k + 1 < argc) args.push_back(argv[++k]);
+    }
   }
   return args;
 }

@@ -172,6 +172,13 @@ StatusOr<ExecutionCounts> ExecuteRuns(const StudyManifest& m, const std::vector<
     }
     while (static_cast<int>(active.size()) < o.jobs && next < queue.size()) {
       const StudyRun& run = m.runs[queue[next++]];
+      // Asked again at the start: another sweep on the same study may have done or started it
+      // since the queue was made, and a finished or live run is never touched.
+      const StatusOr<RunState> now = RunStateOf(m.RunFolder(run), std::nullopt);
+      if (now.ok() && (now.value() == RunState::kOk || now.value() == RunState::kRunning)) {
+        ++counts.skipped;
+        continue;
+      }
       const Clock::time_point start = Clock::now();
       StatusOr<pid_t> pid = StartRun(m, run, o, faults);
       if (!pid.ok()) {

@@ -26,11 +26,11 @@ struct ExecutionCounts {
   int ok = 0;
   int failed = 0;
   int timeout = 0;
-  int skipped = 0;  // Already ok: never re-run.
+  int skipped = 0;  // Already ok, or started by another live runner: never touched.
 };
 
-// Runs the manifest's runs `indices` in that order, `jobs` at a time. A run that already has
-// an ok result is skipped; any other run starts afresh (its old out/ and records are removed),
+// Runs the manifest's runs `indices` in that order, `jobs` at a time. A run that has an ok
+// result, or that another live runner has started, is skipped; any other run starts afresh (its old out/ and records are removed),
 // gets started.json, and ends with result.json: ok, failed (exit code or signal) or timeout
 // (killed with its group at its deadline). When a stop signal arrives (see
 // InstallStopSignalHandlers) the running runs are killed with their groups and recorded as

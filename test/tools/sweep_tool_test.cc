@@ -7,6 +7,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <string>
 #include <thread>
 
@@ -48,11 +49,12 @@ class SweepTool : public ::testing::Test {
     ASSERT_EQ(plan.exit_code, 0) << plan.err;
     ASSERT_THAT(plan.out, HasSubstr("planned 6 runs"));
   }
-  // Starts `sweep run` in the background (hanging run 0, one job) and waits until run 0 has
-  // started; returns the sweep's pid.
-  int StartHangingSweep() {
+  // Starts `sweep run` in the background (hanging run 0, one job, `deadline`) and waits until
+  // run 0 has started; returns the sweep's pid.
+  int StartHangingSweep(const std::string& deadline = "60s") {
     const std::string command = "DEFORMPLAN_TEST_FAULTS=0=hang " + std::string(kSweepTool) +
-                                " run " + study_.string() + " --jobs=1 --time-per-run=60s >" +
+                                " run " + study_.string() + " --jobs=1 --kill_grace=1 --time-per-run=" +
+                                deadline + " >" +
                                 (dir_ / "bg.log").string() + " 2>&1 & echo $! >" +
                                 (dir_ / "bg.pid").string();
     EXPECT_EQ(std::system(command.c_str()), 0);
@@ -69,7 +71,7 @@ class SweepTool : public ::testing::Test {
     return false;
   }
   static void WaitForExit(int pid) {
-    for (int k = 0; k < 200 && ::kill(pid, 0) == 0; ++k)
+    for (int k = 0; k < 600 && ::kill(pid, 0) == 0; ++k)
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
 
@@ -150,6 +152,26 @@ TEST_F(SweepTool, SigkillToTheSweepLeavesALostRunAndNoOrphan) {
   // from matching the shell that runs pgrep.
   const ToolRun orphans = RunTool("pgrep", "-f '[d]eformplan_optimize --scene=" + study_.string() + "'", dir_);
   EXPECT_EQ(orphans.exit_code, 1) << "still running: " << orphans.out;
+}
+
+// The number before " ok," in a sweep's last line, e.g. "/study: 3 ok, 0 failed, …".
+int OkCount(const std::string& output) {
+  std::smatch match;
+  return std::regex_search(output, match, std::regex(R"(: (\d+) ok, )")) ? std::stoi(match[1]) : -1;
+}
+
+TEST_F(SweepTool, TwoSweepsOnOneStudyDoEachRunOnce) {
+  Plan();
+  // The first sweep hangs on run 0 for 3 s, then goes on with 1–5, which the second is doing.
+  const int first = StartHangingSweep("3s");
+  ASSERT_GT(first, 0);
+  const ToolRun second = Sweep("run " + study_.string() + " --jobs=2");
+  EXPECT_EQ(second.exit_code, 0) << second.err;
+  WaitForExit(first);
+  const std::string first_output = ReadFile(dir_ / "bg.log");
+  EXPECT_EQ(OkCount(first_output) + OkCount(second.out), 5) << first_output << second.out;
+  const std::string status = Sweep("status " + study_.string()).out;
+  EXPECT_THAT(status, HasSubstr("\n5 ok, 1 timeout\n")) << status;
 }
 
 TEST_F(SweepTool, PlanNamesTheStudyFileAndKeyOfABadOverride) {
