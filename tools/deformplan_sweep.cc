@@ -136,7 +136,9 @@ int RunHere(const StudyManifest& m, const std::vector<int>& indices) {
 
 int Submit(const StudyManifest& m, const std::vector<int>& indices,
            const std::vector<std::string>& sbatch_args) {
-  if (FLAGS_engine != "slurm") return Fail("--engine='" + FLAGS_engine + "' is not slurm");
+  if (FLAGS_engine != "slurm")
+    return Fail("--engine=" + FLAGS_engine + ": submitting needs --engine=slurm (retry also takes "
+                "--engine=local)");
   if (indices.empty()) {
     std::cout << m.dir << ": nothing to submit\n";
     return 0;
