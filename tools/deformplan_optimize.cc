@@ -10,8 +10,12 @@
 // iteration's time inside L-BFGS, and contacts_added / contacts_removed are set on the first
 // iteration after a contact-set update (which restarts L-BFGS).
 
+#include <unistd.h>
+
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -101,11 +105,21 @@ std::vector<SceneOverride> FlagOverrides() {
   return overrides;
 }
 
+// Set by SIGTERM (a study's deadline, Slurm's time limit): the hybrid optimizer stops after
+// the outer iteration in flight and the outputs are written with the state so far. The
+// handler restores the default action, so a second SIGTERM kills at once.
+volatile std::sig_atomic_t g_stop_requested = 0;
+void RequestStop(int) {
+  g_stop_requested = 1;
+  std::signal(SIGTERM, SIG_DFL);
+}
+
 // The scene's options plus the tool-level knobs that are not scene keys.
 HybridOptions HybridOptionsFor(const Scene& scene) {
   HybridOptions options = HybridOptionsFromScene(scene);
   options.relative_tolerance = FLAGS_relative_tolerance;
   options.patience = FLAGS_patience;
+  options.stop_requested = [] { return g_stop_requested != 0; };
   return options;
 }
 
@@ -121,6 +135,7 @@ struct RunStatus {
   std::string solver;  // "hybrid" or "lbfgs".
   std::string status;
   bool failed = false;
+  bool stopped = false;  // By SIGTERM, before its stopping rule.
   nlohmann::ordered_json details;  // Solver-specific summary entries.
 };
 
@@ -129,6 +144,7 @@ RunStatus StatusOf(const HybridResult& result) {
   run.solver = "hybrid";
   run.status = ToString(result.status);
   run.failed = result.status == HybridStatus::kFailed;
+  run.stopped = result.status == HybridStatus::kStopped;
   return run;
 }
 
@@ -375,7 +391,21 @@ Status WriteOutputs(const RunInputs& in, const RunStatus& run_status, const Plan
   return WriteFilesAtomically(files);
 }
 
+// Test hook for studies (core/study/run_executor.h passes it to one run): with
+// DEFORMPLAN_TEST_FAULT=abort the run aborts, with =hang it sleeps until it is killed, so that
+// a sweep's failure and deadline handling is tested on real optimizer processes.
+void InjectTestFault() {
+  const char* fault = std::getenv("DEFORMPLAN_TEST_FAULT");
+  if (fault == nullptr) return;
+  const std::string name = fault;
+  if (name == "abort") std::abort();
+  if (name == "hang")
+    for (;;) ::pause();
+  LOG(FATAL) << "DEFORMPLAN_TEST_FAULT=" << name << " is not abort or hang";
+}
+
 int Run() {
+  InjectTestFault();
   if (FLAGS_helpscene) {
     std::cout << SceneSchemaHelp();
     return 0;
@@ -397,6 +427,8 @@ int Run() {
   const RunInputs& in = *inputs.value();
   const PlanProblem& plan = in.scene_plan->plan;
 
+  // Only the hybrid optimizer asks for the stop; the L-BFGS baseline keeps SIGTERM's default.
+  if (!in.lbfgs) std::signal(SIGTERM, RequestStop);
   StatusOr<std::pair<RunStatus, PlanResult>> optimized = Optimize(in);
   if (!optimized.ok()) return Fail(optimized.status().message());
   const auto& [run_status, result] = optimized.value();
@@ -425,7 +457,8 @@ int Run() {
   std::printf("%s: %s (%s) after %zu iterations, %.1f s\n%s", FLAGS_out.c_str(),
               run_status.status.c_str(), run_status.solver.c_str(), result.log.size(),
               result.wall_seconds, summary.c_str());
-  return run_status.failed ? 2 : 0;
+  if (run_status.failed) return 2;
+  return run_status.stopped ? 3 : 0;
 }
 
 }  // namespace
