@@ -4,6 +4,13 @@ add_library(deformplan_tool_flags STATIC tool_flags.cc)
 target_include_directories(deformplan_tool_flags PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(deformplan_tool_flags PUBLIC gflags glog::glog PRIVATE deformplan_warnings)
 
+# deformplan_bench's suites (tools/bench): also linked by the QCQP Google Benchmark, which
+# times the same synthetic contact frames.
+file(GLOB DEFORMPLAN_BENCH_SUITE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cc)
+add_library(deformplan_bench_suites STATIC ${DEFORMPLAN_BENCH_SUITE_SOURCES})
+target_include_directories(deformplan_bench_suites PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(deformplan_bench_suites PUBLIC deformplan_solvers PRIVATE deformplan_warnings)
+
 file(GLOB DEFORMPLAN_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/deformplan_*.cc)
 foreach(source ${DEFORMPLAN_TOOL_SOURCES})
   get_filename_component(name ${source} NAME_WE)
@@ -11,3 +18,5 @@ foreach(source ${DEFORMPLAN_TOOL_SOURCES})
   target_link_libraries(${name} PRIVATE deformplan_solvers deformplan_tool_flags gflags
                                         deformplan_warnings)
 endforeach()
+target_link_libraries(deformplan_bench PRIVATE deformplan_bench_suites)
+target_compile_definitions(deformplan_bench PRIVATE DEFORMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

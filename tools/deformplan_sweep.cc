@@ -77,16 +77,9 @@ std::string AbsoluteFolder(const std::string& path) {
   return folder;
 }
 
-std::string ThisProgram() {
-  std::error_code error;
-  return std::filesystem::read_symlink("/proc/self/exe", error).string();
-}
-
 StatusOr<RunExecutorOptions> ExecutorOptions() {
   RunExecutorOptions o;
-  o.optimize = FLAGS_optimize.empty()
-                   ? (std::filesystem::path(ThisProgram()).parent_path() / "deformplan_optimize").string()
-                   : FLAGS_optimize;
+  o.optimize = FLAGS_optimize.empty() ? SiblingProgram("deformplan_optimize") : FLAGS_optimize;
   o.jobs = FLAGS_jobs;
   StatusOr<double> time = ParseDuration(FLAGS_time_per_run, "--time-per-run");
   if (!time.ok()) return time.status();
@@ -146,7 +139,8 @@ int Submit(const StudyManifest& m, const std::vector<int>& indices,
   StatusOr<SlurmSubmitOptions> options = SubmitOptions(sbatch_args);
   if (!options.ok()) return Fail(options.status().message());
   const SlurmBatch batch = GroupIntoTasks(NextBatchNumber(m.dir), indices, options.value());
-  StatusOr<std::string> script = SbatchScript(m, batch, options.value(), ThisProgram());
+  StatusOr<std::string> script =
+      SbatchScript(m, batch, options.value(), SiblingProgram("deformplan_sweep"));
   if (!script.ok()) return Fail(script.status().message());
   if (Status s = WriteSlurmBatch(m.dir, batch, script.value()); !s.ok()) return Fail(s.message());
   if (FLAGS_dry_run) {

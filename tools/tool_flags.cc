@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 #include <vector>
@@ -62,6 +63,12 @@ void InitTool(const std::string& usage, const char* source_file, int* argc, char
     std::exit(1);
   }
   google::InitGoogleLogging((*argv)[0]);
+}
+
+std::string SiblingProgram(const std::string& name) {
+  std::error_code error;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
+  return (self.parent_path() / name).string();
 }
 
 }  // namespace deformplan

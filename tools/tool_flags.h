@@ -19,6 +19,10 @@ std::string ToolHelp(const std::string& usage, const char* source_file);
 void InitTool(const std::string& usage, const char* source_file, int* argc, char*** argv,
               int max_positional = 0);
 
+// The path of the program `name` in the running tool's own folder (the tools are built side by
+// side), e.g. deformplan_optimize for deformplan_sweep.
+std::string SiblingProgram(const std::string& name);
+
 }  // namespace deformplan
 
 #endif  // DEFORMPLAN_TOOLS_TOOL_FLAGS_H_

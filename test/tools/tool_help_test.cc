@@ -23,7 +23,8 @@ std::vector<ToolFlags> Tools() {
           {"deformplan_optimize", {"scene", "out", "body", "outer_iterations", "helpscene"}},
           {"deformplan_export", {"scene", "trajectory", "out", "format"}},
           {"deformplan_render", {"scene", "trajectory", "out", "width", "strip", "ffmpeg"}},
-          {"deformplan_sweep", {"out", "jobs", "time_per_run", "engine", "sbatch_arg", "dry_run"}}};
+          {"deformplan_sweep", {"out", "jobs", "time_per_run", "engine", "sbatch_arg", "dry_run"}},
+          {"deformplan_bench", {"suite", "out", "work", "quick"}}};
 }
 
 TEST(ToolHelp, ListsTheToolsOwnFlagsAndNotGlogs) {
