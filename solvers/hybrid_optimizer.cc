@@ -1,6 +1,10 @@
 #include "solvers/hybrid_optimizer.h"
 
 #include <chrono>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <string>
 
 #include <glog/logging.h>
 
@@ -21,6 +25,19 @@ bool ShouldStop(const std::vector<OuterIterationLog>& log, const HybridOptions& 
   const double before = log[log.size() - 1 - options.patience].total_cost;
   const double now = log.back().total_cost;
   return before - now <= options.relative_tolerance * before;
+}
+
+// Why the state after a phase is unusable: "" when the controller targets and forces are finite
+// and no term of the objective (when given) is NaN or Inf.
+std::string NonFiniteIn(const PlanState& state, const std::map<PlanTerm, double>* terms) {
+  if (!state.dmp_targets.allFinite()) return "the controller's targets are not finite";
+  for (size_t i = 0; i < state.forces.size(); ++i)
+    if (!state.forces[i].allFinite())
+      return "the contact forces of frame " + std::to_string(i) + " are not finite";
+  if (terms != nullptr)
+    if (const std::optional<PlanTerm> term = FirstNonFiniteTerm(*terms))
+      return std::string("the ") + ToString(*term) + " cost is not finite";
+  return "";
 }
 
 }  // namespace
@@ -46,6 +63,7 @@ const char* ToString(HybridStatus status) {
     case HybridStatus::kConverged: return "converged";
     case HybridStatus::kMaxIterations: return "max_iterations";
     case HybridStatus::kFailed: return "failed";
+    case HybridStatus::kNumericalError: return "numerical_error";
   }
   LOG(FATAL) << "unknown HybridStatus " << static_cast<int>(status);
   return "";
@@ -55,6 +73,7 @@ StatusOr<HybridResult> RunHybridOptimizer(
     const PlanProblem& plan, const HybridOptions& options, const Trajectory& initial,
     const std::function<void(const OuterIterationLog&)>& progress) {
   if (Status inputs = CheckOptimizerInputs(plan, options, initial); !inputs.ok()) return inputs;
+  if (Status finite = CheckStartIsFinite(plan, initial); !finite.ok()) return finite;
   const auto start = std::chrono::steady_clock::now();
 
   HybridResult result;
@@ -85,6 +104,17 @@ StatusOr<HybridResult> RunHybridOptimizer(
     // Outside the P-step's solve only: frames rolled near a full turn (initial guess or last
     // P-step) get back a well-conditioned w (core/model/frame_rotations.h).
     ReanchorFrameRotations(plan.model->layout(), 1, &result.frames);
+    // The last state whose values are all finite, restored if a phase of this one is not.
+    const Trajectory good_frames = result.frames;
+    const PlanState good_state = state;
+    const auto restore = [&](const std::string& phase, const std::string& why) {
+      result.frames = good_frames;
+      state = good_state;
+      result.status = HybridStatus::kNumericalError;
+      result.message = phase + ": " + why + " (iteration " + std::to_string(k + 1) +
+                       "); kept the state of the iteration before";
+      LOG(WARNING) << result.message;
+    };
 
     // Q and W.
     auto phase = std::chrono::steady_clock::now();
@@ -94,6 +124,10 @@ StatusOr<HybridResult> RunHybridOptimizer(
       break;
     }
     state.dmp_targets = controller.targets();
+    if (!state.dmp_targets.allFinite() || !std::isfinite(controller.dmp_cost())) {
+      restore("W-step", "the controller is not finite");
+      break;
+    }
     entry.dmp_cost = controller.dmp_cost();
     entry.candidates = controller.num_candidates();
     entry.tau = controller.tau();
@@ -110,6 +144,10 @@ StatusOr<HybridResult> RunHybridOptimizer(
       entry.qcqp_failures = report.frames_failed;
     }
     entry.seconds_forces = SecondsSince(phase);
+    if (const std::string why = NonFiniteIn(state, nullptr); !why.empty()) {
+      restore("f_E-step", why);
+      break;
+    }
 
     // P.
     phase = std::chrono::steady_clock::now();
@@ -131,6 +169,11 @@ StatusOr<HybridResult> RunHybridOptimizer(
         break;
       }
       entry.terms = objective.TermCosts();
+    }
+    if (const std::string why = NonFiniteIn(state, &entry.terms); !why.empty() ||
+        !result.frames.allFinite()) {
+      restore("P-step", why.empty() ? "the trajectory is not finite" : why);
+      break;
     }
     entry.seconds_trajectory = SecondsSince(phase);
     for (const auto& [term, cost] : entry.terms) entry.total_cost += cost;

@@ -34,6 +34,10 @@ enum class HybridStatus {
   kConverged,      // Relative decrease below relative_tolerance over `patience` iterations.
   kMaxIterations,  // outer_iterations done without converging.
   kFailed,         // A step failed (message in the result).
+  // A phase produced a NaN or Inf (message names the phase and the term or variable): the
+  // result is the state at the start of that iteration, the last one whose values were all
+  // finite (frames, forces, controller and log).
+  kNumericalError,
 };
 const char* ToString(HybridStatus status);
 

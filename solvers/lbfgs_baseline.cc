@@ -136,6 +136,7 @@ StatusOr<LbfgsBaselineResult> RunLbfgsBaseline(
     const PlanProblem& plan, const LbfgsBaselineOptions& options, const Trajectory& initial,
     const std::function<void(const OuterIterationLog&)>& progress) {
   if (Status inputs = CheckOptimizerInputs(plan, options, initial); !inputs.ok()) return inputs;
+  if (Status finite = CheckStartIsFinite(plan, initial); !finite.ok()) return finite;
   const auto start = std::chrono::steady_clock::now();
   const bool has_contacts = plan.environment != nullptr && !plan.contact_candidates.empty();
   const int num_candidates = static_cast<int>(plan.contact_candidates.size());

@@ -1,5 +1,7 @@
 #include "solvers/plan_objective.h"
 
+#include <cmath>
+#include <limits>
 #include <utility>
 
 #include <ceres/manifold.h>
@@ -295,10 +297,40 @@ std::map<PlanTerm, double> PlanObjective::TermCosts() {
     options.residual_blocks = blocks;
     options.apply_loss_function = false;
     double cost = 0;
-    CHECK(problem_->Evaluate(options, &cost, nullptr, nullptr, nullptr));
-    costs[term] = 2.0 * cost;
+    const bool evaluated = problem_->Evaluate(options, &cost, nullptr, nullptr, nullptr);
+    costs[term] = evaluated && std::isfinite(cost) ? 2.0 * cost
+                                                   : std::numeric_limits<double>::quiet_NaN();
   }
   return costs;
+}
+
+std::optional<PlanTerm> FirstNonFiniteTerm(const std::map<PlanTerm, double>& costs) {
+  for (PlanTerm term : kAllPlanTerms) {
+    const auto it = costs.find(term);
+    if (it != costs.end() && !std::isfinite(it->second)) return term;
+  }
+  return std::nullopt;
+}
+
+Status CheckStartIsFinite(const PlanProblem& plan, const Trajectory& initial) {
+  for (Eigen::Index i = 0; i < initial.cols(); ++i)
+    for (Eigen::Index a = 0; a < initial.rows(); ++a)
+      if (!std::isfinite(initial(a, i)))
+        return Status::Error("the starting trajectory's frame " + std::to_string(i) +
+                             ", coordinate " + std::to_string(a) + " is not finite");
+  PlanState state;
+  state.dmp_targets = Eigen::MatrixXd::Zero(plan.model->num_modes(), plan.num_frames);
+  state.contacts.assign(plan.num_frames, {});
+  state.forces.assign(plan.num_frames,
+                      Eigen::Matrix3Xd::Zero(3, static_cast<Eigen::Index>(plan.contact_candidates.size())));
+  Trajectory frames = initial;
+  PlanObjective objective(plan, state, &frames);
+  const std::map<PlanTerm, double> costs = objective.TermCosts();
+  if (const std::optional<PlanTerm> term = FirstNonFiniteTerm(costs))
+    return Status::Error(std::string("the starting trajectory's ") + ToString(*term) +
+                         " cost is not finite: the scene's scales (positions, time step, "
+                         "gravity, material, weights) are beyond double precision");
+  return Status::Ok();
 }
 
 double PlanObjective::TotalCost() {

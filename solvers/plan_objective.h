@@ -6,6 +6,7 @@
 #include <array>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,15 @@ const char* ToString(PlanTerm term);
 // Every PlanTerm, in declaration order (log columns, summaries).
 extern const std::array<PlanTerm, 14> kAllPlanTerms;
 
+// The first term (in kAllPlanTerms order) whose cost is NaN or ±Inf, if any.
+std::optional<PlanTerm> FirstNonFiniteTerm(const std::map<PlanTerm, double>& costs);
+
+// What both optimizers check before their first step: every value of `initial` is finite and
+// so is every term of the objective there (with no contacts, zero forces and zero controller
+// targets), so that scales beyond double precision (e.g. a position of 1e300 m) are refused
+// up front; the error names the frame and coordinate, or the term.
+Status CheckStartIsFinite(const PlanProblem& plan, const Trajectory& initial);
+
 // How the terms evaluate the reduced model.
 enum class ModelEvaluation {
   // Through a FrameCache filled once per evaluation point, all frames in parallel, by an
@@ -88,6 +98,8 @@ class PlanObjective {
   const FrameCache* frame_cache() const { return cache_.get(); }
 
   // Σ |r|² of each term present (C's convention, twice Ceres' ½ Σ r²) at the current frames.
+  // A term whose evaluation is not finite (Ceres refuses a residual block that returns false
+  // or a NaN or Inf) is NaN, never a crash: callers check with FirstNonFiniteTerm.
   std::map<PlanTerm, double> TermCosts();
   double TotalCost();
 

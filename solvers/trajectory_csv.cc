@@ -33,6 +33,10 @@ bool ParseNumber(const std::string& field, double* value) {
   return end == field.c_str() + field.size() && std::isfinite(*value);
 }
 
+// Every column's bound: far beyond any body's coordinates (m, rad, modal amplitudes), and small
+// enough that the objective's squares and products of them stay inside double range.
+constexpr double kMaxMagnitude = 1e6;
+
 }  // namespace
 
 std::string TrajectoryToCsv(const PlanProblem& plan, const Trajectory& frames,
@@ -92,6 +96,10 @@ StatusOr<Trajectory> TrajectoryFromCsv(const PlanProblem& plan, const std::strin
       if (!ParseNumber(fields[2 + k], &frames(k, row))) {
         return Status::Error(where + ": " + expected[2 + k] + " = '" + fields[2 + k] +
                              "' is not a finite number");
+      }
+      if (std::abs(frames(k, row)) > kMaxMagnitude) {
+        return Status::Error(where + ": " + expected[2 + k] + " = " + fields[2 + k] +
+                             " is outside [-1e6, 1e6]");
       }
     }
     ++row;

@@ -29,6 +29,7 @@
 #include "core/base/atomic_file.h"
 #include "core/base/binary_io.h"
 #include "core/base/output_folder.h"
+#include "core/scene/finite_json.h"
 #include "core/scene/scene.h"
 #include "core/scene/scene_schema.h"
 #include "solvers/contact_forces_csv.h"
@@ -128,7 +129,8 @@ RunStatus StatusOf(const HybridResult& result) {
   RunStatus run;
   run.solver = "hybrid";
   run.status = ToString(result.status);
-  run.failed = result.status == HybridStatus::kFailed;
+  run.failed = result.status == HybridStatus::kFailed ||
+               result.status == HybridStatus::kNumericalError;
   return run;
 }
 
@@ -188,7 +190,7 @@ std::string ControllerJson(const PlanProblem& plan, const PlanResult& result) {
 }
 
 // `replay`: null when --replay=false.
-std::string SummaryJson(const ScenePlan& scene_plan, const Body& body, const RunStatus& run,
+nlohmann::ordered_json SummaryJson(const ScenePlan& scene_plan, const Body& body, const RunStatus& run,
                         const PlanResult& result, const PlanMetrics& metrics,
                         const ControllerReplay* replay) {
   const PlanProblem& plan = scene_plan.plan;
@@ -355,7 +357,18 @@ Status WriteOutputs(const RunInputs& in, const RunStatus& run_status, const Plan
                     const PlanMetrics& metrics, const ControllerReplay* replay,
                     std::string* summary) {
   const PlanProblem& plan = in.scene_plan->plan;
-  *summary = SummaryJson(*in.scene_plan, in.body, run_status, result, metrics, replay);
+  const nlohmann::ordered_json summary_json =
+      SummaryJson(*in.scene_plan, in.body, run_status, result, metrics, replay);
+  // The optimizers return finite states (hybrid: kNumericalError keeps the last finite one);
+  // this is the last line, so that no NaN or Inf ever reaches a file.
+  if (const std::string key = FirstNonFiniteNumber(summary_json); !key.empty())
+    return Status::Error("summary.json: " + key + " is not finite; no output written");
+  if (!result.frames.allFinite())
+    return Status::Error("trajectory.csv: the trajectory is not finite; no output written");
+  for (const Eigen::Matrix3Xd& forces : result.state.forces)
+    if (!forces.allFinite())
+      return Status::Error("contact_forces.csv: a force is not finite; no output written");
+  *summary = summary_json.dump(2) + "\n";
   std::vector<std::pair<std::string, std::string>> files = {
       {FLAGS_out + "/trajectory.csv", TrajectoryToCsv(plan, result.frames, metrics.clearance)},
       {FLAGS_out + "/start.csv", TrajectoryToCsv(plan, in.start, {})},
