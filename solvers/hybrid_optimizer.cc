@@ -97,6 +97,9 @@ StatusOr<HybridResult> RunHybridOptimizer(
   }
 
   double previous_tau = 0;
+  // The controller of the last finite state (ControllerStep keeps W and τ inside).
+  Eigen::VectorXd good_parameters = controller.parameters();
+  double good_tau = controller.tau();
   for (int k = 0; k < options.outer_iterations; ++k) {
     OuterIterationLog entry;
     entry.iteration = k;
@@ -110,6 +113,8 @@ StatusOr<HybridResult> RunHybridOptimizer(
     const auto restore = [&](const std::string& phase, const std::string& why) {
       result.frames = good_frames;
       state = good_state;
+      result.dmp_parameters = good_parameters;
+      result.tau = good_tau;
       result.status = HybridStatus::kNumericalError;
       result.message = phase + ": " + why + " (iteration " + std::to_string(k + 1) +
                        "); kept the state of the iteration before";
@@ -198,11 +203,15 @@ StatusOr<HybridResult> RunHybridOptimizer(
       break;
     }
     result.status = HybridStatus::kMaxIterations;
+    good_parameters = controller.parameters();
+    good_tau = controller.tau();
   }
   // The user's trajectory is continuous in w (core/model/frame_rotations.h).
   UnwrapFrameRotations(plan.model->layout(), &result.frames);
-  result.dmp_parameters = controller.parameters();
-  result.tau = controller.tau();
+  if (result.status != HybridStatus::kNumericalError) {
+    result.dmp_parameters = controller.parameters();
+    result.tau = controller.tau();
+  }
   result.wall_seconds = SecondsSince(start);
   return result;
 }

@@ -18,6 +18,8 @@
 #include "core/body/precompute.h"
 #include "core/scene/scene.h"
 #include "core/scene/scene_schema.h"
+#include "solvers/initial_guess.h"
+#include "solvers/plan_objective.h"
 #include "solvers/scene_body.h"
 #include "solvers/scene_plan.h"
 #include "test/testing/procedural_surfaces.h"
@@ -156,7 +158,7 @@ std::string Spelled(const std::string& path) {
   return spelled;
 }
 
-TEST(SceneOptions, EveryExtremeAllowedValueBuildsValidOptionsAndAPlan) {
+TEST(SceneOptions, EveryExtremeAllowedValueBuildsValidOptionsAPlanAndAFiniteStart) {
   int checked = 0;
   std::vector<std::string> refused;
   for (const SchemaEntry& e : SceneSchema()) {
@@ -178,7 +180,13 @@ TEST(SceneOptions, EveryExtremeAllowedValueBuildsValidOptionsAndAPlan) {
       EXPECT_TRUE(PrecomputeOptionsFromScene(scene.value().body).IsValid(&why)) << why;
       StatusOr<std::unique_ptr<ScenePlan>> plan =
           BuildScenePlan(scene.value(), TinyBody(), ModelKind::kRotationStrain, ImportObstacleMesh);
-      EXPECT_TRUE(plan.ok()) << plan.status().message();
+      ASSERT_TRUE(plan.ok()) << plan.status().message();
+      // The range holds for every derived quantity: the objective at the scene's start is
+      // finite (the optimizers refuse to start otherwise).
+      StatusOr<Trajectory> start = SceneGuess(scene.value().initial, plan.value()->plan);
+      ASSERT_TRUE(start.ok()) << start.status().message();
+      const Status finite = CheckStartIsFinite(plan.value()->plan, start.value());
+      EXPECT_TRUE(finite.ok()) << finite.message();
       ++checked;
     }
   }
