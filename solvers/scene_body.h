@@ -13,10 +13,17 @@
 
 namespace deformplan {
 
-// `body_file` non-empty: LoadBody(body_file). Otherwise the scene's mesh is imported and
+// `body_file` non-empty: LoadBody(body_file), refused unless it is the scene's body
+// (CheckBodyMatchesScene). Otherwise the scene's mesh is imported and
 // precomputed; scene.body.size > 0 scales its longest side to that length (m), else
 // scene.body.scale applies.
 StatusOr<Body> ObtainSceneBody(const Scene& scene, const std::string& body_file);
+
+// OK when `body` (loaded from `body_file`) was made from the scene's body.mesh (same file
+// checksum) with its body.num_modes and body.material; otherwise the error names the file,
+// the key and both values, since a body of another mesh or size runs without complaint but
+// plans for the wrong object.
+Status CheckBodyMatchesScene(const Body& body, const Scene& scene, const std::string& body_file);
 
 // Reads an obstacle's surface mesh through assimp as imported (no scaling or repair), the
 // SurfaceMeshLoader the tools give BuildScenePlan.

@@ -108,4 +108,10 @@ StatusOr<std::string> ReadWholeFile(const std::string& path, std::uintmax_t max_
   return contents.str();
 }
 
+StatusOr<uint64_t> FileChecksum(const std::string& path) {
+  StatusOr<std::string> bytes = ReadWholeFile(path);
+  if (!bytes.ok()) return bytes.status();
+  return Fnv1a64(bytes.value().data(), bytes.value().size());
+}
+
 }  // namespace deformplan

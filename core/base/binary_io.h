@@ -63,6 +63,9 @@ inline constexpr std::uintmax_t kMaxInputFileBytes = std::uintmax_t{4} << 30;  /
 StatusOr<std::string> ReadWholeFile(const std::string& path,
                                     std::uintmax_t max_bytes = kMaxInputFileBytes);
 
+// Fnv1a64 of a whole file's bytes (read through ReadWholeFile): which mesh a body came from.
+StatusOr<uint64_t> FileChecksum(const std::string& path);
+
 }  // namespace deformplan
 
 #endif  // DEFORMPLAN_CORE_BASE_BINARY_IO_H_

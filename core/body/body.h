@@ -2,6 +2,7 @@
 #ifndef DEFORMPLAN_CORE_BODY_BODY_H_
 #define DEFORMPLAN_CORE_BODY_BODY_H_
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +25,9 @@ struct StoredCubature {
 
 struct Body {
   std::string source_mesh;                    // Path of the user's mesh, for provenance.
+  // FileChecksum of that mesh file, so that a scene can tell its own body from another mesh's;
+  // 0 for a body made from a surface in memory (PrecomputeFromSurface).
+  uint64_t source_mesh_checksum = 0;
   TetMesh mesh;                               // The simulation mesh.
   std::optional<SurfaceEmbedding> embedding;  // The render surface bound to `mesh`, if any.
   Material material;

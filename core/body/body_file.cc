@@ -1,5 +1,6 @@
 #include "core/body/body_file.h"
 
+#include <cmath>
 #include <cstring>
 
 #include "core/base/atomic_file.h"
@@ -36,6 +37,7 @@ Status ReadCubature(BinaryReader* in, StoredCubature* set) {
 std::string SerializePayload(const Body& body) {
   BinaryWriter out;
   out.WriteString(body.source_mesh);
+  out.WriteU64(body.source_mesh_checksum);
   out.WriteMatrix(body.mesh.rest);
   out.WriteIntMatrix(body.mesh.tets);
   out.WriteU32(body.embedding.has_value() ? 1 : 0);
@@ -56,16 +58,44 @@ std::string SerializePayload(const Body& body) {
   return out.bytes();
 }
 
+// A stored vector is an n × 1 matrix; any other shape (e.g. a block of zero columns, whose
+// col(0) would read past its end) is refused.
+Status CheckColumn(const char* field, Eigen::Index cols) {
+  if (cols == 1) return Status::Ok();
+  return Status::Error(std::string("field '") + field + "' has " + std::to_string(cols) +
+                       " columns, expected 1");
+}
+
 Status CheckRows(const char* field, Eigen::Index rows, Eigen::Index expected) {
   if (rows == expected) return Status::Ok();
   return Status::Error(std::string("field '") + field + "' has " + std::to_string(rows) +
                        " rows, expected " + std::to_string(expected));
 }
 
-// Index ranges and shapes that must agree across fields.
+// Index ranges and shapes that must agree across fields, and values every stage needs: a body
+// with a valid checksum may still have been written by a buggy or hostile program.
 Status CheckConsistency(const Body& body) {
   const int num_vertices = body.mesh.num_vertices();
   const int num_tets = body.mesh.num_tets();
+  if (num_tets < 1 || num_vertices < 4)
+    return Status::Error("field 'mesh' has " + std::to_string(num_vertices) + " vertices and " +
+                         std::to_string(num_tets) + " tets, expected at least 4 and 1");
+  if (!body.mesh.rest.allFinite()) return Status::Error("field 'mesh.rest' is not finite");
+  const Material& m = body.material;
+  if (!(std::isfinite(m.youngs_modulus) && m.youngs_modulus > 0 && m.poisson_ratio > -1 &&
+        m.poisson_ratio < 0.5 && std::isfinite(m.density) && m.density > 0))
+    return Status::Error("field 'material' is not a valid material");
+  if (body.eigenvalues.size() < 1 || body.modes.cols() != body.eigenvalues.size())
+    return Status::Error("field 'eigenvalues' has " + std::to_string(body.eigenvalues.size()) +
+                         " entries and 'modes' " + std::to_string(body.modes.cols()) +
+                         " columns, expected the same number, at least 1");
+  if (!body.eigenvalues.allFinite() || !body.modes.allFinite() ||
+      !body.extended_basis.allFinite())
+    return Status::Error("field 'eigenvalues', 'modes' or 'extended_basis' is not finite");
+  if (body.extended_basis.size() > 0 && body.extended_basis.cols() < body.modes.cols())
+    return Status::Error("field 'extended_basis' has " +
+                         std::to_string(body.extended_basis.cols()) + " columns, fewer than the " +
+                         std::to_string(body.modes.cols()) + " modes");
   if (body.mesh.tets.size() > 0 &&
       (body.mesh.tets.minCoeff() < 0 || body.mesh.tets.maxCoeff() >= num_vertices))
     return Status::Error("field 'mesh.tets' has a corner index outside [0, " +
@@ -88,6 +118,15 @@ Status CheckConsistency(const Body& body) {
     return Status::Error("field 'extended_basis' has " +
                          std::to_string(body.extended_basis.rows()) + " rows, expected " +
                          std::to_string(3 * num_vertices));
+  for (const StoredCubature& set : body.cubature) {
+    // The sets the precompute trains index elements (reconstruction) or vertices (kinetic).
+    const int items = set.name == "reconstruction" ? num_tets : num_vertices;
+    if (set.indices.size() > 0 && (set.indices.minCoeff() < 0 || set.indices.maxCoeff() >= items))
+      return Status::Error("cubature set '" + set.name + "' has an index outside [0, " +
+                           std::to_string(items) + ")");
+    if (!set.weights.allFinite() || (set.weights.size() > 0 && set.weights.minCoeff() < 0))
+      return Status::Error("cubature set '" + set.name + "' has a negative or non-finite weight");
+  }
   return Status::Ok();
 }
 
@@ -96,6 +135,8 @@ Status ParsePayload(const std::string& payload, Body* body) {
   Eigen::MatrixXd m;
   Eigen::MatrixXi mi;
   if (Status s = in.ReadString("source_mesh", &body->source_mesh); !s.ok()) return s;
+  if (Status s = in.ReadU64("source_mesh_checksum", &body->source_mesh_checksum); !s.ok())
+    return s;
   if (Status s = in.ReadMatrix("mesh.rest", &m); !s.ok()) return s;
   if (Status s = CheckRows("mesh.rest", m.rows(), 3); !s.ok()) return s;
   body->mesh.rest = m;
@@ -113,6 +154,7 @@ Status ParsePayload(const std::string& payload, Body* body) {
     if (Status s = CheckRows("embedding.triangles", mi.rows(), 3); !s.ok()) return s;
     e.surface.triangles = mi;
     if (Status s = in.ReadIntMatrix("embedding.tet", &mi); !s.ok()) return s;
+    if (Status s = CheckColumn("embedding.tet", mi.cols()); !s.ok()) return s;
     e.tet = mi.col(0);
     if (Status s = in.ReadMatrix("embedding.barycentric", &m); !s.ok()) return s;
     if (Status s = CheckRows("embedding.barycentric", m.rows(), 4); !s.ok()) return s;
@@ -125,6 +167,7 @@ Status ParsePayload(const std::string& payload, Body* body) {
     return s;
   if (Status s = in.ReadF64("material.density", &body->material.density); !s.ok()) return s;
   if (Status s = in.ReadMatrix("eigenvalues", &m); !s.ok()) return s;
+  if (Status s = CheckColumn("eigenvalues", m.cols()); !s.ok()) return s;
   body->eigenvalues = m.col(0);
   if (Status s = in.ReadMatrix("modes", &body->modes); !s.ok()) return s;
   if (Status s = in.ReadMatrix("extended_basis", &body->extended_basis); !s.ok()) return s;

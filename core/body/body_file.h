@@ -13,7 +13,8 @@
 
 namespace deformplan {
 
-inline constexpr uint32_t kBodyFileVersion = 1;
+// 2: the source mesh's checksum after its path.
+inline constexpr uint32_t kBodyFileVersion = 2;
 
 // Writes atomically: on failure nothing is left at `path`.
 Status SaveBody(const Body& body, const std::string& path);

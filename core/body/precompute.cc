@@ -4,6 +4,8 @@
 
 #include <utility>
 
+#include "core/base/binary_io.h"
+
 namespace deformplan {
 namespace {
 
@@ -127,8 +129,12 @@ StatusOr<Body> PrecomputeFromFile(const std::string& path, const PrecomputeOptio
   const StageTimer timer("import");
   StatusOr<ImportedMesh> imported = ImportSurfaceMesh(path, options.import);
   if (!imported.ok()) return imported.status();  // Starts with `path`.
+  StatusOr<uint64_t> checksum = FileChecksum(path);
+  if (!checksum.ok()) return checksum.status();
   Finish(timer, report);
-  return Run(imported.value().mesh, options, report);
+  StatusOr<Body> body = Run(imported.value().mesh, options, report);
+  if (body.ok()) body.value().source_mesh_checksum = checksum.value();
+  return body;
 }
 
 StatusOr<Body> PrecomputeFromSurface(const SurfaceMesh& surface, const PrecomputeOptions& options,

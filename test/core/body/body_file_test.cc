@@ -1,5 +1,6 @@
 #include "core/body/body_file.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -67,6 +68,50 @@ TEST(BodyFile, RejectsWrongTruncatedCorruptAndOldFiles) {
   std::string old_version = good;
   old_version[16] = static_cast<char>(kBodyFileVersion + 1);
   EXPECT_NE(message(old_version).find("version"), std::string::npos);
+}
+
+// `payload` under a header with the right size and checksum: what a buggy or hostile writer
+// could produce, which only the consistency checks can refuse.
+std::string Resealed(const std::string& payload) {
+  BinaryWriter header;
+  header.WriteU32(kBodyFileVersion);
+  header.WriteU64(payload.size());
+  header.WriteU64(Fnv1a64(payload.data(), payload.size()));
+  return std::string("DEFORMPLAN-BODY\0", 16) + header.bytes() + payload;
+}
+
+TEST(BodyFile, RefusesInconsistentMatricesUnderAValidChecksum) {
+  const auto message = [](const std::string& bytes) {
+    StatusOr<Body> b = DeserializeBody(bytes, "f.body");
+    EXPECT_FALSE(b.ok());
+    return b.ok() ? std::string() : b.status().message();
+  };
+  // The eigenvalue block with zero columns (0 x 0 instead of 3 x 1): used to segfault.
+  const std::string good = SerializeBody(MakeTestBody());
+  std::string payload = good.substr(36);
+  BinaryWriter eigenvalues, empty;
+  eigenvalues.WriteMatrix(Eigen::Vector3d(1.5, 2.5, 7.0));
+  empty.WriteMatrix(Eigen::MatrixXd(0, 0));
+  const size_t at = payload.find(eigenvalues.bytes());
+  ASSERT_NE(at, std::string::npos);
+  payload.replace(at, eigenvalues.bytes().size(), empty.bytes());
+  EXPECT_EQ(message(Resealed(payload)), "f.body: field 'eigenvalues' has 0 columns, expected 1");
+
+  const auto refused = [&](void (*change)(Body*), const std::string& expected) {
+    Body body = MakeTestBody();
+    change(&body);
+    const std::string why = message(SerializeBody(body));
+    EXPECT_NE(why.find(expected), std::string::npos) << why << "\nexpected: " << expected;
+  };
+  refused([](Body* b) { b->eigenvalues.resize(0); b->modes.resize(b->modes.rows(), 0); },
+          "field 'eigenvalues' has 0 entries and 'modes' 0 columns");
+  refused([](Body* b) { b->modes(4, 1) = std::nan(""); }, "is not finite");
+  refused([](Body* b) { b->mesh.tets.resize(4, 0); }, "expected at least 4 and 1");
+  refused([](Body* b) { b->material.density = -1; }, "field 'material'");
+  refused([](Body* b) { b->cubature[0].indices(1) = 10000; },
+          "cubature set 'kinetic' has an index outside [0, 12)");
+  refused([](Body* b) { b->extended_basis.resize(b->extended_basis.rows(), 2); },
+          "field 'extended_basis' has 2 columns, fewer than the 3 modes");
 }
 
 TEST(BodyFile, SaveIsAtomicAndLoadNamesMissingFiles) {
