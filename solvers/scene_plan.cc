@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <sstream>
 
 #include <glog/logging.h>
 
@@ -70,6 +71,30 @@ const char* ToString(ModelKind kind) {
   return "";
 }
 
+std::string StartPenetrationWarning(const Scene& scene, const PlanProblem& plan) {
+  if (plan.environment == nullptr || plan.contact_candidates.empty()) return "";
+  VertexEvaluation eval;
+  plan.model->EvaluateVertices(plan.initial, plan.contact_candidates, Derivatives::kNone, &eval);
+  int deepest = 0;
+  double depth = 0;
+  for (int k = 0; k < eval.positions.cols(); ++k) {
+    const double d = -plan.environment->SignedDistance(eval.positions.col(k));
+    if (d > depth) {
+      depth = d;
+      deepest = plan.contact_candidates[k];
+    }
+  }
+  if (depth <= scene.contact.contact_set.distance_threshold) return "";
+  std::ostringstream message;
+  const Eigen::Vector3d& t = scene.initial.translation;
+  message << "initial.translation = [" << t.x() << ", " << t.y() << ", " << t.z()
+          << "]: the body starts " << depth << " m inside the ground or an obstacle (vertex "
+          << deepest << "), more than contact.distance_threshold; the contact terms will push it out "
+             "(set initial.on_ground to start resting on the ground)";
+  return message.str();
+}
+
+
 StatusOr<std::unique_ptr<ScenePlan>> BuildScenePlan(const Scene& scene, const Body& body,
                                                     ModelKind kind,
                                                     const SurfaceMeshLoader& load_mesh,
@@ -112,6 +137,8 @@ StatusOr<std::unique_ptr<ScenePlan>> BuildScenePlan(const Scene& scene, const Bo
     if (plan.environment != nullptr) plan.contact_candidates = BoundaryVertices(patches.value());
     plan.surface_triangles = patches.value().triangles;
   }
+  if (const std::string warning = StartPenetrationWarning(scene, plan); !warning.empty())
+    LOG(WARNING) << warning;
   if (const StoredCubature* kinetic = FindCubature(body, "kinetic")) {
     plan.eom.kinetic_vertices.assign(kinetic->indices.data(),
                                      kinetic->indices.data() + kinetic->indices.size());

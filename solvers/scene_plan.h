@@ -40,6 +40,12 @@ struct ScenePlan {
   ScenePlan& operator=(const ScenePlan&) = delete;
 };
 
+// A body that starts inside the ground or an obstacle deeper than contact.distance_threshold
+// runs (the contact terms push it out) but does not plan what the user meant: the warning,
+// naming initial.translation, the depth and the deepest vertex, that BuildScenePlan logs; ""
+// when the start is clear.
+std::string StartPenetrationWarning(const Scene& scene, const PlanProblem& plan);
+
 // Builds the model from the body (FEM of its tet mesh, its modes and extended basis) and the
 // plan from the scene: horizon, initial pose (the body's centre of mass placed at
 // scene.initial), contact candidates (the boundary vertices of the tet mesh), the boundary

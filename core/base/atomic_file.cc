@@ -6,6 +6,9 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <set>
+#include <system_error>
 
 namespace deformplan {
 namespace {
@@ -42,9 +45,35 @@ Status WriteAndSync(const std::string& path, const std::string& shown_path,
   return Status::Ok();
 }
 
+// What stands at `path` when it is not a file a rename could replace: a rename onto a folder
+// fails only after the set's earlier files were renamed, and one onto a device (as root, onto
+// /dev/null) would replace the device. "" when `path` is free or a regular file.
+std::string Obstacle(const std::string& path) {
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(path, error);
+  if (!std::filesystem::exists(status) || std::filesystem::is_regular_file(status)) return "";
+  if (std::filesystem::is_directory(status)) return "is a folder, not a file";
+  return "is a device or other special file, not a regular file";
+}
+
+// Everything that can be known before the first rename, so that a set is all or nothing.
+Status CheckDestinations(const std::vector<std::pair<std::string, std::string>>& files) {
+  std::set<std::string> seen;
+  for (const auto& [path, contents] : files) {
+    if (const std::string why = Obstacle(path); !why.empty())
+      return Status::Error(path + ": " + why + "; no file of this output set was written");
+    std::error_code error;
+    const std::string same = std::filesystem::weakly_canonical(path, error).string();
+    if (!seen.insert(error ? path : same).second)
+      return Status::Error(path + ": given for two outputs of one set; no file was written");
+  }
+  return Status::Ok();
+}
+
 }  // namespace
 
 Status WriteFilesAtomically(const std::vector<std::pair<std::string, std::string>>& files) {
+  if (Status destinations = CheckDestinations(files); !destinations.ok()) return destinations;
   const std::string suffix = ".tmp." + std::to_string(getpid());
   std::vector<std::string> temporaries;
   auto remove_temporaries = [&temporaries] {

@@ -63,6 +63,11 @@ bool FishSurfaceOptions::IsValid(std::string* why) const {
     return fail("peduncle_ratio", "in (0, 1)", peduncle_ratio);
   if (rings < 2) return fail("rings", ">= 2", rings);
   if (segments < 3) return fail("segments", ">= 3", segments);
+  // Vertex and triangle indices are int: bounded far below overflow (2 rings x segments
+  // triangles), and below what a body could ever be tetrahedralized from.
+  if (rings > kMaxFishRings) return fail("rings", "<= " + std::to_string(kMaxFishRings), rings);
+  if (segments > kMaxFishRings)
+    return fail("segments", "<= " + std::to_string(kMaxFishRings), segments);
   return true;
 }
 

@@ -23,6 +23,9 @@
 
 namespace deformplan {
 
+// The upper bound of FishSurfaceOptions' rings and segments (2 × 4096² triangles at most).
+inline constexpr int kMaxFishRings = 4096;
+
 struct FishSurfaceOptions {
   double length = 0.6;  // Nose to fin edge along x, m; > 0.
   // Largest body extents, m; > 0 (max e(t) = 1 to 0.1% for the default p, so they are met
@@ -33,8 +36,8 @@ struct FishSurfaceOptions {
   double peduncle_ratio = 0.2;   // p: tail-root size over the largest body size; (0, 1).
   double fin_height = 0.16;      // Fin extent along z at its trailing edge, m; > 0.
   double fin_thickness = 0.006;  // Fin extent along y at its trailing edge, m; > 0.
-  int rings = 48;                // Cross-sections between nose apex and fin centre; ≥ 2.
-  int segments = 24;             // Vertices per cross-section; ≥ 3.
+  int rings = 48;                // Cross-sections between nose apex and fin centre; in [2, 4096].
+  int segments = 24;             // Vertices per cross-section; in [3, 4096].
 
   bool IsValid(std::string* why) const;
 };

@@ -258,6 +258,26 @@ TEST(SceneOptions, PlanTakesTheScenesContactAndFrictionValues) {
   EXPECT_EQ(plan.value()->plan.contact_set.distance_threshold, 0.004);
 }
 
+TEST(SceneOptions, ABodyStartingInsideTheGroundIsNamedWithItsDepth) {
+  Json doc = SceneWith("initial");
+  // TinyBody is about 0.2 m high around its centre of mass: clear at z = 0.2, 0.2 m deep at -0.1.
+  for (const double z : {0.2, -0.1}) {
+    doc["initial"] = {{"translation", {0, 0, z}}};
+    StatusOr<Scene> scene = ParseScene(doc.dump(), DEFORMPLAN_SOURCE_DIR, "s.json");
+    ASSERT_TRUE(scene.ok()) << scene.status().message();
+    StatusOr<std::unique_ptr<ScenePlan>> plan =
+        BuildScenePlan(scene.value(), TinyBody(), ModelKind::kRotationStrain, ImportObstacleMesh);
+    ASSERT_TRUE(plan.ok()) << plan.status().message();
+    const std::string warning = StartPenetrationWarning(scene.value(), plan.value()->plan);
+    if (z > 0) {
+      EXPECT_EQ(warning, "");
+    } else {
+      EXPECT_THAT(warning, HasSubstr("initial.translation = [0, 0, -0.1]: the body starts 0.2"));
+      EXPECT_THAT(warning, HasSubstr("m inside the ground or an obstacle (vertex "));
+    }
+  }
+}
+
 TEST(SceneOverrides, ReplaceTheFileValueAndNameTheOriginWhenRejected) {
   const Json doc = SceneWith("solver");
   StatusOr<Scene> scene = ParseScene(doc.dump(), DEFORMPLAN_SOURCE_DIR, "f",

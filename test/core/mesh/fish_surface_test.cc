@@ -109,6 +109,9 @@ TEST(FishSurface, RejectsInvalidOptionsNamingTheField) {
       {[](FishSurfaceOptions* o) { o->peduncle_ratio = 0; }, "peduncle_ratio"},
       {[](FishSurfaceOptions* o) { o->rings = 1; }, "rings"},
       {[](FishSurfaceOptions* o) { o->segments = 2; }, "segments"},
+      // 65536 x 65536 overflowed the int vertex count.
+      {[](FishSurfaceOptions* o) { o->rings = 65536; }, "rings must be <= 4096, got 65536"},
+      {[](FishSurfaceOptions* o) { o->segments = 65536; }, "segments must be <= 4096"},
   };
   for (const Case& c : cases) {
     FishSurfaceOptions options;
