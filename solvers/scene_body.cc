@@ -42,7 +42,8 @@ Status CheckBodyMatchesScene(const Body& body, const Scene& scene, const std::st
   return Status::Ok();
 }
 
-StatusOr<Body> ObtainSceneBody(const Scene& scene, const std::string& body_file) {
+StatusOr<Body> ObtainSceneBody(const Scene& scene, const std::string& body_file,
+                               double max_memory_bytes) {
   if (!body_file.empty()) {
     StatusOr<Body> body = LoadBody(body_file);
     if (!body.ok()) return body.status();
@@ -50,6 +51,7 @@ StatusOr<Body> ObtainSceneBody(const Scene& scene, const std::string& body_file)
     return body;
   }
   PrecomputeOptions options = PrecomputeOptionsFromScene(scene.body);
+  options.max_memory_bytes = max_memory_bytes;
   if (scene.body.size <= 0) return PrecomputeFromFile(scene.body.mesh, options, nullptr);
   options.import.units.mode = MeshScaleOptions::Mode::kKeep;
   StatusOr<ImportedMesh> imported = ImportSurfaceMesh(scene.body.mesh, options.import);

@@ -17,7 +17,9 @@ namespace deformplan {
 // (CheckBodyMatchesScene). Otherwise the scene's mesh is imported and
 // precomputed; scene.body.size > 0 scales its longest side to that length (m), else
 // scene.body.scale applies.
-StatusOr<Body> ObtainSceneBody(const Scene& scene, const std::string& body_file);
+// `max_memory_bytes`: PrecomputeOptions::max_memory_bytes of that precompute.
+StatusOr<Body> ObtainSceneBody(const Scene& scene, const std::string& body_file,
+                               double max_memory_bytes = 0);
 
 // OK when `body` (loaded from `body_file`) was made from the scene's body.mesh (same file
 // checksum) with its body.num_modes and body.material; otherwise the error names the file,

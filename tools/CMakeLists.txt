@@ -4,10 +4,23 @@ add_library(deformplan_tool_flags STATIC tool_flags.cc)
 target_include_directories(deformplan_tool_flags PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(deformplan_tool_flags PUBLIC gflags glog::glog PRIVATE deformplan_warnings)
 
+# --max_memory_gb, for the tools that may precompute a body.
+add_library(deformplan_memory_flags STATIC memory_flags.cc)
+target_link_libraries(deformplan_memory_flags PUBLIC deformplan_tool_flags
+                                              PRIVATE deformplan_core_base deformplan_warnings)
+# --body and --model, only for the tools that run a scene's body.
+add_library(deformplan_scene_body_flags STATIC scene_body_flags.cc)
+target_link_libraries(deformplan_scene_body_flags PUBLIC deformplan_solvers deformplan_memory_flags
+                                                  PRIVATE deformplan_warnings)
+
 file(GLOB DEFORMPLAN_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/deformplan_*.cc)
 foreach(source ${DEFORMPLAN_TOOL_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE deformplan_solvers deformplan_tool_flags gflags
                                         deformplan_warnings)
+endforeach()
+target_link_libraries(deformplan_precompute PRIVATE deformplan_memory_flags)
+foreach(tool deformplan_optimize deformplan_export deformplan_render)
+  target_link_libraries(${tool} PRIVATE deformplan_scene_body_flags)
 endforeach()

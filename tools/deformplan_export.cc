@@ -16,6 +16,7 @@
 #include "solvers/scene_body.h"
 #include "solvers/scene_plan.h"
 #include "solvers/trajectory_csv.h"
+#include "tools/scene_body_flags.h"
 #include "tools/tool_flags.h"
 
 DEFINE_string(scene, "", "Scene file (JSON) the trajectory was planned for.");
@@ -24,21 +25,9 @@ DEFINE_string(out, "", "Output folder (created if missing).");
 DEFINE_string(format, "all",
               "Comma-separated: glb (animation.glb), obj (obj/frame_NNNN.obj), vtu "
               "(vtu/frame_NNNN.vtu + animation.pvd), report (report.html), or all.");
-DEFINE_string(body, "",
-              "Precomputed body file (deformplan_precompute); default: precompute "
-              "the scene's body now (it must be the body the trajectory was planned "
-              "with).");
-DEFINE_string(model, "rs",
-              "Reduced model: rs (rotation-strain) or linear (linear modal), as "
-              "the trajectory was planned with.");
 
 namespace deformplan {
 namespace {
-
-int Fail(const std::string& message) {
-  std::cerr << "deformplan_export: " << message << "\n";
-  return 1;
-}
 
 int Run() {
   if (FLAGS_scene.empty()) return Fail("--scene is required");
@@ -46,14 +35,14 @@ int Run() {
   if (FLAGS_out.empty()) return Fail("--out is required");
   StatusOr<std::set<ExportFormat>> formats = ParseExportFormats(FLAGS_format, "--format");
   if (!formats.ok()) return Fail(formats.status().message());
-  StatusOr<ModelKind> model_kind = ParseModelKind(FLAGS_model);
-  if (!model_kind.ok()) return Fail("--model: " + model_kind.status().message());
+  StatusOr<ModelKind> model_kind = ModelKindFromFlags();
+  if (!model_kind.ok()) return Fail(model_kind.status().message());
   StatusOr<std::string> csv = ReadWholeFile(FLAGS_trajectory);
   if (!csv.ok()) return Fail("--trajectory: " + csv.status().message());
   StatusOr<Scene> scene = LoadScene(FLAGS_scene);
   if (!scene.ok()) return Fail(scene.status().message());
 
-  StatusOr<Body> body = ObtainSceneBody(scene.value(), FLAGS_body);
+  StatusOr<Body> body = BodyFromFlags(scene.value());
   if (!body.ok()) return Fail(body.status().message());
   StatusOr<std::unique_ptr<ScenePlan>> scene_plan =
       BuildScenePlan(scene.value(), body.value(), model_kind.value(), ImportObstacleMesh);

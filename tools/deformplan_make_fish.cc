@@ -51,11 +51,6 @@ FishSurfaceOptions OptionsFromFlags() {
   return options;
 }
 
-int Fail(const std::string& message) {
-  std::cerr << "deformplan_make_fish: error: " << message << std::endl;
-  return 1;
-}
-
 int Run() {
   if (FLAGS_out.empty()) return Fail("--out is required");
   const FishSurfaceOptions options = OptionsFromFlags();

@@ -44,12 +44,11 @@
 #include "solvers/scene_options.h"
 #include "solvers/scene_plan.h"
 #include "solvers/trajectory_csv.h"
+#include "tools/scene_body_flags.h"
 #include "tools/tool_flags.h"
 
 DEFINE_string(scene, "", "Scene file (JSON); see --helpscene.");
 DEFINE_string(out, "", "Output folder (created if missing).");
-DEFINE_string(body, "", "Precomputed body file (deformplan_precompute); default: precompute "
-                        "the scene's body now.");
 DEFINE_bool(helpscene, false, "Print every scene key with its type, default, range and doc.");
 // The four flags below override a scene key when given; the schema checks their values.
 DEFINE_string(solver, "", "Overrides solver.method: hybrid or lbfgs (the L-BFGS baseline).");
@@ -59,7 +58,6 @@ DEFINE_int32(threads, 0, "Overrides solver.threads (0 = all cores).");
 DEFINE_string(drag, "cubature",
               "Fluid scenes: the drag sum, cubature (the trained patch subset) or full (every "
               "surface patch, for checking).");
-DEFINE_string(model, "rs", "Reduced model: rs (rotation-strain) or linear (linear modal).");
 DEFINE_double(relative_tolerance, 1e-4,
               "Stop when the cost falls by less than this fraction over --patience iterations.");
 DEFINE_int32(patience, 5, "Outer iterations over which --relative_tolerance is measured.");
@@ -81,11 +79,6 @@ DEFINE_int32(lbfgs_run, 25, "--solver=lbfgs: L-BFGS iterations between contact-s
 
 namespace deformplan {
 namespace {
-
-int Fail(const std::string& message) {
-  std::cerr << "deformplan_optimize: " << message << "\n";
-  return 1;
-}
 
 // The flags given on the command line that override scene keys. A given flag is never ignored:
 // the schema validates its value like the file's, and a rejection names the flag.
@@ -206,7 +199,7 @@ nlohmann::ordered_json SummaryJson(const ScenePlan& scene_plan, const Body& body
   json["dof_per_frame"] = plan.dof();
   json["vertices"] = body.mesh.num_vertices();
   json["tets"] = body.mesh.num_tets();
-  json["model"] = FLAGS_model;
+  json["model"] = ModelFlag();
   nlohmann::ordered_json cost;
   cost["total"] = result.log.empty() ? 0.0 : result.log.back().total_cost;
   if (!result.log.empty())
@@ -274,8 +267,8 @@ StatusOr<Trajectory> StartTrajectory(const Scene& scene, const PlanProblem& plan
 
 // Scene, options, body, plan and start, in that order; the first failure ends the run.
 StatusOr<std::unique_ptr<RunInputs>> LoadInputs() {
-  StatusOr<ModelKind> model_kind = ParseModelKind(FLAGS_model);
-  if (!model_kind.ok()) return Status::Error("--model: " + model_kind.status().message());
+  StatusOr<ModelKind> model_kind = ModelKindFromFlags();
+  if (!model_kind.ok()) return model_kind.status();
   StatusOr<Scene> scene = LoadScene(FLAGS_scene, FlagOverrides());
   if (!scene.ok()) return scene.status();
   auto in = std::make_unique<RunInputs>();
@@ -288,7 +281,7 @@ StatusOr<std::unique_ptr<RunInputs>> LoadInputs() {
     return Status::Error(why);
 
   std::printf("deformplan_optimize: scene %s\n", FLAGS_scene.c_str());
-  StatusOr<Body> body = ObtainSceneBody(in->scene, FLAGS_body);
+  StatusOr<Body> body = BodyFromFlags(in->scene);
   if (!body.ok()) return body.status();
   in->body = std::move(body).value();
   SceneDragOptions drag_options;
@@ -310,7 +303,7 @@ StatusOr<std::unique_ptr<RunInputs>> LoadInputs() {
   std::printf("body: %d vertices, %d tets, %.3f kg, r = %d (%s model), %zu contact candidates, "
               "%zu kinetic vertices; horizon %d frames x %.3f s\n",
               in->body.mesh.num_vertices(), in->body.mesh.num_tets(), plan.model->total_mass(),
-              plan.model->num_modes(), FLAGS_model.c_str(), plan.contact_candidates.size(),
+              plan.model->num_modes(), ModelFlag().c_str(), plan.contact_candidates.size(),
               plan.eom.kinetic_vertices.size(), plan.num_frames, plan.time_step);
   StatusOr<Trajectory> start = StartTrajectory(in->scene, plan);
   if (!start.ok()) return start.status();

@@ -29,6 +29,7 @@
 #include "core/body/precompute.h"
 #include "core/base/stage_timer.h"
 #include "core/mesh/vtk_export.h"
+#include "tools/memory_flags.h"
 #include "tools/tool_flags.h"
 
 DEFINE_string(mesh, "", "Surface mesh to precompute (any format assimp reads). Required.");
@@ -203,6 +204,9 @@ StatusOr<PrecomputeOptions> OptionsFromFlags() {
     });
     if (!status.ok()) return status;
   }
+  StatusOr<double> max_memory = MaxMemoryBytesFromFlags();
+  if (!max_memory.ok()) return max_memory.status();
+  options.max_memory_bytes = max_memory.value();
   return options;
 }
 
@@ -215,11 +219,6 @@ Status WriteBodyVtk(const std::string& path, const Body& body) {
                                                          body.mesh.num_vertices())});
   }
   return WriteVtk(path, body.mesh, fields);
-}
-
-int Fail(const std::string& message) {
-  std::cerr << "deformplan_precompute: error: " << message << std::endl;
-  return 1;
 }
 
 int Run() {

@@ -31,14 +31,12 @@
 #include "solvers/scene_body.h"
 #include "solvers/scene_plan.h"
 #include "solvers/trajectory_csv.h"
+#include "tools/scene_body_flags.h"
 #include "tools/tool_flags.h"
 
 DEFINE_string(scene, "", "Scene file (JSON) the trajectory was planned for.");
 DEFINE_string(trajectory, "", "trajectory.csv of a deformplan_optimize run (or start.csv).");
 DEFINE_string(out, "", "Output folder (created if missing): frame_NNNN.png, strip.png, video.mp4.");
-DEFINE_string(body, "", "Precomputed body file; default: precompute the scene's body now "
-                        "(it must be the body the trajectory was planned with).");
-DEFINE_string(model, "rs", "Reduced model the trajectory was planned with: rs or linear.");
 DEFINE_int32(width, 640, "Frame width, pixels.");
 DEFINE_int32(height, 480, "Frame height, pixels.");
 DEFINE_int32(every, 1, "Render every N-th frame (> 0); the last frame is always rendered.");
@@ -64,11 +62,6 @@ DEFINE_double(fps, 0, "Video frame rate; 0: real time (1 / (h · every)).");
 
 namespace deformplan {
 namespace {
-
-int Fail(const std::string& message) {
-  std::cerr << "deformplan_render: " << message << "\n";
-  return 1;
-}
 
 StatusOr<Eigen::Vector3d> ParsePoint(const std::string& flag, const std::string& text) {
   std::istringstream in(text);
@@ -110,7 +103,7 @@ StatusOr<Inputs> LoadInputs(ModelKind model_kind) {
   StatusOr<Scene> scene = LoadScene(FLAGS_scene);
   if (!scene.ok()) return scene.status();
   in.scene = std::move(scene).value();
-  StatusOr<Body> body = ObtainSceneBody(in.scene, FLAGS_body);
+  StatusOr<Body> body = BodyFromFlags(in.scene);
   if (!body.ok()) return body.status();
   StatusOr<std::unique_ptr<ScenePlan>> plan =
       BuildScenePlan(in.scene, body.value(), model_kind, ImportObstacleMesh);
@@ -271,8 +264,8 @@ int Run() {
   size.height = FLAGS_height;
   std::string why;
   if (!size.IsValid(&why)) return Fail("--width/--height: " + why);
-  StatusOr<ModelKind> model_kind = ParseModelKind(FLAGS_model);
-  if (!model_kind.ok()) return Fail("--model: " + model_kind.status().message());
+  StatusOr<ModelKind> model_kind = ModelKindFromFlags();
+  if (!model_kind.ok()) return Fail(model_kind.status().message());
   if (Status folder = CreateOutputFolder(FLAGS_out); !folder.ok())
     return Fail("--out: " + folder.message());
 

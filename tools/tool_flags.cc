@@ -32,13 +32,23 @@ std::string ToolHelp(const std::string& usage, const char* source_file) {
   std::ostringstream help;
   help << usage << "\n\nFlags:\n";
   for (const gflags::CommandLineFlagInfo& flag : flags) {
-    if (flag.filename != source_file) continue;
+    const std::string& file = flag.filename;
+    const std::string shared = "_flags.cc";
+    const bool is_shared =
+        file.size() >= shared.size() && file.compare(file.size() - shared.size(), shared.size(),
+                                                     shared) == 0;
+    if (file != source_file && !is_shared) continue;
     help << "  --" << flag.name << " (" << flag.type << ", default ";
     help << DefaultText(flag);
     help << ")\n      " << flag.description << "\n";
   }
   help << "\n--helpfull lists every flag, glog's and gflags' included.\n";
   return help.str();
+}
+
+int Fail(const std::string& message) {
+  std::cerr << gflags::ProgramInvocationShortName() << ": error: " << message << std::endl;
+  return 1;
 }
 
 void InitTool(const std::string& usage, const char* source_file, int* argc, char*** argv) {

@@ -2,9 +2,12 @@
 
 #include <glog/logging.h>
 
+#include <algorithm>
+#include <string>
 #include <utility>
 
 #include "core/base/binary_io.h"
+#include "core/base/memory_limit.h"
 
 namespace deformplan {
 namespace {
@@ -39,6 +42,14 @@ StatusOr<Body> Run(const SurfaceMesh& surface, const PrecomputeOptions& options,
   report->num_vertices = tets.value().mesh.num_vertices();
   report->num_tets = tets.value().mesh.num_tets();
   Finish(timer, report);
+  const std::string size = std::to_string(report->num_vertices) + " vertices, " +
+                           std::to_string(report->num_tets) + " tets, r = " +
+                           std::to_string(options.modes.num_modes);
+  if (Status memory = CheckMemoryEstimate(
+          "the precompute (" + size + ")",
+          EstimatePrecomputeBytes(report->num_vertices, options), options.max_memory_bytes);
+      !memory.ok())
+    return memory;
 
   LOG(INFO) << "precompute: fem (" << report->num_vertices << " vertices, " << report->num_tets
             << " tets)";
@@ -100,6 +111,16 @@ StatusOr<Body> Run(const SurfaceMesh& surface, const PrecomputeOptions& options,
 }
 
 }  // namespace
+
+double EstimatePrecomputeBytes(int num_vertices, const PrecomputeOptions& options) {
+  const double dofs = 3.0 * num_vertices;
+  const double r = options.modes.num_modes;
+  const double d = options.modal_derivatives
+                       ? std::min<double>(options.extended_basis.max_derivatives, r * (r + 1) / 2)
+                       : 0;
+  const double columns = (2 * r + 1) + r + (r + d) + d;
+  return 8.0 * dofs * columns + 12.0 * 100.0 * dofs;
+}
 
 bool PrecomputeOptions::IsValid(std::string* why) const {
   std::string sub;

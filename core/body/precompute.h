@@ -33,10 +33,19 @@ struct PrecomputeOptions {
   ExtendedBasisOptions extended_basis;   // Derivative columns kept (used if modal_derivatives).
   bool cubature = true;                  // false: no cubature sets are trained or stored.
   BodyCubatureOptions cubature_training;
+  // The memory the precompute may use, bytes; ≤ 0: the machine's physical memory. Checked on
+  // EstimatePrecomputeBytes once the tet mesh is known, before FEM and modes.
+  double max_memory_bytes = 0;
 
   // False, naming the sub-struct, field and value in *why.
   bool IsValid(std::string* why) const;
 };
+
+// A lower bound on the precompute's peak memory for a tet mesh of `num_vertices` (N = 3V dofs):
+// the shift-invert eigensolver's 2r + 1 Lanczos vectors, the r modes, the extended basis of
+// r + d columns and the d derivative right-hand sides (d = min(max_derivatives, r(r+1)/2)),
+// each N doubles, plus K, M and the factor of K at ~100 stored entries per row of 12 bytes.
+double EstimatePrecomputeBytes(int num_vertices, const PrecomputeOptions& options);
 
 // What each stage produced, for the tool's summary and JSON (core/body/body_summary.h).
 struct PrecomputeReport {

@@ -154,5 +154,27 @@ TEST(Precompute, AFailedStageIsNamed) {
   EXPECT_EQ(report.timings.size(), 2u);  // tetrahedralize and fem finished.
 }
 
+TEST(Precompute, RefusesWithTheEstimateWhatExceedsTheMemoryLimit) {
+  PrecomputeOptions options = SmallOptions();
+  options.max_memory_bytes = 1e4;  // 10 kB: no body fits.
+  PrecomputeReport report;
+  const StatusOr<Body> body = PrecomputeFromSurface(
+      MakeBoxSurface(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones()), options, &report);
+  ASSERT_FALSE(body.ok());
+  EXPECT_NE(body.status().message().find("the precompute ("), std::string::npos);
+  EXPECT_NE(body.status().message().find("GB, more than the 1e-05 GB memory limit (--max_memory_gb)"),
+            std::string::npos)
+      << body.status().message();
+  EXPECT_EQ(report.timings.size(), 1u);  // Refused before FEM.
+  // The case, voxel resolution 256 with 500 modes (about 1.3M vertices), is beyond a
+  // 24 GB machine by the lower bound alone.
+  options.modes.num_modes = 500;
+  options.modal_derivatives = true;
+  options.extended_basis.max_derivatives = 20;
+  EXPECT_GT(EstimatePrecomputeBytes(1300000, options), 24e9);
+  options.modes.num_modes = 12;
+  EXPECT_LT(EstimatePrecomputeBytes(400, options), 1e8);
+}
+
 }  // namespace
 }  // namespace deformplan
