@@ -223,7 +223,7 @@ nlohmann::ordered_json SummaryJson(const ScenePlan& scene_plan, const Body& body
                       {"replay_travel", replay->replay_travel},
                       {"plan_travel", replay->plan_travel}};
   }
-  return json.dump(2) + "\n";
+  return json;
 }
 
 // One progress line per outer iteration, with the estimated time left.
