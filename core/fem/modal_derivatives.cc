@@ -8,7 +8,7 @@
 
 #include <Eigen/QR>
 #include <tbb/blocked_range.h>
-#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_reduce.h>
 #include <tbb/parallel_for.h>
 
 #include "core/fem/mass_orthogonal_basis.h"
@@ -39,17 +39,20 @@ Eigen::MatrixXd ModeGradients(const FemModel& model, const Eigen::MatrixXd& mode
 
 // 3V × r(r+1)/2: column PairColumn(i, j) is −(H : φ_i) φ_j. This is the batch of
 // StvkRestHessianContraction over all pairs: elements outer (each element's mode gradients
-// are read once), pairs inner, accumulated per thread as P × 3V so that one DOF's pair values
-// are contiguous.
+// are read once), pairs inner, accumulated as P × 3V so that one DOF's pair values are
+// contiguous. The elements are split into at most kSumBlocks fixed blocks whose partial sums
+// are added in a fixed tree (parallel_deterministic_reduce), so the result is bit-identical
+// run to run and for any thread count; per-thread sums summed in a scheduling-dependent order
+// made the precompute, and every plan on its body, differ in the fifth digit between runs.
 Eigen::MatrixXd NegativeHessianContractions(const FemModel& model, const Eigen::MatrixXd& modes,
                                             const ModalDerivatives& layout) {
   const int r = layout.num_modes;
   const int num_pairs = r * (r + 1) / 2;
   const Eigen::MatrixXd gradients = ModeGradients(model, modes);
-  tbb::enumerable_thread_specific<Eigen::MatrixXd> partial_sums(
-      [&]() -> Eigen::MatrixXd { return Eigen::MatrixXd::Zero(num_pairs, modes.rows()); });
-  tbb::parallel_for(tbb::blocked_range<int>(0, model.num_tets()), [&](const tbb::blocked_range<int>& range) {
-    Eigen::MatrixXd& sum = partial_sums.local();
+  constexpr int kSumBlocks = 16;
+  const int grain = std::max(1, (model.num_tets() + kSumBlocks - 1) / kSumBlocks);
+  const auto add_block = [&](const tbb::blocked_range<int>& range, Eigen::MatrixXd sum) {
+    if (sum.size() == 0) sum = Eigen::MatrixXd::Zero(num_pairs, modes.rows());
     Eigen::Matrix<double, 9, Eigen::Dynamic> stress(9, num_pairs);
     Eigen::Matrix<double, 12, Eigen::Dynamic> force(12, num_pairs);
     for (int t = range.begin(); t < range.end(); ++t) {
@@ -66,9 +69,17 @@ Eigen::MatrixXd NegativeHessianContractions(const FemModel& model, const Eigen::
         for (int k = 0; k < 3; ++k)
           sum.col(3 * model.mesh.tets(c, t) + k) -= model.element_volumes(t) * force.row(3 * c + k).transpose();
     }
-  });
-  Eigen::MatrixXd total = Eigen::MatrixXd::Zero(num_pairs, modes.rows());
-  for (const Eigen::MatrixXd& sum : partial_sums) total += sum;
+    return sum;
+  };
+  // The identity is empty (no allocation per block until it is used).
+  const auto join = [](Eigen::MatrixXd a, const Eigen::MatrixXd& b) -> Eigen::MatrixXd {
+    if (a.size() == 0) return b;
+    if (b.size() > 0) a += b;
+    return a;
+  };
+  Eigen::MatrixXd total = tbb::parallel_deterministic_reduce(
+      tbb::blocked_range<int>(0, model.num_tets(), grain), Eigen::MatrixXd(), add_block, join);
+  if (total.size() == 0) total = Eigen::MatrixXd::Zero(num_pairs, modes.rows());
   return total.transpose();
 }
 

@@ -64,8 +64,10 @@ Eigen::Matrix3d StvkRestStressSecondDifferential(const Material& material, const
 double StvkEnergy(const FemModel& model, const Eigen::VectorXd& displacement) {
   CHECK_EQ(displacement.size(), 3 * model.num_vertices());
   const Material& material = model.material;
-  return tbb::parallel_reduce(
-      tbb::blocked_range<int>(0, model.num_tets()), 0.0,
+  // A fixed split (deterministic reduce, grain independent of the thread count): the same sum
+  // bit for bit on every run.
+  return tbb::parallel_deterministic_reduce(
+      tbb::blocked_range<int>(0, model.num_tets(), 256), 0.0,
       [&](const tbb::blocked_range<int>& range, double sum) {
         for (int t = range.begin(); t < range.end(); ++t) {
           const Eigen::Matrix3d e = GreenStrain(DeformationGradient(model, t, displacement));

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <tbb/global_control.h>
 
 #include "core/mesh/box_tet_mesh.h"
 #include "core/fem/mass_orthogonal_basis.h"
@@ -107,6 +108,27 @@ TEST(ComputeModalDerivatives, MatchSecondOrderStaticResponseOfNonlinearStvk) {
           (SecondOrderResponse(model, rigid, sum, alpha) - SecondOrderResponse(model, rigid, difference, alpha)) / 4;
       EXPECT_LT((numeric - psi(i, j)).norm(), 1e-2 * psi(i, j).norm()) << "pair " << i << j;
     }
+}
+
+// The precompute of a scene's own body must give the same bits on every run and thread count
+// (README, determinism): per-thread partial sums added in scheduling order did not.
+TEST(ComputeModalDerivatives, AreBitIdenticalForAnyThreadCount) {
+  const FemModel model =
+      BuildFemModel(MakeBoxTetMesh({12, 6, 6}, {0.8, 0.3, 0.2}), Material()).value();
+  const LinearModes modes = TestModes(model, 5);
+  Eigen::MatrixXd reference;
+  double energy = 0;
+  for (const int threads : {1, 2, 3, 1, 2}) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    const StatusOr<ModalDerivatives> derivatives = ComputeModalDerivatives(model, modes.modes);
+    ASSERT_TRUE(derivatives.ok()) << derivatives.status().message();
+    if (reference.size() == 0) {
+      reference = derivatives.value().derivatives;
+      energy = StvkEnergy(model, modes.modes.col(0));
+    }
+    EXPECT_TRUE(derivatives.value().derivatives == reference) << threads << " threads";
+    EXPECT_EQ(StvkEnergy(model, modes.modes.col(0)), energy) << threads << " threads";
+  }
 }
 
 TEST(BuildExtendedBasis, IsMassOrthonormalRigidFreeAndStartsWithTheLinearModes) {
