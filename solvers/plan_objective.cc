@@ -321,8 +321,8 @@ Status CheckStartIsFinite(const PlanProblem& plan, const Trajectory& initial) {
   PlanState state;
   state.dmp_targets = Eigen::MatrixXd::Zero(plan.model->num_modes(), plan.num_frames);
   state.contacts.assign(plan.num_frames, {});
-  state.forces.assign(plan.num_frames,
-                      Eigen::Matrix3Xd::Zero(3, static_cast<Eigen::Index>(plan.contact_candidates.size())));
+  const auto candidates = static_cast<Eigen::Index>(plan.contact_candidates.size());
+  state.forces.assign(plan.num_frames, Eigen::Matrix3Xd::Zero(3, candidates));
   Trajectory frames = initial;
   PlanObjective objective(plan, state, &frames);
   const std::map<PlanTerm, double> costs = objective.TermCosts();

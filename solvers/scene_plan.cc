@@ -89,8 +89,9 @@ std::string StartPenetrationWarning(const Scene& scene, const PlanProblem& plan)
   const Eigen::Vector3d& t = scene.initial.translation;
   message << "initial.translation = [" << t.x() << ", " << t.y() << ", " << t.z()
           << "]: the body starts " << depth << " m inside the ground or an obstacle (vertex "
-          << deepest << "), more than contact.distance_threshold; the contact terms will push it out "
-             "(set initial.on_ground to start resting on the ground)";
+          << deepest
+          << "), more than contact.distance_threshold; the contact terms will push it out (set "
+             "initial.on_ground to start resting on the ground)";
   return message.str();
 }
 

@@ -183,9 +183,9 @@ std::string ControllerJson(const PlanProblem& plan, const PlanResult& result) {
 }
 
 // `replay`: null when --replay=false.
-nlohmann::ordered_json SummaryJson(const ScenePlan& scene_plan, const Body& body, const RunStatus& run,
-                        const PlanResult& result, const PlanMetrics& metrics,
-                        const ControllerReplay* replay) {
+nlohmann::ordered_json SummaryJson(const ScenePlan& scene_plan, const Body& body,
+                                   const RunStatus& run, const PlanResult& result,
+                                   const PlanMetrics& metrics, const ControllerReplay* replay) {
   const PlanProblem& plan = scene_plan.plan;
   nlohmann::ordered_json json;
   json["solver"] = run.solver;

@@ -55,7 +55,8 @@ TEST(SceneBody, RefusesABodyOfAnotherMeshModeCountOrMaterialNamingBoth) {
   ExpectRefused(unknown, scene, "whose bytes differ");
   Body softer = BodyOf(kLetterT, 4, scene);
   softer.material.youngs_modulus = 5e4;
-  ExpectRefused(softer, scene, "body.material.youngs_modulus = 100000 in the scene, 50000 in the body");
+  ExpectRefused(softer, scene,
+                "body.material.youngs_modulus = 100000 in the scene, 50000 in the body");
 }
 
 }  // namespace

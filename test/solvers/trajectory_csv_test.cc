@@ -52,7 +52,8 @@ TEST(TrajectoryCsv, BadFilesNameTheFileLineAndValue) {
       {replace(",", ",x"), "does not match"},
       {good.substr(0, good.rfind(',')) + ",nan\n", "t.csv:14: w_z = 'nan' is not a finite number"},
       // Finite but beyond what the objective's squares can hold.
-      {good.substr(0, good.rfind(',')) + ",1e300\n", "t.csv:14: w_z = 1e300 is outside [-1e6, 1e6]"},
+      {good.substr(0, good.rfind(',')) + ",1e300\n",
+       "t.csv:14: w_z = 1e300 is outside [-1e6, 1e6]"},
       {TrajectoryToCsv(plan, moved_start, {}), "frame 0 differs from the scene's initial pose"},
   };
   for (const auto& [text, message] : cases) {

@@ -36,8 +36,9 @@ class OptimizeTool : public ::testing::Test {
     ASSERT_TRUE(fs::exists(kOptimize) && fs::exists(kPrecompute))
         << "build the targets deformplan_optimize and deformplan_precompute";
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::path(::testing::TempDir()) /
-           ("deformplan_optimize_tool_" + std::string(info->name()) + "_" + std::to_string(getpid()));
+    dir_ = fs::path(::testing::TempDir()) / ("deformplan_optimize_tool_" +
+                                             std::string(info->name()) + "_" +
+                                             std::to_string(getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "out");
   }

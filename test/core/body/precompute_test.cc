@@ -162,8 +162,9 @@ TEST(Precompute, RefusesWithTheEstimateWhatExceedsTheMemoryLimit) {
       MakeBoxSurface(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones()), options, &report);
   ASSERT_FALSE(body.ok());
   EXPECT_NE(body.status().message().find("the precompute ("), std::string::npos);
-  EXPECT_NE(body.status().message().find("GB, more than the 1e-05 GB memory limit (--max_memory_gb)"),
-            std::string::npos)
+  EXPECT_NE(
+      body.status().message().find("GB, more than the 1e-05 GB memory limit (--max_memory_gb)"),
+      std::string::npos)
       << body.status().message();
   EXPECT_EQ(report.timings.size(), 1u);  // Refused before FEM.
   // The case, voxel resolution 256 with 500 modes (about 1.3M vertices), is beyond a
