@@ -38,12 +38,14 @@
 #include "solvers/initial_guess.h"
 #include "solvers/lbfgs_baseline.h"
 #include "solvers/plan_export.h"
+#include "solvers/plan_memory.h"
 #include "solvers/plan_metrics.h"
 #include "solvers/plan_plots.h"
 #include "solvers/scene_body.h"
 #include "solvers/scene_options.h"
 #include "solvers/scene_plan.h"
 #include "solvers/trajectory_csv.h"
+#include "tools/memory_flags.h"
 #include "tools/scene_body_flags.h"
 #include "tools/tool_flags.h"
 
@@ -293,6 +295,10 @@ StatusOr<std::unique_ptr<RunInputs>> LoadInputs() {
   if (!scene_plan.ok()) return scene_plan.status();
   in->scene_plan = std::move(scene_plan).value();
   const PlanProblem& plan = in->scene_plan->plan;
+  StatusOr<double> max_memory = MaxMemoryBytesFromFlags();
+  if (!max_memory.ok()) return max_memory.status();
+  if (Status fits = CheckPlanFitsMemory(plan, max_memory.value()); !fits.ok())
+    return Status::Error(FLAGS_scene + ": " + fits.message());
   if (const FluidDrag* drag = in->scene_plan->drag.get()) {
     std::printf("drag: %d surface patches (%s)", drag->num_patches(), FLAGS_drag.c_str());
     if (const auto& set = in->scene_plan->drag_cubature)

@@ -6,8 +6,9 @@
 #include <gflags/gflags.h>
 
 DEFINE_double(max_memory_gb, 0,
-              "Refuse, with the estimate, a precompute whose estimated memory exceeds this many "
-              "GB (1e9 bytes); 0: the machine's physical memory.");
+              "Refuse, with the estimate, a precompute or (deformplan_optimize) a plan whose "
+              "estimated memory exceeds this many GB (1e9 bytes); 0: the machine's physical "
+              "memory.");
 
 namespace deformplan {
 

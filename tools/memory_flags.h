@@ -1,4 +1,4 @@
-// --max_memory_gb, for the tools whose jobs are sized up front (the precompute of a body).
+// --max_memory_gb, for the tools whose jobs are sized up front (a body's precompute, a plan).
 #ifndef DEFORMPLAN_TOOLS_MEMORY_FLAGS_H_
 #define DEFORMPLAN_TOOLS_MEMORY_FLAGS_H_
 

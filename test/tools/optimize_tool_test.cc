@@ -92,5 +92,19 @@ TEST_F(OptimizeTool, ABodyWithOtherModesIsRefusedNamingBoth) {
   EXPECT_FALSE(fs::exists(dir_ / "out" / "summary.json"));
 }
 
+TEST_F(OptimizeTool, APlanBeyondTheMemoryLimitIsRefusedWithTheEstimate) {
+  std::string scene = Scene("[0, 0, 0.4]", 4);
+  const std::string six = "\"frames\": 6";
+  scene.replace(scene.find(six), six.size(), "\"frames\": 60");
+  const ToolRun run = Optimize(scene, "--max_memory_gb=0.001");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("horizon.frames = 60: the plan's objective needs about"),
+            std::string::npos)
+      << run.err;
+  EXPECT_NE(run.err.find("GB, more than the 0.001 GB memory limit (--max_memory_gb)"),
+            std::string::npos)
+      << run.err;
+}
+
 }  // namespace
 }  // namespace deformplan
