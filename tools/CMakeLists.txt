@@ -10,6 +10,14 @@ file(GLOB DEFORMPLAN_BENCH_SUITE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURC
 add_library(deformplan_bench_suites STATIC ${DEFORMPLAN_BENCH_SUITE_SOURCES})
 target_include_directories(deformplan_bench_suites PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(deformplan_bench_suites PUBLIC deformplan_solvers PRIVATE deformplan_warnings)
+# --max_memory_gb, for the tools that may precompute a body.
+add_library(deformplan_memory_flags STATIC memory_flags.cc)
+target_link_libraries(deformplan_memory_flags PUBLIC deformplan_tool_flags
+                                              PRIVATE deformplan_core_base deformplan_warnings)
+# --body and --model, only for the tools that run a scene's body.
+add_library(deformplan_scene_body_flags STATIC scene_body_flags.cc)
+target_link_libraries(deformplan_scene_body_flags PUBLIC deformplan_solvers deformplan_memory_flags
+                                                  PRIVATE deformplan_warnings)
 
 file(GLOB DEFORMPLAN_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/deformplan_*.cc)
 foreach(source ${DEFORMPLAN_TOOL_SOURCES})
@@ -20,3 +28,7 @@ foreach(source ${DEFORMPLAN_TOOL_SOURCES})
 endforeach()
 target_link_libraries(deformplan_bench PRIVATE deformplan_bench_suites)
 target_compile_definitions(deformplan_bench PRIVATE DEFORMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(deformplan_precompute PRIVATE deformplan_memory_flags)
+foreach(tool deformplan_optimize deformplan_export deformplan_render)
+  target_link_libraries(${tool} PRIVATE deformplan_scene_body_flags)
+endforeach()

@@ -31,11 +31,6 @@ DEFINE_bool(quick, false, "Minimal sizes and iterations: a smoke run of every su
 namespace deformplan {
 namespace {
 
-int Fail(const std::string& message) {
-  std::fprintf(stderr, "deformplan_bench: %s\n", message.c_str());
-  return 1;
-}
-
 int Run() {
   if (FLAGS_out.empty()) return Fail("--out is required (the JSON file to write)");
   const std::vector<std::string> all = {"qcqp", "threads", "scaling", "table41"};

@@ -33,6 +33,7 @@
 #include "core/base/atomic_file.h"
 #include "core/base/binary_io.h"
 #include "core/base/output_folder.h"
+#include "core/scene/finite_json.h"
 #include "core/scene/scene.h"
 #include "core/scene/scene_schema.h"
 #include "solvers/contact_forces_csv.h"
@@ -41,18 +42,19 @@
 #include "solvers/initial_guess.h"
 #include "solvers/lbfgs_baseline.h"
 #include "solvers/plan_export.h"
+#include "solvers/plan_memory.h"
 #include "solvers/plan_metrics.h"
 #include "solvers/plan_plots.h"
 #include "solvers/scene_body.h"
 #include "solvers/scene_options.h"
 #include "solvers/scene_plan.h"
 #include "solvers/trajectory_csv.h"
+#include "tools/memory_flags.h"
+#include "tools/scene_body_flags.h"
 #include "tools/tool_flags.h"
 
 DEFINE_string(scene, "", "Scene file (JSON); see --helpscene.");
 DEFINE_string(out, "", "Output folder (created if missing).");
-DEFINE_string(body, "", "Precomputed body file (deformplan_precompute); default: precompute "
-                        "the scene's body now.");
 DEFINE_bool(helpscene, false, "Print every scene key with its type, default, range and doc.");
 // The four flags below override a scene key when given; the schema checks their values.
 DEFINE_string(solver, "", "Overrides solver.method: hybrid or lbfgs (the L-BFGS baseline).");
@@ -62,7 +64,6 @@ DEFINE_int32(threads, 0, "Overrides solver.threads (0 = all cores).");
 DEFINE_string(drag, "cubature",
               "Fluid scenes: the drag sum, cubature (the trained patch subset) or full (every "
               "surface patch, for checking).");
-DEFINE_string(model, "rs", "Reduced model: rs (rotation-strain) or linear (linear modal).");
 DEFINE_double(relative_tolerance, 1e-4,
               "Stop when the cost falls by less than this fraction over --patience iterations.");
 DEFINE_int32(patience, 5, "Outer iterations over which --relative_tolerance is measured.");
@@ -84,11 +85,6 @@ DEFINE_int32(lbfgs_run, 25, "--solver=lbfgs: L-BFGS iterations between contact-s
 
 namespace deformplan {
 namespace {
-
-int Fail(const std::string& message) {
-  std::cerr << "deformplan_optimize: " << message << "\n";
-  return 1;
-}
 
 // The flags given on the command line that override scene keys. A given flag is never ignored:
 // the schema validates its value like the file's, and a rejection names the flag.
@@ -143,7 +139,8 @@ RunStatus StatusOf(const HybridResult& result) {
   RunStatus run;
   run.solver = "hybrid";
   run.status = ToString(result.status);
-  run.failed = result.status == HybridStatus::kFailed;
+  run.failed = result.status == HybridStatus::kFailed ||
+               result.status == HybridStatus::kNumericalError;
   run.stopped = result.status == HybridStatus::kStopped;
   return run;
 }
@@ -204,9 +201,9 @@ std::string ControllerJson(const PlanProblem& plan, const PlanResult& result) {
 }
 
 // `replay`: null when --replay=false.
-std::string SummaryJson(const ScenePlan& scene_plan, const Body& body, const RunStatus& run,
-                        const PlanResult& result, const PlanMetrics& metrics,
-                        const ControllerReplay* replay) {
+nlohmann::ordered_json SummaryJson(const ScenePlan& scene_plan, const Body& body,
+                                   const RunStatus& run, const PlanResult& result,
+                                   const PlanMetrics& metrics, const ControllerReplay* replay) {
   const PlanProblem& plan = scene_plan.plan;
   nlohmann::ordered_json json;
   json["solver"] = run.solver;
@@ -220,7 +217,7 @@ std::string SummaryJson(const ScenePlan& scene_plan, const Body& body, const Run
   json["dof_per_frame"] = plan.dof();
   json["vertices"] = body.mesh.num_vertices();
   json["tets"] = body.mesh.num_tets();
-  json["model"] = FLAGS_model;
+  json["model"] = ModelFlag();
   nlohmann::ordered_json cost;
   cost["total"] = result.log.empty() ? 0.0 : result.log.back().total_cost;
   if (!result.log.empty())
@@ -244,7 +241,7 @@ std::string SummaryJson(const ScenePlan& scene_plan, const Body& body, const Run
                       {"replay_travel", replay->replay_travel},
                       {"plan_travel", replay->plan_travel}};
   }
-  return json.dump(2) + "\n";
+  return json;
 }
 
 // One progress line per outer iteration, with the estimated time left.
@@ -288,8 +285,8 @@ StatusOr<Trajectory> StartTrajectory(const Scene& scene, const PlanProblem& plan
 
 // Scene, options, body, plan and start, in that order; the first failure ends the run.
 StatusOr<std::unique_ptr<RunInputs>> LoadInputs() {
-  StatusOr<ModelKind> model_kind = ParseModelKind(FLAGS_model);
-  if (!model_kind.ok()) return Status::Error("--model: " + model_kind.status().message());
+  StatusOr<ModelKind> model_kind = ModelKindFromFlags();
+  if (!model_kind.ok()) return model_kind.status();
   StatusOr<Scene> scene = LoadScene(FLAGS_scene, FlagOverrides());
   if (!scene.ok()) return scene.status();
   auto in = std::make_unique<RunInputs>();
@@ -302,7 +299,7 @@ StatusOr<std::unique_ptr<RunInputs>> LoadInputs() {
     return Status::Error(why);
 
   std::printf("deformplan_optimize: scene %s\n", FLAGS_scene.c_str());
-  StatusOr<Body> body = ObtainSceneBody(in->scene, FLAGS_body);
+  StatusOr<Body> body = BodyFromFlags(in->scene);
   if (!body.ok()) return body.status();
   in->body = std::move(body).value();
   SceneDragOptions drag_options;
@@ -314,6 +311,10 @@ StatusOr<std::unique_ptr<RunInputs>> LoadInputs() {
   if (!scene_plan.ok()) return scene_plan.status();
   in->scene_plan = std::move(scene_plan).value();
   const PlanProblem& plan = in->scene_plan->plan;
+  StatusOr<double> max_memory = MaxMemoryBytesFromFlags();
+  if (!max_memory.ok()) return max_memory.status();
+  if (Status fits = CheckPlanFitsMemory(plan, max_memory.value()); !fits.ok())
+    return Status::Error(FLAGS_scene + ": " + fits.message());
   if (const FluidDrag* drag = in->scene_plan->drag.get()) {
     std::printf("drag: %d surface patches (%s)", drag->num_patches(), FLAGS_drag.c_str());
     if (const auto& set = in->scene_plan->drag_cubature)
@@ -324,7 +325,7 @@ StatusOr<std::unique_ptr<RunInputs>> LoadInputs() {
   std::printf("body: %d vertices, %d tets, %.3f kg, r = %d (%s model), %zu contact candidates, "
               "%zu kinetic vertices; horizon %d frames x %.3f s\n",
               in->body.mesh.num_vertices(), in->body.mesh.num_tets(), plan.model->total_mass(),
-              plan.model->num_modes(), FLAGS_model.c_str(), plan.contact_candidates.size(),
+              plan.model->num_modes(), ModelFlag().c_str(), plan.contact_candidates.size(),
               plan.eom.kinetic_vertices.size(), plan.num_frames, plan.time_step);
   StatusOr<Trajectory> start = StartTrajectory(in->scene, plan);
   if (!start.ok()) return start.status();
@@ -371,7 +372,18 @@ Status WriteOutputs(const RunInputs& in, const RunStatus& run_status, const Plan
                     const PlanMetrics& metrics, const ControllerReplay* replay,
                     std::string* summary) {
   const PlanProblem& plan = in.scene_plan->plan;
-  *summary = SummaryJson(*in.scene_plan, in.body, run_status, result, metrics, replay);
+  const nlohmann::ordered_json summary_json =
+      SummaryJson(*in.scene_plan, in.body, run_status, result, metrics, replay);
+  // The optimizers return finite states (hybrid: kNumericalError keeps the last finite one);
+  // this is the last line, so that no NaN or Inf ever reaches a file.
+  if (const std::string key = FirstNonFiniteNumber(summary_json); !key.empty())
+    return Status::Error("summary.json: " + key + " is not finite; no output written");
+  if (!result.frames.allFinite())
+    return Status::Error("trajectory.csv: the trajectory is not finite; no output written");
+  for (const Eigen::Matrix3Xd& forces : result.state.forces)
+    if (!forces.allFinite())
+      return Status::Error("contact_forces.csv: a force is not finite; no output written");
+  *summary = summary_json.dump(2) + "\n";
   std::vector<std::pair<std::string, std::string>> files = {
       {FLAGS_out + "/trajectory.csv", TrajectoryToCsv(plan, result.frames, metrics.clearance)},
       {FLAGS_out + "/start.csv", TrajectoryToCsv(plan, in.start, {})},

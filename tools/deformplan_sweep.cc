@@ -52,11 +52,6 @@ constexpr char kUsage[] =
     "  deformplan_sweep retry DIR [--engine=local|slurm] [the flags of run or submit]\n"
     "  deformplan_sweep gather DIR --out=summary.csv";
 
-int Fail(const std::string& message) {
-  std::cerr << "deformplan_sweep: " << message << "\n";
-  return 1;
-}
-
 // Every --sbatch-arg / --sbatch_arg on the command line, "=value" or " value" (gflags keeps
 // only the last).
 std::vector<std::string> SbatchArgs(int argc, char** argv) {

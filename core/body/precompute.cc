@@ -2,7 +2,12 @@
 
 #include <glog/logging.h>
 
+#include <algorithm>
+#include <string>
 #include <utility>
+
+#include "core/base/binary_io.h"
+#include "core/base/memory_limit.h"
 
 namespace deformplan {
 namespace {
@@ -37,6 +42,14 @@ StatusOr<Body> Run(const SurfaceMesh& surface, const PrecomputeOptions& options,
   report->num_vertices = tets.value().mesh.num_vertices();
   report->num_tets = tets.value().mesh.num_tets();
   Finish(timer, report);
+  const std::string size = std::to_string(report->num_vertices) + " vertices, " +
+                           std::to_string(report->num_tets) + " tets, r = " +
+                           std::to_string(options.modes.num_modes);
+  if (Status memory = CheckMemoryEstimate(
+          "the precompute (" + size + ")",
+          EstimatePrecomputeBytes(report->num_vertices, options), options.max_memory_bytes);
+      !memory.ok())
+    return memory;
 
   LOG(INFO) << "precompute: fem (" << report->num_vertices << " vertices, " << report->num_tets
             << " tets)";
@@ -99,6 +112,16 @@ StatusOr<Body> Run(const SurfaceMesh& surface, const PrecomputeOptions& options,
 
 }  // namespace
 
+double EstimatePrecomputeBytes(int num_vertices, const PrecomputeOptions& options) {
+  const double dofs = 3.0 * num_vertices;
+  const double r = options.modes.num_modes;
+  const double d = options.modal_derivatives
+                       ? std::min<double>(options.extended_basis.max_derivatives, r * (r + 1) / 2)
+                       : 0;
+  const double columns = (2 * r + 1) + r + (r + d) + d;
+  return 8.0 * dofs * columns + 12.0 * 100.0 * dofs;
+}
+
 bool PrecomputeOptions::IsValid(std::string* why) const {
   std::string sub;
   auto fail = [&](const char* field) {
@@ -127,8 +150,12 @@ StatusOr<Body> PrecomputeFromFile(const std::string& path, const PrecomputeOptio
   const StageTimer timer("import");
   StatusOr<ImportedMesh> imported = ImportSurfaceMesh(path, options.import);
   if (!imported.ok()) return imported.status();  // Starts with `path`.
+  StatusOr<uint64_t> checksum = FileChecksum(path);
+  if (!checksum.ok()) return checksum.status();
   Finish(timer, report);
-  return Run(imported.value().mesh, options, report);
+  StatusOr<Body> body = Run(imported.value().mesh, options, report);
+  if (body.ok()) body.value().source_mesh_checksum = checksum.value();
+  return body;
 }
 
 StatusOr<Body> PrecomputeFromSurface(const SurfaceMesh& surface, const PrecomputeOptions& options,

@@ -18,6 +18,8 @@
 #include "core/body/precompute.h"
 #include "core/scene/scene.h"
 #include "core/scene/scene_schema.h"
+#include "solvers/initial_guess.h"
+#include "solvers/plan_objective.h"
 #include "solvers/scene_body.h"
 #include "solvers/scene_plan.h"
 #include "test/testing/procedural_surfaces.h"
@@ -156,7 +158,7 @@ std::string Spelled(const std::string& path) {
   return spelled;
 }
 
-TEST(SceneOptions, EveryExtremeAllowedValueBuildsValidOptionsAndAPlan) {
+TEST(SceneOptions, EveryExtremeAllowedValueBuildsValidOptionsAPlanAndAFiniteStart) {
   int checked = 0;
   std::vector<std::string> refused;
   for (const SchemaEntry& e : SceneSchema()) {
@@ -178,7 +180,17 @@ TEST(SceneOptions, EveryExtremeAllowedValueBuildsValidOptionsAndAPlan) {
       EXPECT_TRUE(PrecomputeOptionsFromScene(scene.value().body).IsValid(&why)) << why;
       StatusOr<std::unique_ptr<ScenePlan>> plan =
           BuildScenePlan(scene.value(), TinyBody(), ModelKind::kRotationStrain, ImportObstacleMesh);
-      EXPECT_TRUE(plan.ok()) << plan.status().message();
+      ASSERT_TRUE(plan.ok()) << plan.status().message();
+      // The range holds for every derived quantity: the objective at the scene's start is
+      // finite (the optimizers refuse to start otherwise). Long horizons cost time, not range.
+      if (plan.value()->plan.num_frames > 1000) {
+        ++checked;
+        continue;
+      }
+      StatusOr<Trajectory> start = SceneGuess(scene.value().initial, plan.value()->plan);
+      ASSERT_TRUE(start.ok()) << start.status().message();
+      const Status finite = CheckStartIsFinite(plan.value()->plan, start.value());
+      EXPECT_TRUE(finite.ok()) << finite.message();
       ++checked;
     }
   }
@@ -248,6 +260,26 @@ TEST(SceneOptions, PlanTakesTheScenesContactAndFrictionValues) {
   EXPECT_EQ(plan.value()->plan.friction, 0.3);
   EXPECT_EQ(plan.value()->plan.collision_margin, 0.02);
   EXPECT_EQ(plan.value()->plan.contact_set.distance_threshold, 0.004);
+}
+
+TEST(SceneOptions, ABodyStartingInsideTheGroundIsNamedWithItsDepth) {
+  Json doc = SceneWith("initial");
+  // TinyBody is about 0.2 m high around its centre of mass: clear at z = 0.2, 0.2 m deep at -0.1.
+  for (const double z : {0.2, -0.1}) {
+    doc["initial"] = {{"translation", {0, 0, z}}};
+    StatusOr<Scene> scene = ParseScene(doc.dump(), DEFORMPLAN_SOURCE_DIR, "s.json");
+    ASSERT_TRUE(scene.ok()) << scene.status().message();
+    StatusOr<std::unique_ptr<ScenePlan>> plan =
+        BuildScenePlan(scene.value(), TinyBody(), ModelKind::kRotationStrain, ImportObstacleMesh);
+    ASSERT_TRUE(plan.ok()) << plan.status().message();
+    const std::string warning = StartPenetrationWarning(scene.value(), plan.value()->plan);
+    if (z > 0) {
+      EXPECT_EQ(warning, "");
+    } else {
+      EXPECT_THAT(warning, HasSubstr("initial.translation = [0, 0, -0.1]: the body starts 0.2"));
+      EXPECT_THAT(warning, HasSubstr("m inside the ground or an obstacle (vertex "));
+    }
+  }
 }
 
 TEST(SceneOverrides, ReplaceTheFileValueAndNameTheOriginWhenRejected) {
