@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include <glog/logging.h>
 
@@ -83,6 +84,22 @@ double WorldClearance(const PlanProblem& plan, const Eigen::VectorXd& p) {
   return lowest;
 }
 
+FlightMetrics ComputeFlightMetrics(const PlanProblem& plan, const Trajectory& frames) {
+  FlightMetrics flight;
+  const Eigen::VectorXd heights =
+      Up(plan).transpose() * frames.middleRows<3>(plan.model->layout().c());
+  flight.com_rise = heights.maxCoeff() - heights[0];
+  if (plan.environment != nullptr) {
+    int run = 0;
+    for (int i = 0; i < frames.cols(); ++i) {
+      flight.clearance.push_back(WorldClearance(plan, frames.col(i)));
+      run = flight.clearance.back() > plan.contact_set.distance_threshold ? run + 1 : 0;
+      flight.longest_flight = std::max(flight.longest_flight, run);
+    }
+  }
+  return flight;
+}
+
 PlanMetrics ComputePlanMetrics(const PlanProblem& plan, const Trajectory& frames,
                                const PlanState& state) {
   PlanMetrics metrics;
@@ -123,16 +140,10 @@ PlanMetrics ComputePlanMetrics(const PlanProblem& plan, const Trajectory& frames
   }
   metrics.task_errors = TaskErrors(plan, frames);
 
-  const Eigen::VectorXd heights = Up(plan).transpose() * frames.middleRows<3>(model.layout().c());
-  metrics.com_rise = heights.maxCoeff() - heights[0];
-  if (plan.environment != nullptr) {
-    int run = 0;
-    for (int i = 0; i < frames.cols(); ++i) {
-      metrics.clearance.push_back(WorldClearance(plan, frames.col(i)));
-      run = metrics.clearance.back() > plan.contact_set.distance_threshold ? run + 1 : 0;
-      metrics.longest_flight = std::max(metrics.longest_flight, run);
-    }
-  }
+  FlightMetrics flight = ComputeFlightMetrics(plan, frames);
+  metrics.com_rise = flight.com_rise;
+  metrics.clearance = std::move(flight.clearance);
+  metrics.longest_flight = flight.longest_flight;
   return metrics;
 }
 

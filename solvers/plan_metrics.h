@@ -39,6 +39,15 @@ struct PlanMetrics {
 // (negative: penetrating). Needs plan.environment.
 double WorldClearance(const PlanProblem& plan, const Eigen::VectorXd& p);
 
+// The figures of PlanMetrics that depend on the frames alone (any number of them, e.g. a
+// replay longer than the plan): com_rise, clearance and longest_flight as defined there.
+struct FlightMetrics {
+  double com_rise = 0;
+  std::vector<double> clearance;
+  int longest_flight = 0;
+};
+FlightMetrics ComputeFlightMetrics(const PlanProblem& plan, const Trajectory& frames);
+
 PlanMetrics ComputePlanMetrics(const PlanProblem& plan, const Trajectory& frames,
                                const PlanState& state);
 

@@ -32,6 +32,7 @@
 #include "core/scene/scene.h"
 #include "core/scene/scene_schema.h"
 #include "solvers/contact_forces_csv.h"
+#include "solvers/controller_json.h"
 #include "solvers/controller_replay.h"
 #include "solvers/hybrid_optimizer.h"
 #include "solvers/initial_guess.h"
@@ -39,38 +40,33 @@
 #include "solvers/plan_export.h"
 #include "solvers/plan_metrics.h"
 #include "solvers/plan_plots.h"
+#include "solvers/replay_summary.h"
 #include "solvers/scene_body.h"
 #include "solvers/scene_options.h"
 #include "solvers/scene_plan.h"
 #include "solvers/trajectory_csv.h"
+#include "tools/scene_flags.h"
 #include "tools/tool_flags.h"
 
 DEFINE_string(scene, "", "Scene file (JSON); see --helpscene.");
 DEFINE_string(out, "", "Output folder (created if missing).");
-DEFINE_string(body, "", "Precomputed body file (deformplan_precompute); default: precompute "
-                        "the scene's body now.");
 DEFINE_bool(helpscene, false, "Print every scene key with its type, default, range and doc.");
 // The four flags below override a scene key when given; the schema checks their values.
 DEFINE_string(solver, "", "Overrides solver.method: hybrid or lbfgs (the L-BFGS baseline).");
 DEFINE_int32(outer_iterations, 0, "Overrides solver.outer_iterations.");
 DEFINE_int32(lm_iterations, 0, "Overrides solver.lm_iterations.");
 DEFINE_int32(threads, 0, "Overrides solver.threads (0 = all cores).");
-DEFINE_string(drag, "cubature",
-              "Fluid scenes: the drag sum, cubature (the trained patch subset) or full (every "
-              "surface patch, for checking).");
-DEFINE_string(model, "rs", "Reduced model: rs (rotation-strain) or linear (linear modal).");
 DEFINE_double(relative_tolerance, 1e-4,
               "Stop when the cost falls by less than this fraction over --patience iterations.");
 DEFINE_int32(patience, 5, "Outer iterations over which --relative_tolerance is measured.");
 DEFINE_string(initial_trajectory, "",
               "Start from this trajectory.csv (an earlier run's, or a hand-made guess) instead of "
               "the scene's initial.guess.");
-DEFINE_bool(replay, false,
+DEFINE_bool(replay, true,
             "After optimizing, replay the controller open loop (forward simulation from p_0 "
-            "driven by the DMP, with the scene's contact or drag) and report in summary.json "
-            "how far it stays from the plan; writes replay.csv when every step completes. "
-            "Experimental: on the shipped RS scenes the simulator's Newton fails after a few "
-            "steps (README).");
+            "driven by the DMP, with the scene's contact or drag; the code of "
+            "deformplan_simulate), report in summary.json how far it stays from the plan and "
+            "write replay.csv.");
 DEFINE_string(export, "",
               "After the run, also write these formats into --out (comma-separated: glb, obj, "
               "vtu, report, or all; see deformplan_export). Empty: none.");
@@ -80,11 +76,6 @@ DEFINE_int32(lbfgs_run, 25, "--solver=lbfgs: L-BFGS iterations between contact-s
 
 namespace deformplan {
 namespace {
-
-int Fail(const std::string& message) {
-  std::cerr << "deformplan_optimize: " << message << "\n";
-  return 1;
-}
 
 // The flags given on the command line that override scene keys. A given flag is never ignored:
 // the schema validates its value like the file's, and a rejection names the flag.
@@ -173,20 +164,6 @@ std::string LogCsv(const std::vector<OuterIterationLog>& log, bool phases) {
   return csv.str();
 }
 
-std::string ControllerJson(const PlanProblem& plan, const PlanResult& result) {
-  const Dmp dmp(plan.dmp);
-  nlohmann::ordered_json json;
-  json["kind"] = dmp.periodic() ? "periodic" : "non_periodic";
-  json["num_neurons"] = dmp.num_neurons();
-  json["num_outputs"] = dmp.num_outputs();
-  json["t_end"] = plan.dmp.t_end;
-  json["tau"] = result.tau;
-  json["layout"] = "W = [log alpha (N) | mu (N) | beta neuron-major (N r) | log tau (periodic)]";
-  json["parameters"] = std::vector<double>(result.dmp_parameters.data(),
-                                           result.dmp_parameters.data() + result.dmp_parameters.size());
-  return json.dump(2) + "\n";
-}
-
 // `replay`: null when --replay=false.
 std::string SummaryJson(const ScenePlan& scene_plan, const Body& body, const RunStatus& run,
                         const PlanResult& result, const PlanMetrics& metrics,
@@ -220,14 +197,8 @@ std::string SummaryJson(const ScenePlan& scene_plan, const Body& body, const Run
   if (plan.environment != nullptr) json["longest_flight_frames"] = metrics.longest_flight;
   json["tau"] = result.tau;
   if (!run.details.empty()) json[run.solver] = run.details;
-  if (replay != nullptr) {
-    json["replay"] = {{"steps", replay->frames.cols() - 1},
-                      {"all_converged", replay->all_converged},
-                      {"final_com_gap", replay->final_com_gap},
-                      {"max_com_gap", replay->max_com_gap},
-                      {"replay_travel", replay->replay_travel},
-                      {"plan_travel", replay->plan_travel}};
-  }
+  if (replay != nullptr)
+    json["replay"] = ReplaySummary(*replay, plan.time_step, plan.environment != nullptr);
   return json.dump(2) + "\n";
 }
 
@@ -251,8 +222,8 @@ struct RunInputs {
   bool lbfgs = false;  // The L-BFGS baseline instead of the hybrid optimizer.
   HybridOptions hybrid;
   LbfgsBaselineOptions lbfgs_options;
-  Body body;
-  std::unique_ptr<ScenePlan> scene_plan;
+  std::unique_ptr<ScenePlanInputs> loaded;  // The body and the plan.
+  const ScenePlan* scene_plan = nullptr;     // loaded->scene_plan.
   Trajectory start;
 };
 
@@ -272,8 +243,6 @@ StatusOr<Trajectory> StartTrajectory(const Scene& scene, const PlanProblem& plan
 
 // Scene, options, body, plan and start, in that order; the first failure ends the run.
 StatusOr<std::unique_ptr<RunInputs>> LoadInputs() {
-  StatusOr<ModelKind> model_kind = ParseModelKind(FLAGS_model);
-  if (!model_kind.ok()) return Status::Error("--model: " + model_kind.status().message());
   StatusOr<Scene> scene = LoadScene(FLAGS_scene, FlagOverrides());
   if (!scene.ok()) return scene.status();
   auto in = std::make_unique<RunInputs>();
@@ -286,30 +255,12 @@ StatusOr<std::unique_ptr<RunInputs>> LoadInputs() {
     return Status::Error(why);
 
   std::printf("deformplan_optimize: scene %s\n", FLAGS_scene.c_str());
-  StatusOr<Body> body = ObtainSceneBody(in->scene, FLAGS_body);
-  if (!body.ok()) return body.status();
-  in->body = std::move(body).value();
-  SceneDragOptions drag_options;
-  StatusOr<DragSum> drag_sum = ParseDragSum(FLAGS_drag);
-  if (!drag_sum.ok()) return Status::Error("--drag: " + drag_sum.status().message());
-  drag_options.sum = drag_sum.value();
-  StatusOr<std::unique_ptr<ScenePlan>> scene_plan =
-      BuildScenePlan(in->scene, in->body, model_kind.value(), ImportObstacleMesh, drag_options);
-  if (!scene_plan.ok()) return scene_plan.status();
-  in->scene_plan = std::move(scene_plan).value();
+  StatusOr<std::unique_ptr<ScenePlanInputs>> loaded = LoadScenePlanFromFlags(in->scene);
+  if (!loaded.ok()) return loaded.status();
+  in->loaded = std::move(loaded).value();
+  in->scene_plan = in->loaded->scene_plan.get();
   const PlanProblem& plan = in->scene_plan->plan;
-  if (const FluidDrag* drag = in->scene_plan->drag.get()) {
-    std::printf("drag: %d surface patches (%s)", drag->num_patches(), FLAGS_drag.c_str());
-    if (const auto& set = in->scene_plan->drag_cubature)
-      std::printf(", %.2f%% of all, training error %.1f%%, held-out error %.1f%%",
-                  100 * set->fraction, 100 * set->train_error, 100 * set->heldout_error);
-    std::printf("\n");
-  }
-  std::printf("body: %d vertices, %d tets, %.3f kg, r = %d (%s model), %zu contact candidates, "
-              "%zu kinetic vertices; horizon %d frames x %.3f s\n",
-              in->body.mesh.num_vertices(), in->body.mesh.num_tets(), plan.model->total_mass(),
-              plan.model->num_modes(), FLAGS_model.c_str(), plan.contact_candidates.size(),
-              plan.eom.kinetic_vertices.size(), plan.num_frames, plan.time_step);
+  PrintScenePlan(*in->loaded);
   StatusOr<Trajectory> start = StartTrajectory(in->scene, plan);
   if (!start.ok()) return start.status();
   in->start = std::move(start).value();
@@ -341,12 +292,14 @@ StatusOr<std::pair<RunStatus, PlanResult>> Optimize(const RunInputs& in) {
 
 // --replay: the controller driven open loop from p_0, compared with the plan.
 StatusOr<ControllerReplay> Replay(const PlanProblem& plan, const PlanResult& result) {
-  StatusOr<ControllerReplay> replay = ReplayController(plan, result.dmp_parameters, result.frames);
+  StatusOr<ControllerReplay> replay =
+      ReplayController(plan, result.dmp_parameters, plan.num_frames, &result.frames);
   if (!replay.ok()) return Status::Error("--replay: " + replay.status().message());
+  const PlanComparison& comparison = *replay.value().plan;
   std::printf("replay: %s; centre of mass %.4f m from the plan's at the end (max %.4f m), "
-              "travel %.4f m (plan %.4f m)\n",
-              replay.value().report.c_str(), replay.value().final_com_gap,
-              replay.value().max_com_gap, replay.value().replay_travel, replay.value().plan_travel);
+              "travel ratio %.3f (plan %.4f m)\n",
+              replay.value().simulation.BriefReport().c_str(), comparison.final_com_gap,
+              comparison.max_com_gap, comparison.travel_ratio, comparison.plan_travel);
   return replay;
 }
 
@@ -355,11 +308,12 @@ Status WriteOutputs(const RunInputs& in, const RunStatus& run_status, const Plan
                     const PlanMetrics& metrics, const ControllerReplay* replay,
                     std::string* summary) {
   const PlanProblem& plan = in.scene_plan->plan;
-  *summary = SummaryJson(*in.scene_plan, in.body, run_status, result, metrics, replay);
+  *summary = SummaryJson(*in.scene_plan, in.loaded->body, run_status, result, metrics, replay);
   std::vector<std::pair<std::string, std::string>> files = {
       {FLAGS_out + "/trajectory.csv", TrajectoryToCsv(plan, result.frames, metrics.clearance)},
       {FLAGS_out + "/start.csv", TrajectoryToCsv(plan, in.start, {})},
-      {FLAGS_out + "/controller.json", ControllerJson(plan, result)},
+      {FLAGS_out + "/controller.json",
+       ControllerToJson(plan.dmp, result.tau, result.dmp_parameters)},
       {FLAGS_out + "/log.csv", LogCsv(result.log, /*phases=*/!in.lbfgs)},
       {FLAGS_out + "/summary.json", *summary},
   };
@@ -418,7 +372,7 @@ int Run() {
     request.title = FLAGS_scene;
     request.forces = result.state.forces;
     const Status exported =
-        ExportPlan(plan, in.body, result.frames, *export_formats, request);
+        ExportPlan(plan, in.loaded->body, result.frames, *export_formats, request);
     if (!exported.ok()) return Fail("--export: " + exported.message());
     std::printf("%s: exported --export=%s\n", FLAGS_out.c_str(), FLAGS_export.c_str());
   }

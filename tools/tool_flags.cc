@@ -12,6 +12,8 @@
 namespace deformplan {
 namespace {
 
+const std::string kSharedFlags = "tools/scene_flags.cc";
+
 // The default as a user would type it: strings quoted, doubles in their shortest form (gflags
 // keeps 17 digits: 0.14000000000000001).
 std::string DefaultText(const gflags::CommandLineFlagInfo& flag) {
@@ -32,7 +34,11 @@ std::string ToolHelp(const std::string& usage, const char* source_file) {
   std::ostringstream help;
   help << usage << "\n\nFlags:\n";
   for (const gflags::CommandLineFlagInfo& flag : flags) {
-    if (flag.filename != source_file) continue;
+    // Shared flags live in one file and are registered only in the tools that link it.
+    const bool shared = flag.filename.size() >= kSharedFlags.size() &&
+                        flag.filename.compare(flag.filename.size() - kSharedFlags.size(),
+                                              kSharedFlags.size(), kSharedFlags) == 0;
+    if (flag.filename != source_file && !shared) continue;
     help << "  --" << flag.name << " (" << flag.type << ", default ";
     help << DefaultText(flag);
     help << ")\n      " << flag.description << "\n";
@@ -61,6 +67,11 @@ void InitTool(const std::string& usage, const char* source_file, int* argc, char
     std::exit(1);
   }
   google::InitGoogleLogging((*argv)[0]);
+}
+
+int Fail(const std::string& message) {
+  std::cerr << google::ProgramInvocationShortName() << ": " << message << "\n";
+  return 1;
 }
 
 }  // namespace deformplan

@@ -7,8 +7,9 @@
 
 namespace deformplan {
 
-// The usage line followed by every flag defined in `source_file` (the tool's __FILE__): name,
-// type, default and description, in name order.
+// The usage line followed by every flag defined in `source_file` (the tool's __FILE__) or in
+// tools/scene_flags.cc when the tool links it: name, type, default and description, in name
+// order.
 std::string ToolHelp(const std::string& usage, const char* source_file);
 
 // Sets glog to log to stderr (before parsing, so --logtostderr=false still wins), parses the
@@ -16,6 +17,9 @@ std::string ToolHelp(const std::string& usage, const char* source_file);
 // handles gflags' other help flags (--helpfull, --helpon=…, --version), exits 1 on a
 // positional argument (no tool takes one), then starts glog.
 void InitTool(const std::string& usage, const char* source_file, int* argc, char*** argv);
+
+// Prints "<program>: message" to stderr and returns 1, the exit code of a failed tool run.
+int Fail(const std::string& message);
 
 }  // namespace deformplan
 

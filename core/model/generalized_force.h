@@ -34,6 +34,10 @@ class GeneralizedForce {
   // The same force read through `model` (e.g. a CachedReducedModel over a FrameCache, whose
   // answers equal the original model's); `model` must outlive the copy.
   virtual std::unique_ptr<GeneralizedForce> WithModel(const ReducedModel& model) const = 0;
+
+  // The same force for steps of `time_step` s (> 0) instead of its own: a forward simulator
+  // that halves a step it cannot solve needs the drag of the shorter step.
+  virtual std::unique_ptr<GeneralizedForce> WithTimeStep(double time_step) const = 0;
 };
 
 }  // namespace deformplan

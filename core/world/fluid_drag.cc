@@ -133,6 +133,13 @@ std::unique_ptr<GeneralizedForce> FluidDrag::WithModel(const ReducedModel& model
   return copy;
 }
 
+std::unique_ptr<GeneralizedForce> FluidDrag::WithTimeStep(double time_step) const {
+  CHECK_GT(time_step, 0.0);
+  auto copy = std::make_unique<FluidDrag>(*this);
+  copy->time_step_ = time_step;
+  return copy;
+}
+
 Eigen::Matrix3d FluidDrag::Corners(const Eigen::Matrix3Xd& positions, int k) const {
   Eigen::Matrix3d corners;
   for (int a = 0; a < 3; ++a) corners.col(a) = positions.col(slots_(a, k));

@@ -74,6 +74,7 @@ class FluidDrag final : public GeneralizedForce {
                 Eigen::MatrixXd* d_next, Eigen::MatrixXd* d_now) const override;
   const std::vector<int>& vertices() const override { return vertices_; }
   std::unique_ptr<GeneralizedForce> WithModel(const ReducedModel& model) const override;
+  std::unique_ptr<GeneralizedForce> WithTimeStep(double time_step) const override;
 
   // 3 × K: each patch's world-frame drag f_abc (unweighted).
   Eigen::Matrix3Xd PatchForces(const Eigen::VectorXd& p_next, const Eigen::VectorXd& p_now) const;

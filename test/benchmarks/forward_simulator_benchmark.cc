@@ -43,7 +43,7 @@ void BM_ForwardSimulation(benchmark::State& state) {
     const auto result = simulator.Run(p_0, p_previous, MakeZeroController(2), kSteps);
     CHECK(result.ok() && result.value().AllConverged());
     solves = 0;
-    for (const SimulationStep& step : result.value().steps) solves += step.contact_iterations;
+    for (const SimulationStep& step : result.value().steps) solves += step.contact_solves;
   }
   // Inverted iteration-invariant rate: wall seconds per simulated step.
   state.counters["time_per_step"] = benchmark::Counter(

@@ -10,10 +10,10 @@
 namespace deformplan {
 namespace {
 
-// A DMP whose forces visibly move the tiny box (β ~ 5 N).
+// A DMP whose forces visibly deform the tiny box (β ~ 5 kN).
 Eigen::VectorXd ActiveController(const PlanProblem& plan) {
   DmpInitOptions init;
-  init.beta_scale = 5.0;
+  init.beta_scale = 5e3;
   init.seed = 3;
   return Dmp(plan.dmp).InitialParameters(init);
 }
@@ -22,38 +22,61 @@ TEST(ControllerReplay, ReproducesAPlanThatIsTheControllersOwnSimulation) {
   testing_util::TinyContactPlan tiny;
   const PlanProblem& plan = tiny.plan;
   const Eigen::VectorXd w = ActiveController(plan);
-  ForwardSimulationOptions options;
-  options.time_step = plan.time_step;
-  options.friction = plan.friction;
-  options.contact_distance = plan.contact_set.distance_threshold;  // As ReplayController does.
-  StatusOr<ForwardSimulator> simulator =
-      ForwardSimulator::Create(*plan.model, *plan.environment, options, plan.contact_candidates);
+  StatusOr<ForwardSimulator> simulator = ForwardSimulator::Create(
+      *plan.model, *plan.environment, SimulationOptionsFor(plan), SimulationCouplingFor(plan));
   ASSERT_TRUE(simulator.ok()) << simulator.status().message();
   StatusOr<ForwardSimulationResult> simulated = simulator.value().Run(
       plan.initial, plan.initial, MakeDmpController(Dmp(plan.dmp), w), plan.num_frames);
   ASSERT_TRUE(simulated.ok()) << simulated.status().message();
+  ASSERT_TRUE(simulated.value().AllConverged()) << simulated.value().BriefReport();
   const Trajectory& frames = simulated.value().trajectory;
 
-  const StatusOr<ControllerReplay> replay = ReplayController(plan, w, frames);
+  const StatusOr<ControllerReplay> replay =
+      ReplayController(plan, w, plan.num_frames, &frames);
   ASSERT_TRUE(replay.ok()) << replay.status().message();
-  // (The 12-vertex box's steps end at max_contact_iterations; the replay reports the same.)
-  EXPECT_EQ(replay.value().all_converged, simulated.value().AllConverged());
+  EXPECT_TRUE(replay.value().simulation.AllConverged());
   ASSERT_EQ(replay.value().frames.cols(), plan.num_frames + 1);
-  EXPECT_EQ(replay.value().max_com_gap, 0.0);  // Same simulation, bit for bit.
-  EXPECT_GT(replay.value().plan_travel, 1e-4);  // The controller does move the box.
-  EXPECT_EQ(replay.value().replay_travel, replay.value().plan_travel);
+  ASSERT_TRUE(replay.value().plan.has_value());
+  const PlanComparison& comparison = *replay.value().plan;
+  EXPECT_EQ(comparison.max_com_gap, 0.0);  // Same simulation, bit for bit.
+  EXPECT_EQ(comparison.com_gaps.size(), static_cast<size_t>(plan.num_frames + 1));
+  // The controller does deform the box (static friction holds its centre of mass).
+  EXPECT_GT((frames - tiny.StaticStart()).norm(), 1e-4);
+  EXPECT_EQ(replay.value().travel, comparison.plan_travel);
+  if (comparison.plan_travel > 0) EXPECT_DOUBLE_EQ(comparison.travel_ratio, 1.0);
 
   // Against a plan that stays put, the gap is the controller's travel.
-  const StatusOr<ControllerReplay> against_static = ReplayController(plan, w, tiny.StaticStart());
+  const Trajectory still = tiny.StaticStart();
+  const StatusOr<ControllerReplay> against_static =
+      ReplayController(plan, w, plan.num_frames, &still);
   ASSERT_TRUE(against_static.ok());
-  EXPECT_EQ(against_static.value().final_com_gap, replay.value().replay_travel);
-  EXPECT_EQ(against_static.value().plan_travel, 0.0);
+  EXPECT_EQ(against_static.value().plan->final_com_gap, replay.value().travel);
+  EXPECT_EQ(against_static.value().plan->plan_travel, 0.0);
+  EXPECT_EQ(against_static.value().plan->travel_ratio, 0.0);
+}
+
+TEST(ControllerReplay, RunsPastThePlansHorizonAndComparesTheSharedFrames) {
+  testing_util::TinyContactPlan tiny;
+  const PlanProblem& plan = tiny.plan;
+  const Eigen::VectorXd w = ActiveController(plan);
+  const StatusOr<ControllerReplay> short_run = ReplayController(plan, w, plan.num_frames, nullptr);
+  ASSERT_TRUE(short_run.ok()) << short_run.status().message();
+  EXPECT_FALSE(short_run.value().plan.has_value());
+  const Trajectory& planned = short_run.value().frames;
+  const StatusOr<ControllerReplay> long_run =
+      ReplayController(plan, w, 2 * plan.num_frames, &planned);
+  ASSERT_TRUE(long_run.ok()) << long_run.status().message();
+  ASSERT_EQ(long_run.value().frames.cols(), 2 * plan.num_frames + 1);
+  // The first T steps are the same simulation.
+  EXPECT_EQ(long_run.value().plan->max_com_gap, 0.0);
+  EXPECT_EQ(long_run.value().plan->com_gaps.size(), static_cast<size_t>(plan.num_frames + 1));
 }
 
 TEST(ControllerReplay, RejectsParametersOfAnotherDmp) {
   testing_util::TinyContactPlan tiny;
+  const Trajectory still = tiny.StaticStart();
   const StatusOr<ControllerReplay> replay =
-      ReplayController(tiny.plan, Eigen::VectorXd::Zero(3), tiny.StaticStart());
+      ReplayController(tiny.plan, Eigen::VectorXd::Zero(3), tiny.plan.num_frames, &still);
   ASSERT_FALSE(replay.ok());
   EXPECT_NE(replay.status().message().find("3 DMP parameters"), std::string::npos)
       << replay.status().message();

@@ -39,7 +39,7 @@ Eigen::Matrix3Xd CoastingVelocities(const RigidBoxBody& box, double time_step,
   options.contact_distance = 1e-3;
   const Environment environment = NoObstacles();
   StatusOr<ForwardSimulator> simulator =
-      ForwardSimulator::Create(model, environment, options, {}, drag);
+      ForwardSimulator::Create(model, environment, options, SimulationCoupling{{}, drag, {}, {}});
   CHECK(simulator.ok()) << simulator.status().message();
   const Eigen::VectorXd p_0 = Eigen::VectorXd::Zero(model.dof());
   Eigen::VectorXd p_previous = p_0;

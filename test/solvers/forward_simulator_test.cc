@@ -189,8 +189,9 @@ TEST(ForwardSimulator, RejectsBadInput) {
   options.contact_distance = -1e-3;
   EXPECT_FALSE(options.IsValid(&why));
   options = Options();
-  options.max_contact_iterations = 0;
+  options.max_halvings = -1;
   EXPECT_FALSE(options.IsValid(&why));
+  EXPECT_NE(why.find("max_halvings"), std::string::npos);
   options = Options();
   options.max_newton_iterations = 0;
   EXPECT_FALSE(options.IsValid(&why));
@@ -198,13 +199,23 @@ TEST(ForwardSimulator, RejectsBadInput) {
   options.residual_tolerance = 0;
   EXPECT_FALSE(options.IsValid(&why));
   options = Options();
-  options.step_tolerance = 1;
+  options.contact_regularization = 1e-2;
   EXPECT_FALSE(options.IsValid(&why));
+  EXPECT_NE(why.find("contact_regularization"), std::string::npos);
   options = Options();
   options.qcqp.max_iterations = 0;
   EXPECT_FALSE(options.IsValid(&why));
   EXPECT_NE(why.find("qcqp"), std::string::npos);
-  EXPECT_FALSE(ForwardSimulator::Create(*model, ground, Options(), {8}).ok());
+  SimulationCoupling coupling;
+  coupling.contact_candidates = {8};
+  EXPECT_FALSE(ForwardSimulator::Create(*model, ground, Options(), coupling).ok());
+  coupling = SimulationCoupling();
+  coupling.kinetic.vertices = {0, 1};
+  coupling.kinetic.weights = Eigen::Vector2d(1.0, 0.0);
+  EXPECT_FALSE(ForwardSimulator::Create(*model, ground, Options(), coupling).ok());
+  coupling = SimulationCoupling();
+  coupling.fixed_coordinates = {3, 2};
+  EXPECT_FALSE(ForwardSimulator::Create(*model, ground, Options(), coupling).ok());
 
   const ForwardSimulator simulator =
       std::move(ForwardSimulator::Create(*model, ground, Options()).value());

@@ -22,7 +22,9 @@ std::vector<ToolFlags> Tools() {
           {"deformplan_make_fish", {"out", "rings", "segments"}},
           {"deformplan_optimize", {"scene", "out", "body", "outer_iterations", "helpscene"}},
           {"deformplan_export", {"scene", "trajectory", "out", "format"}},
-          {"deformplan_render", {"scene", "trajectory", "out", "width", "strip", "ffmpeg"}}};
+          {"deformplan_render", {"scene", "trajectory", "out", "width", "strip", "ffmpeg"}},
+          {"deformplan_simulate", {"scene", "controller", "out", "duration", "plan", "body",
+                                   "model", "drag"}}};
 }
 
 TEST(ToolHelp, ListsTheToolsOwnFlagsAndNotGlogs) {

@@ -1,0 +1,93 @@
+#include "solvers/step_contacts.h"
+
+#include <algorithm>
+
+#include <glog/logging.h>
+
+#include "solvers/qcqp_problem.h"
+
+namespace deformplan {
+namespace {
+
+// Π_t x = x − n nᵀ x.
+Eigen::Vector3d Tangential(const Eigen::Vector3d& x, const Eigen::Vector3d& n) {
+  return x - n * n.dot(x);
+}
+
+}  // namespace
+
+void GrowContacts(const ContactModel& world, const Eigen::VectorXd& p, StepContactState* state) {
+  VertexEvaluation at_p;
+  world.model->EvaluateVertices(p, world.candidates, Derivatives::kNone, &at_p);
+  std::vector<int>& vertices = state->held.vertices;
+  const size_t before = vertices.size();
+  for (size_t k = 0; k < world.candidates.size(); ++k) {
+    const int v = world.candidates[k];
+    if (std::find(vertices.begin(), vertices.end(), v) != vertices.end()) continue;
+    if (world.environment->Query(at_p.positions.col(k), world.distance)) vertices.push_back(v);
+  }
+  if (vertices.size() == before) return;
+  state->held.forces.conservativeResize(3, static_cast<Eigen::Index>(vertices.size()));
+  state->held.forces.rightCols(vertices.size() - before).setZero();
+  state->slip.resize(vertices.size(), Eigen::Vector3d::Zero());
+  state->warm_start.reset();
+}
+
+QcqpStatus SolveStepContacts(const ContactModel& world, const Eigen::VectorXd& p_bar,
+                             const Eigen::VectorXd& current, const std::vector<int>& free,
+                             const Eigen::VectorXd& gradient, const ModifiedCholesky& hessian,
+                             StepContactState* state, Eigen::VectorXd* force_change) {
+  const std::vector<int>& vertices = state->held.vertices;
+  const int k = static_cast<int>(vertices.size());
+  const int nf = static_cast<int>(free.size());
+  CHECK_GT(k, 0);
+  VertexEvaluation at_bar, at_current;
+  world.model->EvaluateVertices(p_bar, vertices, Derivatives::kFirst, &at_bar);
+  world.model->EvaluateVertices(current, vertices, Derivatives::kNone, &at_current);
+  Eigen::MatrixXd b(3 * k, nf);   // B on the free coordinates.
+  Eigen::VectorXd y_bar(3 * k);   // y at p̄.
+  Eigen::Matrix3Xd normals(3, k);
+  for (int j = 0; j < k; ++j) {
+    const Eigen::Vector3d x = at_bar.positions.col(j);
+    const std::optional<EnvironmentPoint> point = world.environment->Query(x);
+    CHECK(point.has_value()) << "a contact without an environment";
+    normals.col(j) = point->normal;
+    for (int c = 0; c < nf; ++c) b.block<3, 1>(3 * j, c) = at_bar.jacobians[j].col(free[c]);
+    y_bar.segment<3>(3 * j) =
+        Tangential(x - at_current.positions.col(j), point->normal) +
+        point->normal * point->signed_distance;
+  }
+  const Eigen::MatrixXd h_inv_bt = hessian.Solve(b.transpose());  // |free| × 3K.
+  Eigen::MatrixXd delassus = b * h_inv_bt;
+  delassus = 0.5 * (delassus + delassus.transpose()).eval();
+  const double mean_diagonal = delassus.diagonal().mean();
+  CHECK_GT(mean_diagonal, 0.0);
+  delassus.diagonal().array() += world.regularization * mean_diagonal;
+  const Eigen::Map<const Eigen::VectorXd> f_bar(state->held.forces.data(), 3 * k);
+  const Eigen::VectorXd offset = y_bar - delassus * f_bar - b * hessian.Solve(gradient);
+  Eigen::VectorXd shifted = offset;
+  for (int j = 0; j < k; ++j)
+    shifted.segment<3>(3 * j) += world.friction * state->slip[j].norm() * normals.col(j);
+
+  // A ~ h²/M is tiny in SI units, while the QCQP's tolerances are relative to max(1, ·):
+  // dividing the objective by A's mean diagonal (same minimizer) makes them bite on y.
+  StatusOr<QcqpProblem> problem =
+      QcqpProblem::Create(delassus / mean_diagonal, shifted / mean_diagonal, normals,
+                          Eigen::VectorXd::Constant(k, world.friction));
+  CHECK(problem.ok()) << problem.status().message();
+  StatusOr<QcqpResult> solved = SolveQcqp(
+      problem.value(), world.qcqp, state->warm_start ? &*state->warm_start : nullptr);
+  CHECK(solved.ok()) << solved.status().message();
+  ++state->solves;
+  if (solved.value().status != QcqpStatus::kSolved) return solved.value().status;
+
+  const Eigen::VectorXd& f = solved.value().forces;
+  *force_change = b.transpose() * (f - f_bar);
+  const Eigen::VectorXd y = delassus * f + offset;
+  for (int j = 0; j < k; ++j) state->slip[j] = Tangential(y.segment<3>(3 * j), normals.col(j));
+  state->held.forces = Eigen::Map<const Eigen::Matrix3Xd>(f.data(), 3, k);
+  state->warm_start = QcqpWarmStart::FromResult(solved.value());
+  return QcqpStatus::kSolved;
+}
+
+}  // namespace deformplan

@@ -1,0 +1,65 @@
+// The contact solve inside one Newton iteration of a forward-simulation step: the friction
+// cones of the plan (chapter Eq. 4.6, docs/method.md §2) on the vertices that touch, as one
+// convex QCQP in the contact forces per iteration (docs/method.md §4).
+#ifndef DEFORMPLAN_SOLVERS_STEP_CONTACTS_H_
+#define DEFORMPLAN_SOLVERS_STEP_CONTACTS_H_
+
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/model/reduced_model.h"
+#include "core/world/environment.h"
+#include "solvers/modified_cholesky.h"
+#include "solvers/qcqp_settings.h"
+#include "solvers/qcqp_solver.h"
+#include "solvers/step_potential.h"
+
+namespace deformplan {
+
+// What the contact solve needs to know of the world; pointers not owned.
+struct ContactModel {
+  const ReducedModel* model = nullptr;
+  const Environment* environment = nullptr;
+  std::vector<int> candidates;  // Vertices that may touch.
+  double friction = 0;          // μ > 0.
+  double distance = 0;          // A candidate this close to the world is a contact, m.
+  // Compliance added to the Delassus matrix, relative to its mean diagonal: makes the QCQP
+  // strictly convex when there are more contact rows (3K) than coordinates.
+  double regularization = 0;
+  QcqpSettings qcqp;
+};
+
+// The contacts of a step with the forces the Newton iterations carry.
+struct StepContactState {
+  HeldForces held;                   // Contact vertices and their forces f (3 × K).
+  std::vector<Eigen::Vector3d> slip;  // K: the last predicted tangential motions y_t.
+  std::optional<QcqpWarmStart> warm_start;
+  int solves = 0;                    // QCQPs solved so far in the step.
+};
+
+// The contact set at p: the current contacts (a step's set only grows, so the iteration
+// cannot cycle between sets) plus every candidate within `distance`; new contacts start with
+// zero force and slip, and a changed set drops the warm start.
+void GrowContacts(const ContactModel& world, const Eigen::VectorXd& p, StepContactState* state);
+
+// One contact solve at the Newton iterate p̄ of the step p_i → p_{i+1}. `gradient` g and
+// `hessian` H̃ (positive definite) are the step's Newton system on the coordinates `free`
+// with the forces f̄ of `state` held, so the Newton step with forces f is
+//   Δp = H̃⁻¹ (−g + Bᵀ (f − f̄)),  B = (∂v_j/∂p)_j (3K × free).
+// The contacts' motions y_j = Π_t (v_j(p_{i+1}) − v_j(p_i)) + n_j d_j(p_{i+1}) (tangential slip
+// and normal gap) are then affine in f, y = A f + b with A = B H̃⁻¹ Bᵀ (+ the compliance), and
+//   min ½ fᵀ A f + (b + μ |y_t| n)ᵀ f  over the friction cones
+// has as KKT conditions y + μ|y_t| n ∈ K*, f ∈ K, f ⊥ (y + μ|y_t| n) (De Saxcé): with the
+// shift taken from the last iteration's slip, its fixed point is Coulomb friction with no
+// penetration. On kSolved it replaces the forces, slips and warm start of `state` and sets
+// *force_change = Bᵀ (f − f̄) (|free|); otherwise it leaves `state` and returns the status.
+QcqpStatus SolveStepContacts(const ContactModel& world, const Eigen::VectorXd& p_bar,
+                             const Eigen::VectorXd& current, const std::vector<int>& free,
+                             const Eigen::VectorXd& gradient, const ModifiedCholesky& hessian,
+                             StepContactState* state, Eigen::VectorXd* force_change);
+
+}  // namespace deformplan
+
+#endif  // DEFORMPLAN_SOLVERS_STEP_CONTACTS_H_

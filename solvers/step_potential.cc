@@ -1,0 +1,125 @@
+#include "solvers/step_potential.h"
+
+#include <cmath>
+#include <limits>
+
+#include <glog/logging.h>
+
+namespace deformplan {
+namespace {
+
+// Kinetic vertices followed by the held contact vertices: one model evaluation for both sums.
+std::vector<int> Joined(const std::vector<int>& kinetic, const std::vector<int>& contacts) {
+  std::vector<int> vertices = kinetic;
+  vertices.insert(vertices.end(), contacts.begin(), contacts.end());
+  return vertices;
+}
+
+}  // namespace
+
+StepPotential::StepPotential(const ReducedModel& model, const KineticSum& kinetic,
+                             double time_step, const Eigen::VectorXd& control,
+                             const Eigen::VectorXd& current, const Eigen::VectorXd& previous,
+                             const GeneralizedForce* external_force)
+    : model_(model),
+      kinetic_(kinetic),
+      inv_h2_(1.0 / (time_step * time_step)),
+      control_(control),
+      current_(current),
+      external_force_(external_force) {
+  CHECK_GT(time_step, 0.0);
+  CHECK_EQ(kinetic.weights.size(), static_cast<int>(kinetic.vertices.size()));
+  CHECK_EQ(control.size(), model.num_modes());
+  CHECK_EQ(current.size(), model.dof());
+  CHECK_EQ(previous.size(), model.dof());
+  VertexEvaluation now, before;
+  model.EvaluateVertices(current, kinetic.vertices, Derivatives::kNone, &now);
+  model.EvaluateVertices(previous, kinetic.vertices, Derivatives::kNone, &before);
+  predicted_ = 2.0 * now.positions - before.positions;
+  const Eigen::VectorXd& masses = model.vertex_masses();
+  for (size_t k = 0; k < kinetic.vertices.size(); ++k)
+    rounding_force_ += kinetic.weights[k] * masses[kinetic.vertices[k]] * predicted_.col(k).norm();
+  rounding_force_ *= std::numeric_limits<double>::epsilon() * inv_h2_;
+}
+
+double StepPotential::Energy(const Eigen::VectorXd& p, const HeldForces& held,
+                             double* magnitude) const {
+  const int num_kinetic = static_cast<int>(kinetic_.vertices.size());
+  VertexEvaluation eval;
+  model_.EvaluateVertices(p, Joined(kinetic_.vertices, held.vertices), Derivatives::kNone, &eval);
+  const Eigen::VectorXd& masses = model_.vertex_masses();
+  // The rounding error of |v − ṽ|² is 2 |v − ṽ| ε (|v| + |ṽ|): near the solution it is far
+  // larger than ε |v − ṽ|², so `magnitude` carries it instead.
+  double kinetic = 0, kinetic_magnitude = 0;
+  for (int k = 0; k < num_kinetic; ++k) {
+    const double wm = kinetic_.weights[k] * masses[kinetic_.vertices[k]];
+    const Eigen::Vector3d a = eval.positions.col(k) - predicted_.col(k);
+    kinetic += wm * a.squaredNorm();
+    kinetic_magnitude +=
+        wm * a.norm() * (eval.positions.col(k).norm() + predicted_.col(k).norm());
+  }
+  kinetic *= 0.5 * inv_h2_;
+  kinetic_magnitude *= inv_h2_;
+  const double potential = model_.Potential(p, nullptr, nullptr);
+  const double control = control_.dot(p.head(model_.num_modes()));
+  double contact = 0, contact_magnitude = 0;
+  for (size_t j = 0; j < held.vertices.size(); ++j) {
+    const double work = held.forces.col(j).dot(eval.positions.col(num_kinetic + j));
+    contact += work;
+    contact_magnitude += std::abs(work);
+  }
+  if (magnitude != nullptr)
+    *magnitude = kinetic_magnitude + std::abs(potential) + std::abs(control) + contact_magnitude;
+  return kinetic + potential - control - contact;
+}
+
+void StepPotential::Gradient(const Eigen::VectorXd& p, const HeldForces& held,
+                             Eigen::VectorXd* gradient, Eigen::MatrixXd* hessian) const {
+  const int num_kinetic = static_cast<int>(kinetic_.vertices.size());
+  const std::vector<int> vertices = Joined(kinetic_.vertices, held.vertices);
+  VertexEvaluation eval;
+  model_.EvaluateVertices(p, vertices, Derivatives::kFirst, &eval);
+  Eigen::VectorXd& g = *gradient;
+  model_.Potential(p, &g, hessian);
+  g.head(model_.num_modes()) -= control_;
+
+  // The curvature Σ_k Σ_a W_ka ∂²v_ka/∂p² of both vertex sums, in one contraction.
+  Eigen::Matrix3Xd curvature_weights(3, vertices.size());
+  const Eigen::VectorXd& masses = model_.vertex_masses();
+  for (int k = 0; k < num_kinetic; ++k) {
+    const double wm = kinetic_.weights[k] * masses[kinetic_.vertices[k]] * inv_h2_;
+    const Eigen::Vector3d a = eval.positions.col(k) - predicted_.col(k);
+    const Eigen::Matrix3Xd& jacobian = eval.jacobians[k];
+    g.noalias() += wm * jacobian.transpose() * a;
+    if (hessian == nullptr) continue;
+    curvature_weights.col(k) = wm * a;
+    hessian->noalias() += wm * jacobian.transpose() * jacobian;
+  }
+  for (size_t j = 0; j < held.vertices.size(); ++j) {
+    const Eigen::Vector3d f = held.forces.col(j);
+    g.noalias() -= eval.jacobians[num_kinetic + j].transpose() * f;
+    curvature_weights.col(num_kinetic + j) = -f;
+  }
+  if (hessian != nullptr && !vertices.empty()) {
+    Eigen::MatrixXd curvature;
+    model_.ContractVertexHessians(p, vertices, curvature_weights, &curvature);
+    *hessian += curvature;
+  }
+
+  if (external_force_ != nullptr) {
+    Eigen::VectorXd q;
+    Eigen::MatrixXd d_next;
+    external_force_->Evaluate(p, current_, &q, hessian ? &d_next : nullptr, nullptr);
+    g -= q;
+    if (hessian != nullptr) *hessian -= d_next;
+  }
+}
+
+Eigen::VectorXd StepPotential::ExternalForce(const Eigen::VectorXd& p) const {
+  if (external_force_ == nullptr) return Eigen::VectorXd::Zero(model_.dof());
+  Eigen::VectorXd q;
+  external_force_->Evaluate(p, current_, &q, nullptr, nullptr);
+  return q;
+}
+
+}  // namespace deformplan

@@ -1,0 +1,75 @@
+// The backward-Euler incremental potential of one forward-simulation step (docs/method.md §2,
+// C_EOM; §4: the DMP drives the body open-loop). Its gradient is the C_EOM residual g_i of the
+// plan with the control applied in full, so a step that minimizes it satisfies the plan's
+// equations of motion exactly.
+#ifndef DEFORMPLAN_SOLVERS_STEP_POTENTIAL_H_
+#define DEFORMPLAN_SOLVERS_STEP_POTENTIAL_H_
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/model/generalized_force.h"
+#include "core/model/reduced_model.h"
+
+namespace deformplan {
+
+// The kinetic vertex sum Σ_k w_k m_k (...) of C_EOM: the plan's kinetic cubature, or every
+// vertex with unit weight.
+struct KineticSum {
+  std::vector<int> vertices;
+  Eigen::VectorXd weights;  // One per vertex, > 0.
+};
+
+// Contact forces held fixed while the potential is evaluated.
+struct HeldForces {
+  std::vector<int> vertices;  // K mesh vertices.
+  Eigen::Matrix3Xd forces;    // 3 × K world-frame forces f_j, N.
+};
+
+// For the step p_i → p (= p_{i+1}) with time step h, control q and held contact forces f:
+//   E(p) = Σ_k w_k m_k / (2 h²) |v_k(p) − ṽ_k|² + P(p) − qᵀu − Σ_j f_jᵀ v_j(p),
+//   ṽ_k = 2 v_k(p_i) − v_k(p_{i−1})  (the inertial prediction),
+// so ∇E = Σ_k w_k m_k (∂v_k/∂p)ᵀ (v_k(p) − 2 v_k(p_i) + v_k(p_{i−1})) / h² + ∇P − [q; 0]
+//       − Σ_j (∂v_j/∂p)ᵀ f_j, the g_i of EomResidual (residuals/eom_residual.h) without its
+// scaling. An external force Q(p, p_i) (the drag) has no potential in general (its normals
+// turn with p): Gradient adds −Q and Hessian −∂Q/∂p, and the line search measures its work
+// along a segment with ExternalForce (trapezoidal rule).
+//
+// Holds references to its arguments, which must outlive it.
+class StepPotential {
+ public:
+  StepPotential(const ReducedModel& model, const KineticSum& kinetic, double time_step,
+                const Eigen::VectorXd& control, const Eigen::VectorXd& current,
+                const Eigen::VectorXd& previous, const GeneralizedForce* external_force);
+
+  // E(p) with the forces held; `magnitude` (if non-null) gets the scale of its rounding error
+  // (divided by ε): the sizes of its terms, the kinetic one as 2 |v − ṽ| (|v| + |ṽ|)·wm/(2h²).
+  double Energy(const Eigen::VectorXd& p, const HeldForces& held, double* magnitude) const;
+
+  // g = ∇E − Q (n) and, if `hessian` is non-null, ∂g/∂p (n × n; symmetric without Q).
+  void Gradient(const Eigen::VectorXd& p, const HeldForces& held, Eigen::VectorXd* gradient,
+                Eigen::MatrixXd* hessian) const;
+
+  // Q(p, p_i) (n); zero without an external force.
+  Eigen::VectorXd ExternalForce(const Eigen::VectorXd& p) const;
+
+  const Eigen::VectorXd& current() const { return current_; }
+  // ε Σ_k w_k m_k |ṽ_k| / h², N: the rounding error of the kinetic sum in the gradient, which
+  // grows as 1/h² and bounds how small |g| can be made.
+  double rounding_force() const { return rounding_force_; }
+
+ private:
+  const ReducedModel& model_;
+  const KineticSum& kinetic_;
+  double inv_h2_;
+  const Eigen::VectorXd& control_;
+  const Eigen::VectorXd& current_;
+  const GeneralizedForce* external_force_;
+  Eigen::Matrix3Xd predicted_;  // 3 × |kinetic|: ṽ_k.
+  double rounding_force_ = 0;
+};
+
+}  // namespace deformplan
+
+#endif  // DEFORMPLAN_SOLVERS_STEP_POTENTIAL_H_
