@@ -10,6 +10,8 @@
 #include <sstream>
 #include <utility>
 
+#include <Eigen/LU>
+
 #include "solvers/modified_cholesky.h"
 
 namespace deformplan {
@@ -40,6 +42,20 @@ Eigen::MatrixXd Gather(const Eigen::MatrixXd& x, const std::vector<int>& indices
   for (int a = 0; a < m; ++a)
     for (int b = 0; b < m; ++b) out(a, b) = x(indices[a], indices[b]);
   return out;
+}
+
+// The Newton direction for the system J d = rhs. The drag makes the Jacobian J unsymmetric,
+// and the symmetrized H̃ then converges only linearly: J's own solution is taken when it is a
+// descent direction for the line search's merit (whose gradient is −rhs), that is when
+// rhsᵀ d > 0; otherwise, and always for an indefinite J (H̃ shifted), the H̃ one.
+Eigen::VectorXd Direction(const Eigen::MatrixXd& jacobian, const ModifiedCholesky& modified,
+                          const Eigen::VectorXd& rhs) {
+  const bool symmetric = (jacobian - jacobian.transpose()).norm() == 0;
+  if (!symmetric && modified.shift() == 0) {
+    const Eigen::VectorXd exact = jacobian.partialPivLu().solve(rhs);
+    if (exact.allFinite() && rhs.dot(exact) > 0) return exact;
+  }
+  return modified.Solve(rhs);
 }
 
 }  // namespace
@@ -85,6 +101,8 @@ bool ForwardSimulationOptions::IsValid(std::string* why) const {
     return fail("max_newton_iterations", max_newton_iterations, ">= 1");
   if (!(residual_tolerance > 0 && residual_tolerance < 1))
     return fail("residual_tolerance", residual_tolerance, "in (0, 1)");
+  if (!(contact_tolerance >= residual_tolerance && contact_tolerance < 1))
+    return fail("contact_tolerance", contact_tolerance, "in [residual_tolerance, 1)");
   if (max_halvings < 0) return fail("max_halvings", max_halvings, ">= 0");
   if (!(contact_regularization >= 0 && contact_regularization <= 1e-3))
     return fail("contact_regularization", contact_regularization, "in [0, 1e-3]");
@@ -320,7 +338,8 @@ ForwardSimulator::Attempt ForwardSimulator::Solve(const Motion& motion,
       return attempt;
     }
     const Eigen::VectorXd g_free = Gather(g, free_);
-    const ModifiedCholesky newton(Gather(hessian, free_));
+    const Eigen::MatrixXd hessian_free = Gather(hessian, free_);
+    const ModifiedCholesky newton(hessian_free);
     Eigen::VectorXd rhs = -g_free;
     double change = 0;
     if (!attempt.contacts.held.vertices.empty()) {
@@ -331,15 +350,20 @@ ForwardSimulator::Attempt ForwardSimulator::Solve(const Motion& motion,
       change = force_change.lpNorm<Eigen::Infinity>();
     }
     attempt.residual = g_free.lpNorm<Eigen::Infinity>() / force_scale;
-    if (g_free.lpNorm<Eigen::Infinity>() <= tolerance && change <= tolerance && same_set) {
+    VLOG(2) << "level " << level << " iteration " << attempt.iterations << ": |g|/F "
+            << attempt.residual << ", |B^T df|/F " << change / force_scale << ", contacts "
+            << attempt.contacts.held.vertices.size() << (same_set ? "" : " (grew)")
+            << ", shift " << newton.shift();
+    if (g_free.lpNorm<Eigen::Infinity>() <= tolerance &&
+        change <= options_.contact_tolerance * force_scale && same_set) {
       attempt.converged = true;
       return attempt;
     }
 
     // Armijo backtracking on E with the new forces held, plus the drag's work along the
-    // segment (trapezoidal): its slope at 0 is −rhsᵀ H̃⁻¹ rhs < 0, so a short enough step
-    // always decreases it.
-    const Eigen::VectorXd d_free = newton.Solve(rhs);
+    // segment (trapezoidal): its slope at 0 is −rhsᵀ d, negative for d = H̃⁻¹ rhs, so a short
+    // enough step always decreases it.
+    const Eigen::VectorXd d_free = Direction(hessian_free, newton, rhs);
     Eigen::VectorXd d = Eigen::VectorXd::Zero(p.size());
     for (size_t k = 0; k < free_.size(); ++k) d[free_[k]] = d_free[k];
     const double slope = -rhs.dot(d_free);

@@ -42,10 +42,14 @@ struct ForwardSimulationOptions {
   double contact_distance = kUnset;
   int max_newton_iterations = 40;  // Per attempt of a step or substep; ≥ 1.
   // A step is solved when |g|∞ ≤ this × F and, with contacts, the last contact solve changed
-  // the generalized contact force Bᵀf by at most this × F; F = M max(|gravity|, 1 m/s²) +
+  // the generalized contact force Bᵀf by at most contact_tolerance × F; F = M max(|gravity|, 1 m/s²) +
   // |q(t_i)| is the step's force scale (but at least 100 × the kinetic sum's rounding error,
   // StepPotential::rounding_force, which grows as 1/h²). In (0, 1).
   double residual_tolerance = 1e-9;
+  // The De Saxcé fixed point converges linearly (sliding contacts halve its error per
+  // iteration), so the forces get their own, looser test: 1e-6 F is 0.1 mN on the letter T's
+  // 150 N, an acceleration error of 1e-5 m/s². In [residual_tolerance, 1).
+  double contact_tolerance = 1e-6;
   // A step that is not solved within max_newton_iterations (or whose contact QCQP fails) is
   // redone as two steps of h/2, recursively, at most this many times (2^max_halvings
   // substeps); ≥ 0.

@@ -189,6 +189,10 @@ TEST(ForwardSimulator, RejectsBadInput) {
   options.contact_distance = -1e-3;
   EXPECT_FALSE(options.IsValid(&why));
   options = Options();
+  options.contact_tolerance = 0.5 * options.residual_tolerance;
+  EXPECT_FALSE(options.IsValid(&why));
+  EXPECT_NE(why.find("contact_tolerance"), std::string::npos);
+  options = Options();
   options.max_halvings = -1;
   EXPECT_FALSE(options.IsValid(&why));
   EXPECT_NE(why.find("max_halvings"), std::string::npos);
