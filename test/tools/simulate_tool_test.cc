@@ -132,7 +132,7 @@ TEST_F(SimulateTool, RunsLongerThanThePlanWithDuration) {
 
 TEST_F(SimulateTool, RejectsAControllerOfAnotherSceneAndBadFlags) {
   std::ofstream(dir_ / "wrong.json")
-      << R"({"kind": "non_periodic", "num_neurons": 3, "num_outputs": 4, "parameters": []})";
+      << R"({"kind": "periodic", "num_neurons": 3, "num_outputs": 4, "parameters": []})";
   testing_util::ToolRun run = RunTool(
       kSimulate, "--scene=" + (dir_ / "scene.json").string() + " --controller=" +
                      (dir_ / "wrong.json").string() + " --out=" + (dir_ / "bad").string(), dir_);
