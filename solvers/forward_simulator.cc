@@ -326,13 +326,13 @@ ForwardSimulator::Attempt ForwardSimulator::Solve(const Motion& motion,
   p = 2.0 * motion.current - motion.previous;  // Constant velocity.
   for (int c : coupling_.fixed_coordinates) p[c] = motion.current[c];
   attempt.contacts.held.forces.resize(3, 0);
-  Eigen::VectorXd g, force_change;
+  Eigen::VectorXd g, force_change, q_0;  // q_0: Q at the iterate.
   Eigen::MatrixXd hessian;
   for (; attempt.iterations < options_.max_newton_iterations; ++attempt.iterations) {
     const size_t contacts_before = attempt.contacts.held.vertices.size();
     if (has_world) GrowContacts(contact_model_, p, &attempt.contacts);
     const bool same_set = attempt.contacts.held.vertices.size() == contacts_before;
-    potential.Gradient(p, attempt.contacts.held, &g, &hessian);
+    potential.Gradient(p, attempt.contacts.held, &g, &hessian, &q_0);
     if (!g.allFinite() || !hessian.allFinite()) {
       attempt.finite = false;
       return attempt;
@@ -369,7 +369,6 @@ ForwardSimulator::Attempt ForwardSimulator::Solve(const Motion& motion,
     const double slope = -rhs.dot(d_free);
     double magnitude = 0;
     const double e_0 = potential.Energy(p, attempt.contacts.held, &magnitude);
-    const Eigen::VectorXd q_0 = potential.ExternalForce(p);
     double alpha = 1.0;
     // Below the rounding of E the test cannot tell; near the solution Newton's full step is
     // then taken (the residual test above decides convergence).

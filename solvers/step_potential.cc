@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include <glog/logging.h>
 
@@ -74,7 +75,8 @@ double StepPotential::Energy(const Eigen::VectorXd& p, const HeldForces& held,
 }
 
 void StepPotential::Gradient(const Eigen::VectorXd& p, const HeldForces& held,
-                             Eigen::VectorXd* gradient, Eigen::MatrixXd* hessian) const {
+                             Eigen::VectorXd* gradient, Eigen::MatrixXd* hessian,
+                             Eigen::VectorXd* external) const {
   const int num_kinetic = static_cast<int>(kinetic_.vertices.size());
   const std::vector<int> vertices = Joined(kinetic_.vertices, held.vertices);
   VertexEvaluation eval;
@@ -106,13 +108,16 @@ void StepPotential::Gradient(const Eigen::VectorXd& p, const HeldForces& held,
     *hessian += curvature;
   }
 
-  if (external_force_ != nullptr) {
-    Eigen::VectorXd q;
-    Eigen::MatrixXd d_next;
-    external_force_->Evaluate(p, current_, &q, hessian ? &d_next : nullptr, nullptr);
-    g -= q;
-    if (hessian != nullptr) *hessian -= d_next;
+  if (external_force_ == nullptr) {
+    if (external != nullptr) *external = Eigen::VectorXd::Zero(p.size());
+    return;
   }
+  Eigen::VectorXd q;
+  Eigen::MatrixXd d_next;
+  external_force_->Evaluate(p, current_, &q, hessian ? &d_next : nullptr, nullptr);
+  g -= q;
+  if (hessian != nullptr) *hessian -= d_next;
+  if (external != nullptr) *external = std::move(q);
 }
 
 Eigen::VectorXd StepPotential::ExternalForce(const Eigen::VectorXd& p) const {

@@ -47,9 +47,10 @@ class StepPotential {
   // (divided by ε): the sizes of its terms, the kinetic one as 2 |v − ṽ| (|v| + |ṽ|)·wm/(2h²).
   double Energy(const Eigen::VectorXd& p, const HeldForces& held, double* magnitude) const;
 
-  // g = ∇E − Q (n) and, if `hessian` is non-null, ∂g/∂p (n × n; symmetric without Q).
+  // g = ∇E − Q (n) and, if `hessian` is non-null, ∂g/∂p (n × n; symmetric without Q); if
+  // `external` is non-null, Q itself (n), which the line search needs at its start.
   void Gradient(const Eigen::VectorXd& p, const HeldForces& held, Eigen::VectorXd* gradient,
-                Eigen::MatrixXd* hessian) const;
+                Eigen::MatrixXd* hessian, Eigen::VectorXd* external = nullptr) const;
 
   // Q(p, p_i) (n); zero without an external force.
   Eigen::VectorXd ExternalForce(const Eigen::VectorXd& p) const;

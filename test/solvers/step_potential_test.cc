@@ -109,12 +109,13 @@ TEST(StepPotential, DragEntersTheGradientAndItsJacobian) {
                                 &drag.value());
   HeldForces held;
   held.forces.resize(3, 0);
-  Eigen::VectorXd g, q;
+  Eigen::VectorXd g, q, from_gradient;
   Eigen::MatrixXd h;
-  potential.Gradient(p, held, &g, &h);
+  potential.Gradient(p, held, &g, &h, &from_gradient);
   drag.value().Evaluate(p, current, &q, nullptr, nullptr);
   EXPECT_GT(q.norm(), 1.0);  // The drag is not negligible here.
   EXPECT_EQ((potential.ExternalForce(p) - q).norm(), 0.0);
+  EXPECT_EQ((from_gradient - q).norm(), 0.0);
   const double eps = 1e-7;
   for (int k = 0; k < n; ++k) {
     Eigen::VectorXd plus = p, minus = p, g_plus, g_minus;
