@@ -18,6 +18,11 @@ target_link_libraries(deformplan_memory_flags PUBLIC deformplan_tool_flags
 add_library(deformplan_scene_body_flags STATIC scene_body_flags.cc)
 target_link_libraries(deformplan_scene_body_flags PUBLIC deformplan_solvers deformplan_memory_flags
                                                   PRIVATE deformplan_warnings)
+# The flags and loading steps of the tools that work on a scene's plan (tools/scene_flags.h);
+# a static library, so only the tools that use it register its flags.
+add_library(deformplan_scene_flags STATIC scene_flags.cc)
+target_link_libraries(deformplan_scene_flags PUBLIC deformplan_scene_body_flags gflags
+                                             PRIVATE deformplan_warnings)
 
 file(GLOB DEFORMPLAN_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/deformplan_*.cc)
 foreach(source ${DEFORMPLAN_TOOL_SOURCES})
@@ -29,6 +34,9 @@ endforeach()
 target_link_libraries(deformplan_bench PRIVATE deformplan_bench_suites)
 target_compile_definitions(deformplan_bench PRIVATE DEFORMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(deformplan_precompute PRIVATE deformplan_memory_flags)
-foreach(tool deformplan_optimize deformplan_export deformplan_render)
+foreach(tool deformplan_export deformplan_render)
   target_link_libraries(${tool} PRIVATE deformplan_scene_body_flags)
+endforeach()
+foreach(tool deformplan_optimize deformplan_simulate)
+  target_link_libraries(${tool} PRIVATE deformplan_scene_flags)
 endforeach()
