@@ -1,14 +1,53 @@
 #include "solvers/controller_step.h"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include <glog/logging.h>
 
 #include "solvers/dmp_fit.h"
+#include "solvers/modal_scale.h"
 
 namespace deformplan {
+namespace {
+
+// ControllerStepOptions::excitation: β_n of output k scaled from U(−b, b) (b = beta_scale, as
+// Dmp::InitialParameters drew it) to U(−1, 1) · excitation · L · K_kk / (√r d_k).
+void ScaleOutputWeights(const Dmp& dmp, const ModalScales& scales, double beta_scale,
+                        double excitation, double body_size, Eigen::VectorXd* w) {
+  const int r = dmp.num_outputs();
+  const Eigen::VectorXd per_output = (excitation * body_size / std::sqrt(double(r))) *
+                                     scales.stiffness.cwiseQuotient(scales.displacement) /
+                                     beta_scale;
+  for (int n = 0; n < dmp.num_neurons(); ++n)
+    w->segment(dmp.beta_index(n), r).array() *= per_output.array();
+}
+
+// ControllerStepOptions::automatic_grid.
+void SetAutomaticGrid(const PlanProblem& plan, const ModalScales& scales,
+                      PeriodMultiStartOptions* multistart) {
+  const double lowest = 4.0 * M_PI / plan.t_end();
+  const double highest = std::min(scales.frequency.minCoeff(), M_PI / (2.0 * plan.time_step));
+  const int n = multistart->num_candidates;
+  multistart->min_frequency = lowest;
+  // A body so soft that its first mode rings below two periods per horizon gets the one
+  // frequency `lowest` n times over; the first restart merges them.
+  multistart->frequency_step =
+      n > 1 && highest > lowest ? (highest - lowest) / (n - 1) : 1e-6 * lowest;
+  LOG(INFO) << "period multi-start grid: " << n << " frequencies from " << lowest << " to "
+            << multistart->min_frequency + (n - 1) * multistart->frequency_step
+            << " rad/s (first modal frequency " << scales.frequency.minCoeff() << " rad/s)";
+}
+
+}  // namespace
 
 bool ControllerStepOptions::IsValid(std::string* why) const {
+  if (!(excitation >= 0) || !std::isfinite(excitation)) {
+    *why = "ControllerStepOptions.excitation = " + std::to_string(excitation) +
+           " must be finite and >= 0";
+    return false;
+  }
   if (first_fit_iterations < 1) {
     *why = "ControllerStepOptions.first_fit_iterations = " +
            std::to_string(first_fit_iterations) + " must be >= 1";
@@ -23,9 +62,18 @@ ControllerStep::ControllerStep(const PlanProblem& plan, const ControllerStepOpti
   CHECK(options.IsValid(&why)) << why;
   const int t = plan.num_frames;
   times_ = Eigen::VectorXd::LinSpaced(t, 0.0, (t - 1) * plan.time_step);
-  const Eigen::VectorXd initial = dmp_.InitialParameters(options.init);
+  Eigen::VectorXd initial = dmp_.InitialParameters(options.init);
+  PeriodMultiStartOptions multistart = options.multistart;
+  const bool scaled = options.excitation > 0 && options.init.beta_scale > 0;
+  if (scaled || (dmp_.periodic() && options.automatic_grid)) {
+    const ModalScales scales = ComputeModalScales(*plan.model, plan.initial);
+    if (scaled)
+      ScaleOutputWeights(dmp_, scales, options.init.beta_scale, options.excitation,
+                         plan.body_size, &initial);
+    if (dmp_.periodic() && options.automatic_grid) SetAutomaticGrid(plan, scales, &multistart);
+  }
   if (dmp_.periodic())
-    multistart_ = std::make_unique<PeriodMultiStart>(dmp_, options.multistart, initial);
+    multistart_ = std::make_unique<PeriodMultiStart>(dmp_, multistart, initial);
   else
     w_ = initial;
   controls_ = Eigen::MatrixXd::Zero(plan.model->num_modes(), t);
@@ -60,7 +108,15 @@ Status ControllerStep::Step(int outer_iteration, const Trajectory& frames,
                                 i == 0);
     const Eigen::VectorXd a = equations.Force(EquationBlocks(frames, i).data()).head(r);
     controls_.col(i) = a;
-    if (fitted_) controls_.col(i) = (le * a + ld * targets_.col(i)) / (le + ld);
+    // The initial W's D_i count as a controller unless the start's controls are to be fitted.
+    if (stepped_ || !options_.fit_start)
+      controls_.col(i) = (le * a + ld * targets_.col(i)) / (le + ld);
+  }
+  if (!stepped_ && !options_.fit_start) {
+    stepped_ = true;
+    VLOG(1) << "first Step keeps the initial controller: |D| = " << targets_.norm()
+            << " N over " << plan_.num_frames << " frames";
+    return Status::Ok();
   }
   // W-step: fit D(t; W) to the controls.
   const Eigen::MatrixXd rows = controls_.transpose();  // T × r, row i = q_iᵀ.
@@ -74,9 +130,10 @@ Status ControllerStep::Step(int outer_iteration, const Trajectory& frames,
   }
   UpdateTargets();
   if (!fitted_) {
-    VLOG(1) << "first W-step: |a| = " << controls_.norm() << " N, |a - D| = "
+    VLOG(1) << "first W-step: |q| = " << controls_.norm() << " N, |q - D| = "
             << (controls_ - targets_).norm() << " N over " << plan_.num_frames << " frames";
   }
+  stepped_ = true;
   fitted_ = true;
   return Status::Ok();
 }

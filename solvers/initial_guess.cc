@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "solvers/random_guess.h"
 #include "solvers/wave_guess.h"
 
 namespace deformplan {
@@ -45,6 +46,14 @@ StatusOr<Trajectory> SceneGuess(const InitialPose& initial, const PlanProblem& p
       options.wavelength = initial.wave.wavelength;
       options.ramp_time = initial.wave.ramp_time;
       return WaveGuess(plan, options);
+    }
+    case InitialGuess::kRandom: {
+      RandomGuessOptions options;
+      options.amplitude = initial.random.amplitude;
+      options.translation = initial.random.translation;
+      options.rotation = initial.random.rotation;
+      options.seed = initial.seed;
+      return RandomGuess(plan, options);
     }
   }
   return Status::Error("unknown initial guess");

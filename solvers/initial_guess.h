@@ -23,7 +23,8 @@ Trajectory StaticGuess(const PlanProblem& plan);
 // with the reason, without a height task or gravity, or when Δ ≤ 0.
 StatusOr<Trajectory> BallisticGuess(const PlanProblem& plan);
 
-// The scene's choice (initial.guess, with initial.wave for WaveGuess). Fails, with the
+// The scene's choice (initial.guess, with initial.wave for WaveGuess, initial.random and
+// initial.seed for RandomGuess). Fails, with the
 // reason, when that guess does not apply to the plan.
 StatusOr<Trajectory> SceneGuess(const InitialPose& initial, const PlanProblem& plan);
 

@@ -22,6 +22,8 @@ Eigen::Vector3d RotationVector(const PlanProblem& plan, const Trajectory& frames
   return frames.col(i).segment<3>(plan.model->layout().w());
 }
 
+}  // namespace
+
 std::map<std::string, TaskError> TaskErrors(const PlanProblem& plan, const Trajectory& frames) {
   std::map<std::string, TaskError> errors;
   const TaskSettings& task = plan.task;
@@ -71,7 +73,10 @@ std::map<std::string, TaskError> TaskErrors(const PlanProblem& plan, const Traje
   return errors;
 }
 
-}  // namespace
+double Travel(const PlanProblem& plan, const Trajectory& frames) {
+  return (Com(plan, frames, plan.num_frames) - Com(plan, frames, 0)).norm();
+}
+
 
 double WorldClearance(const PlanProblem& plan, const Eigen::VectorXd& p) {
   CHECK(plan.environment != nullptr);

@@ -39,6 +39,12 @@ struct PlanMetrics {
 // (negative: penetrating). Needs plan.environment.
 double WorldClearance(const PlanProblem& plan, const Eigen::VectorXd& p);
 
+// The error of every task term present, keyed by term name (as PlanMetrics::task_errors).
+std::map<std::string, TaskError> TaskErrors(const PlanProblem& plan, const Trajectory& frames);
+
+// |c_T − c_0|, m: how far the centre of mass ends from where it started.
+double Travel(const PlanProblem& plan, const Trajectory& frames);
+
 PlanMetrics ComputePlanMetrics(const PlanProblem& plan, const Trajectory& frames,
                                const PlanState& state);
 

@@ -42,6 +42,10 @@ HybridOptions HybridOptionsFromScene(const Scene& scene) {
   options.controller.multistart.min_frequency = controller.min_frequency;
   options.controller.multistart.frequency_step = controller.frequency_step;
   options.controller.multistart.num_candidates = controller.period_candidates;
+  options.controller.automatic_grid = controller.automatic_grid;
+  options.controller.excitation = controller.excitation;
+  options.controller.fit_start = controller.fit_start;
+  options.controller.init.seed = scene.initial.seed;
   return options;
 }
 

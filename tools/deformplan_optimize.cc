@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
@@ -42,6 +43,7 @@
 #include "solvers/scene_body.h"
 #include "solvers/scene_options.h"
 #include "solvers/scene_plan.h"
+#include "solvers/task_verdict.h"
 #include "solvers/trajectory_csv.h"
 #include "tools/tool_flags.h"
 
@@ -50,11 +52,13 @@ DEFINE_string(out, "", "Output folder (created if missing).");
 DEFINE_string(body, "", "Precomputed body file (deformplan_precompute); default: precompute "
                         "the scene's body now.");
 DEFINE_bool(helpscene, false, "Print every scene key with its type, default, range and doc.");
-// The four flags below override a scene key when given; the schema checks their values.
+// The five flags below override a scene key when given; the schema checks their values.
 DEFINE_string(solver, "", "Overrides solver.method: hybrid or lbfgs (the L-BFGS baseline).");
 DEFINE_int32(outer_iterations, 0, "Overrides solver.outer_iterations.");
 DEFINE_int32(lm_iterations, 0, "Overrides solver.lm_iterations.");
 DEFINE_int32(threads, 0, "Overrides solver.threads (0 = all cores).");
+DEFINE_int32(seed, 0, "Overrides initial.seed (the random start and the DMP's initial alpha, "
+                      "beta).");
 DEFINE_string(drag, "cubature",
               "Fluid scenes: the drag sum, cubature (the trained patch subset) or full (every "
               "surface patch, for checking).");
@@ -98,6 +102,7 @@ std::vector<SceneOverride> FlagOverrides() {
   add("outer_iterations", "solver.outer_iterations", std::to_string(FLAGS_outer_iterations));
   add("lm_iterations", "solver.lm_iterations", std::to_string(FLAGS_lm_iterations));
   add("threads", "solver.threads", std::to_string(FLAGS_threads));
+  add("seed", "initial.seed", std::to_string(FLAGS_seed));
   return overrides;
 }
 
@@ -190,11 +195,12 @@ std::string ControllerJson(const PlanProblem& plan, const PlanResult& result) {
 // `replay`: null when --replay=false.
 std::string SummaryJson(const ScenePlan& scene_plan, const Body& body, const RunStatus& run,
                         const PlanResult& result, const PlanMetrics& metrics,
-                        const ControllerReplay* replay) {
+                        const ControllerReplay* replay, const Trajectory& start,
+                        const std::map<std::string, TaskTermVerdict>& verdicts) {
   const PlanProblem& plan = scene_plan.plan;
   nlohmann::ordered_json json;
   json["solver"] = run.solver;
-  json["status"] = run.status;
+  json["status"] = JudgedStatus(run.status, AllMet(verdicts));
   if (!result.message.empty()) json["message"] = result.message;
   // For the baseline, an "outer iteration" is one L-BFGS iteration (one row of log.csv).
   json["outer_iterations"] = result.log.size();
@@ -211,9 +217,16 @@ std::string SummaryJson(const ScenePlan& scene_plan, const Body& body, const Run
     for (const auto& [term, value] : result.log.back().terms) cost[ToString(term)] = value;
   json["cost"] = cost;
   nlohmann::ordered_json task;
-  for (const auto& [name, error] : metrics.task_errors)
-    task[name] = {{"value", error.value}, {"unit", error.unit}};
+  for (const auto& [name, verdict] : verdicts)
+    task[name] = {{"value", verdict.error.value}, {"unit", verdict.error.unit},
+                  {"asked", verdict.asked}, {"relative", verdict.relative},
+                  {"met", verdict.met}};
   json["task_error"] = task;
+  json["task_tolerance"] = plan.task.tolerance;
+  json["task_met"] = AllMet(verdicts);
+  // Attribution: how far the start alone travels next to the plan (a wave start swims).
+  json["travel"] = Travel(plan, result.frames);
+  json["start_travel"] = Travel(plan, start);
   json["rigid_residual_ratio"] = metrics.rigid_residual_ratio;
   json["max_cone_violation"] = metrics.max_cone_violation;
   json["com_rise"] = metrics.com_rise;
@@ -353,9 +366,11 @@ StatusOr<ControllerReplay> Replay(const PlanProblem& plan, const PlanResult& res
 // Every output file, written all together or not at all.
 Status WriteOutputs(const RunInputs& in, const RunStatus& run_status, const PlanResult& result,
                     const PlanMetrics& metrics, const ControllerReplay* replay,
+                    const std::map<std::string, TaskTermVerdict>& verdicts,
                     std::string* summary) {
   const PlanProblem& plan = in.scene_plan->plan;
-  *summary = SummaryJson(*in.scene_plan, in.body, run_status, result, metrics, replay);
+  *summary = SummaryJson(*in.scene_plan, in.body, run_status, result, metrics, replay, in.start,
+                         verdicts);
   std::vector<std::pair<std::string, std::string>> files = {
       {FLAGS_out + "/trajectory.csv", TrajectoryToCsv(plan, result.frames, metrics.clearance)},
       {FLAGS_out + "/start.csv", TrajectoryToCsv(plan, in.start, {})},
@@ -408,9 +423,11 @@ int Run() {
     replay = std::move(run).value();
   }
 
+  const std::map<std::string, TaskTermVerdict> verdicts =
+      JudgeTask(plan, result.frames, plan.task.tolerance);
   std::string summary;
-  const Status written =
-      WriteOutputs(in, run_status, result, metrics, replay ? &*replay : nullptr, &summary);
+  const Status written = WriteOutputs(in, run_status, result, metrics,
+                                      replay ? &*replay : nullptr, verdicts, &summary);
   if (!written.ok()) return Fail(written.message());
   if (export_formats) {
     PlanExport request;
@@ -423,8 +440,9 @@ int Run() {
     std::printf("%s: exported --export=%s\n", FLAGS_out.c_str(), FLAGS_export.c_str());
   }
   std::printf("%s: %s (%s) after %zu iterations, %.1f s\n%s", FLAGS_out.c_str(),
-              run_status.status.c_str(), run_status.solver.c_str(), result.log.size(),
-              result.wall_seconds, summary.c_str());
+              JudgedStatus(run_status.status, AllMet(verdicts)).c_str(),
+              run_status.solver.c_str(), result.log.size(), result.wall_seconds,
+              summary.c_str());
   return run_status.failed ? 2 : 0;
 }
 

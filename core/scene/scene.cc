@@ -28,6 +28,7 @@ Json ToJson(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}
 InitialGuess ParseGuess(const std::string& name) {
   if (name == "ballistic") return InitialGuess::kBallistic;
   if (name == "wave") return InitialGuess::kWave;
+  if (name == "random") return InitialGuess::kRandom;
   CHECK_EQ(name, "static");
   return InitialGuess::kStatic;
 }
@@ -37,6 +38,7 @@ const char* ToString(InitialGuess guess) {
     case InitialGuess::kStatic: return "static";
     case InitialGuess::kBallistic: return "ballistic";
     case InitialGuess::kWave: return "wave";
+    case InitialGuess::kRandom: return "random";
   }
   return "?";
 }
@@ -64,6 +66,10 @@ class SceneBuilder {
     const Json& wave = doc_["initial"]["wave"];
     s.initial.wave = {wave["frequency"].get<double>(), wave["amplitude"].get<double>(),
                       wave["wavelength"].get<double>(), wave["ramp_time"].get<double>()};
+    const Json& random = doc_["initial"]["random"];
+    s.initial.random = {random["amplitude"].get<double>(), random["translation"].get<double>(),
+                        random["rotation"].get<double>()};
+    s.initial.seed = static_cast<std::uint32_t>(doc_["initial"]["seed"].get<int>());
     ReadTask(s.horizon.num_frames, &s.task);
     if (s.initial.guess == InitialGuess::kBallistic) {
       if (!s.task.height) {
@@ -81,6 +87,9 @@ class SceneBuilder {
     s.controller.min_frequency = doc_["controller"]["min_frequency"].get<double>();
     s.controller.frequency_step = doc_["controller"]["frequency_step"].get<double>();
     s.controller.period_candidates = doc_["controller"]["period_candidates"].get<int>();
+    s.controller.automatic_grid = doc_["controller"]["frequency_grid"].get<std::string>() == "auto";
+    s.controller.excitation = doc_["controller"]["excitation"].get<double>();
+    s.controller.fit_start = doc_["controller"]["fit_start"].get<bool>();
     ReadSolver(&s.solver);
     const Json& w = doc_["weights"];
     s.weights = {w["eom"].get<double>(),     w["dmp"].get<double>(),
@@ -204,6 +213,7 @@ class SceneBuilder {
 
   void ReadTask(int n, TaskSettings* task) {
     const Json& t = doc_["task"];
+    task->tolerance = t["tolerance"].get<double>();
     if (t.contains("com_target")) {
       const Json& x = t["com_target"];
       task->com_target = ComTargetTerm{Vec3(x["point"]),
@@ -378,11 +388,16 @@ Json InitialJson(const InitialPose& initial) {
           {"wave", {{"frequency", initial.wave.frequency},
                     {"amplitude", initial.wave.amplitude},
                     {"wavelength", initial.wave.wavelength},
-                    {"ramp_time", initial.wave.ramp_time}}}};
+                    {"ramp_time", initial.wave.ramp_time}}},
+          {"random", {{"amplitude", initial.random.amplitude},
+                      {"translation", initial.random.translation},
+                      {"rotation", initial.random.rotation}}},
+          {"seed", initial.seed}};
 }
 
 Json TaskJson(const TaskSettings& t) {
   Json task = Json::object();
+  task["tolerance"] = t.tolerance;
   if (t.com_target) {
     task["com_target"] = {{"point", ToJson(t.com_target->point)},
                           {"frame", t.com_target->frame},
@@ -459,7 +474,10 @@ std::string SceneToJson(const Scene& s) {
                        {"neurons", s.controller.num_neurons},
                        {"min_frequency", s.controller.min_frequency},
                        {"frequency_step", s.controller.frequency_step},
-                       {"period_candidates", s.controller.period_candidates}};
+                       {"period_candidates", s.controller.period_candidates},
+                       {"frequency_grid", s.controller.automatic_grid ? "auto" : "fixed"},
+                       {"excitation", s.controller.excitation},
+                       {"fit_start", s.controller.fit_start}};
   doc["solver"] = {{"method", MethodName(s.solver.method)},
                    {"outer_iterations", s.solver.outer_iterations},
                    {"lm_iterations", s.solver.lm_iterations},

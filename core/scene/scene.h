@@ -3,6 +3,7 @@
 #ifndef DEFORMPLAN_CORE_SCENE_SCENE_H_
 #define DEFORMPLAN_CORE_SCENE_SCENE_H_
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -66,6 +67,7 @@ enum class InitialGuess {
   kStatic,     // p_0 held in every frame.
   kBallistic,  // The rest body on a free-flight arc through the height task (see solvers/initial_guess.h).
   kWave,       // A travelling bending wave, drifting as the drag makes it (see solvers/wave_guess.h).
+  kRandom,     // A different random pose at every frame (see solvers/random_guess.h).
 };
 // The wave of InitialGuess::kWave.
 struct WaveSettings {
@@ -73,6 +75,12 @@ struct WaveSettings {
   double amplitude;   // Lateral amplitude at the tail, fraction of the body length.
   double wavelength;  // Multiple of the body length.
   double ramp_time;   // s: the amplitude eases in over [0, ramp_time].
+};
+// The random poses of InitialGuess::kRandom.
+struct RandomPoseSettings {
+  double amplitude;    // RMS vertex displacement per frame, fraction of the body size.
+  double translation;  // Largest random offset of c per axis, m.
+  double rotation;     // Largest random offset of w per axis, rad.
 };
 struct InitialPose {
   Eigen::Vector3d translation;  // c_0, centre of mass, m.
@@ -83,6 +91,9 @@ struct InitialPose {
   double ground_gap;
   InitialGuess guess;
   WaveSettings wave;
+  RandomPoseSettings random;
+  // Seeds every random draw of a run: the random start and the DMP's initial α, β.
+  std::uint32_t seed;
 };
 
 // Frame indices below are resolved: 0 ≤ frame ≤ num_frames (the file's −1 is the last frame).
@@ -136,6 +147,9 @@ struct WaypointsTerm {  // weight · Σ_k |c_{frame_k} − point_k|².
 
 // C_OBJ: every term is optional.
 struct TaskSettings {
+  // A term is met when its error is at most tolerance × its error at the static start (p_0
+  // held): the distance asked (solvers/task_verdict.h).
+  double tolerance;
   std::optional<ComTargetTerm> com_target;
   std::optional<ComVelocityTerm> com_velocity;
   std::optional<HeightTerm> height;
@@ -153,6 +167,15 @@ struct ControllerSettings {
   double min_frequency;
   double frequency_step;
   int period_candidates;
+  // Periodic: the grid from the body and the horizon instead of min_frequency and
+  // frequency_step (solvers/controller_step.h).
+  bool automatic_grid;
+  // The initial W's β as a fraction of the body size: the static deformation each output's
+  // draw would cause (0: the seed's "very small" β of DmpInitOptions).
+  double excitation;
+  // Fit W to the starting trajectory's controls in the first W-step (false: the initial W
+  // drives the first P-step, the seed's order).
+  bool fit_start;
 };
 
 enum class SolverMethod {

@@ -104,13 +104,26 @@ const std::vector<SchemaEntry>& Table() {
        "Needs environment.ground."},
       {"initial.ground_gap", T::kNumber, "0.001", Closed(0, 1), nullptr, "m",
        "With initial.on_ground: the lowest vertex's height above the ground."},
-      {"initial.guess", T::kString, "\"static\"", Any(), "static|ballistic|wave", "",
+      {"initial.guess", T::kString, "\"static\"", Any(), "static|ballistic|wave|random", "",
        "Starting trajectory: static holds p_0 in every frame; ballistic puts the rest body on "
        "the free-flight arc whose apex is task.height (value, frame), resting before and after "
        "it (a jump's shape for the optimizer to make physical; needs task.height); wave bends "
        "the body in a travelling wave (initial.wave) and lets the fluid drag move it, head "
        "first toward task.com_target if there is one (a swimming stroke to start from; needs "
-       "environment.fluid)."},
+       "environment.fluid); random gives every frame after the first its own random pose "
+       "(initial.random, drawn from initial.seed; chapter 4.4)."},
+      {"initial.seed", T::kInteger, "0", Closed(0, 2147483647), nullptr, "",
+       "Seed of every random draw of a run: the random start and the DMP's initial alpha and "
+       "beta. The same seed gives the same run, bit for bit, at a fixed thread count."},
+      {"initial.random", T::kObject, nullptr, Any(), nullptr, "",
+       "The random poses of initial.guess = \"random\": uniform draws, independent per frame."},
+      {"initial.random.amplitude", T::kNumber, "0.05", Closed(0, 1), nullptr, "",
+       "Expected RMS vertex displacement of a frame's random deformation, as a fraction of "
+       "the body size (bounding-box diagonal), shared equally by the modes."},
+      {"initial.random.translation", T::kNumber, "0", AtLeast(0), nullptr, "m",
+       "Largest random offset of the centre of mass from initial.translation, per axis."},
+      {"initial.random.rotation", T::kNumber, "0", Closed(0, 3.14159265358979), nullptr, "rad",
+       "Largest random offset of the rotation vector from initial.rotation, per axis."},
       {"initial.wave", T::kObject, nullptr, Any(), nullptr, "",
        "The travelling wave of initial.guess = \"wave\": lateral displacement "
        "A L s sin(2 pi f t - 2 pi s / lambda) at the fraction s of the length L from the head."},
@@ -123,6 +136,9 @@ const std::vector<SchemaEntry>& Table() {
        "The amplitude eases in from 0 over this time."},
 
       {"task", T::kObject, nullptr, Any(), nullptr, "", "Task terms C_OBJ; each is optional."},
+      {"task.tolerance", T::kNumber, "0.1", Closed(0, 1), nullptr, "",
+       "summary.json calls a task term met when its error is at most this fraction of its "
+       "error at the static start (p_0 held in every frame: the distance asked)."},
       {"task.com_target", T::kOptionalObject, nullptr, Any(), nullptr, "",
        "Centre of mass at a point at one frame."},
       {"task.com_target.point", T::kVector3, nullptr, Any(), nullptr, "m", "Target point."},
@@ -178,6 +194,19 @@ const std::vector<SchemaEntry>& Table() {
        "(12.6 rad/s), needs a grid that reaches it."},
       {"controller.period_candidates", T::kInteger, "25", Closed(1, 1000), nullptr, "",
        "Periodic DMP: number of multi-start candidates."},
+      {"controller.frequency_grid", T::kString, "\"auto\"", Any(), "auto|fixed", "",
+       "Periodic DMP: fixed uses min_frequency and frequency_step; auto spaces the "
+       "period_candidates evenly from two periods per horizon (4 pi / (T h)) up to the lower "
+       "of the body's first modal frequency and a period of four frames (pi / (2 h))."},
+      {"controller.excitation", T::kNumber, "0.05", Closed(0, 1), nullptr, "",
+       "Size of the initial controller's output weights beta, as the static deformation "
+       "(RMS vertex displacement, fraction of the body size) one neuron's draw causes; 0 "
+       "keeps the seed's very small random beta. With fit_start = false it is the force that "
+       "deforms a static start in the first P-step."},
+      {"controller.fit_start", T::kBool, "false", Any(), nullptr, "",
+       "Fit the controller to the starting trajectory's controls in the first W-step (a wave "
+       "start's stroke); false: the initial controller (phases 2 pi n / N, random alpha and "
+       "beta) drives the first P-step, as in the seed."},
       {"controller.neurons", T::kInteger, "10", Closed(1, 1000), nullptr, "", "Number of neurons N."},
 
       {"solver", T::kObject, nullptr, Any(), nullptr, "", "The spacetime optimizer."},

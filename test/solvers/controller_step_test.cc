@@ -7,6 +7,8 @@
 
 #include "residuals/eom_residual.h"
 #include "solvers/plan_objective.h"
+#include "solvers/modal_scale.h"
+#include "test/testing/box_swimmer_plan.h"
 #include "test/testing/tiny_contact_plan.h"
 
 namespace deformplan {
@@ -55,6 +57,81 @@ TEST(ControllerStep, FirstStepFitsTheStartsControlsThenBlendsWithTheController) 
   ASSERT_TRUE(step.Step(2, s.frames, s.state).ok());
   const double le = s.tiny.plan.eom.eom, ld = s.tiny.plan.eom.dmp;
   EXPECT_LT((step.controls() - (le * a + ld * fitted) / (le + ld)).norm(), 1e-12 * a.norm());
+}
+
+// The box swimmer at rest in still water (periodic DMP, 8 neurons): every a_i is zero.
+struct RestingSwimmer {
+  testing_util::SwimmerPlan s{-1.0};
+  Trajectory frames = s.plan.initial.replicate(1, s.plan.num_frames + 1);
+  PlanState state;
+  RestingSwimmer() {
+    state.dmp_targets = Eigen::MatrixXd::Zero(s.plan.model->num_modes(), s.plan.num_frames);
+  }
+};
+
+// The static start's stationary point (issue 11): fitted to zero controls the exact β solve
+// leaves D ≡ 0. Without fit_start the initial controller survives the first Step and is what
+// the first P-step's u-rows follow.
+TEST(ControllerStep, WithoutFitStartTheInitialControllerSurvivesTheFirstStep) {
+  RestingSwimmer rest;
+  ControllerStepOptions options;
+  options.excitation = 0.05;
+  options.fit_start = true;
+  ControllerStep fitting(rest.s.plan, options);
+  ASSERT_GT(fitting.targets().norm(), 0.0);
+  ASSERT_TRUE(fitting.Step(0, rest.frames, rest.state).ok());
+  EXPECT_EQ(fitting.controls().norm(), 0.0);  // a_i = 0 at rest.
+  EXPECT_LT(fitting.targets().norm(), 1e-12);  // The seed's W erased.
+
+  options.fit_start = false;
+  ControllerStep keeping(rest.s.plan, options);
+  const Eigen::VectorXd initial_w = keeping.parameters();
+  const Eigen::MatrixXd initial_d = keeping.targets();
+  ASSERT_TRUE(keeping.Step(0, rest.frames, rest.state).ok());
+  EXPECT_TRUE((keeping.parameters().array() == initial_w.array()).all());
+  EXPECT_TRUE((keeping.targets().array() == initial_d.array()).all());
+  const double le = rest.s.plan.eom.eom, ld = rest.s.plan.eom.dmp;
+  EXPECT_LT((keeping.controls() - ld / (le + ld) * initial_d).norm(), 1e-12 * initial_d.norm());
+  // The second Step fits: W changes.
+  ASSERT_TRUE(keeping.Step(1, rest.frames, rest.state).ok());
+  EXPECT_GT((keeping.parameters() - initial_w).norm(), 0.0);
+}
+
+// β_n of output k = U(−1, 1) · excitation · L · K_kk / (√r d_k): the same draw as without
+// excitation, rescaled per output.
+TEST(ControllerStep, ExcitationScalesBetaToTheBodysStiffness) {
+  RestingSwimmer rest;
+  const PlanProblem& plan = rest.s.plan;
+  ControllerStepOptions options;
+  const ControllerStep plain(plan, options);
+  options.excitation = 0.05;
+  const ControllerStep excited(plan, options);
+  const Dmp dmp(plan.dmp);
+  const int r = dmp.num_outputs();
+  const ModalScales scales = ComputeModalScales(*plan.model, plan.initial);
+  for (int n = 0; n < dmp.num_neurons(); ++n)
+    for (int k = 0; k < r; ++k) {
+      const double drawn = plain.parameters()[dmp.beta_index(n) + k] / options.init.beta_scale;
+      ASSERT_LE(std::abs(drawn), 1.0);
+      const double expected = drawn * 0.05 * plan.body_size * scales.stiffness[k] /
+                              (std::sqrt(double(r)) * scales.displacement[k]);
+      EXPECT_NEAR(excited.parameters()[dmp.beta_index(n) + k], expected,
+                  1e-12 * std::abs(expected)) << n << " " << k;
+    }
+  // α and μ untouched.
+  EXPECT_TRUE((excited.parameters().head(2 * dmp.num_neurons()).array() ==
+               plain.parameters().head(2 * dmp.num_neurons()).array()).all());
+}
+
+// The automatic grid's first candidate, the front before any Step, has two periods in the
+// horizon: τ = T h / 2.
+TEST(ControllerStep, AutomaticGridStartsAtTwoPeriodsPerHorizon) {
+  RestingSwimmer rest;
+  ControllerStepOptions options;
+  options.automatic_grid = true;
+  const ControllerStep step(rest.s.plan, options);
+  EXPECT_NEAR(step.tau(), rest.s.plan.t_end() / 2, 1e-12);
+  EXPECT_EQ(step.num_candidates(), options.multistart.num_candidates);
 }
 
 TEST(ControllerStepOptions, RejectsZeroFirstFitIterations) {
