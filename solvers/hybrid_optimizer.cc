@@ -1,6 +1,7 @@
 #include "solvers/hybrid_optimizer.h"
 
 #include <chrono>
+#include <cmath>
 
 #include <glog/logging.h>
 
@@ -15,9 +16,18 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// Convergence: the cost fell by less than the tolerance over the patience window.
+// λ_EOM's multiplier at outer iteration k (HybridOptions::continuation_factor).
+double ContinuationFactor(const HybridOptions& options, int k) {
+  if (k >= options.continuation_iterations) return 1.0;
+  return std::pow(options.continuation_factor,
+                  1.0 - static_cast<double>(k) / options.continuation_iterations);
+}
+
+// Convergence: the cost fell by less than the tolerance over the patience window, all of
+// whose iterations ran with the full λ_EOM.
 bool ShouldStop(const std::vector<OuterIterationLog>& log, const HybridOptions& options) {
-  if (static_cast<int>(log.size()) <= options.patience) return false;
+  if (static_cast<int>(log.size()) <= options.patience + options.continuation_iterations)
+    return false;
   const double before = log[log.size() - 1 - options.patience].total_cost;
   const double now = log.back().total_cost;
   return before - now <= options.relative_tolerance * before;
@@ -38,6 +48,12 @@ bool HybridOptions::IsValid(std::string* why) const {
                 " must be non-negative");
   if (patience < 1)
     return fail("HybridOptions.patience = " + std::to_string(patience) + " must be at least 1");
+  if (!(continuation_factor > 0 && continuation_factor <= 1))
+    return fail("HybridOptions.continuation_factor = " + std::to_string(continuation_factor) +
+                " must be in (0, 1]");
+  if (continuation_iterations < 0)
+    return fail("HybridOptions.continuation_iterations = " +
+                std::to_string(continuation_iterations) + " must be non-negative");
   return lm.IsValid(why) && qcqp.IsValid(why) && controller.IsValid(why);
 }
 
@@ -56,6 +72,10 @@ StatusOr<HybridResult> RunHybridOptimizer(
     const std::function<void(const OuterIterationLog&)>& progress) {
   if (Status inputs = CheckOptimizerInputs(plan, options, initial); !inputs.ok()) return inputs;
   const auto start = std::chrono::steady_clock::now();
+  // Every step reads its weights from `staged`, whose λ_EOM the continuation sets per
+  // iteration (the steps hold references to it).
+  PlanProblem staged_problem = plan;
+  const PlanProblem& staged = staged_problem;
 
   HybridResult result;
   result.frames = initial;
@@ -68,10 +88,10 @@ StatusOr<HybridResult> RunHybridOptimizer(
   if (has_contacts)
     state.forces.assign(plan.num_frames, Eigen::Matrix3Xd::Zero(3, num_candidates));
   ContactSet contact_set(plan.num_frames, std::max(num_candidates, 1), plan.contact_set);
-  StatusOr<ContactForceStep> force_step = ContactForceStep::Create(plan, options.qcqp);
+  StatusOr<ContactForceStep> force_step = ContactForceStep::Create(staged, options.qcqp);
   if (!force_step.ok()) return force_step.status();
-  ControllerStep controller(plan, options.controller);
-  const std::unique_ptr<SelfContactSet> self_contacts = MakeSelfContactSet(plan);
+  ControllerStep controller(staged, options.controller);
+  const std::unique_ptr<SelfContactSet> self_contacts = MakeSelfContactSet(staged);
   if (has_contacts) {
     contact_set.Update(*plan.environment, CandidatePositions(plan, result.frames), state.forces);
     for (int i = 0; i < plan.num_frames; ++i) state.contacts[i] = contact_set.env_members(i);
@@ -82,6 +102,9 @@ StatusOr<HybridResult> RunHybridOptimizer(
     OuterIterationLog entry;
     entry.iteration = k;
     const auto iteration_start = std::chrono::steady_clock::now();
+    staged_problem.eom.eom = plan.eom.eom * ContinuationFactor(options, k);
+    if (k < options.continuation_iterations)
+      entry.event += "continuation: lambda_EOM x " + std::to_string(ContinuationFactor(options, k)) + "; ";
     // Outside the P-step's solve only: frames rolled near a full turn (initial guess or last
     // P-step) get back a well-conditioned w (core/model/frame_rotations.h).
     ReanchorFrameRotations(plan.model->layout(), 1, &result.frames);
@@ -123,7 +146,7 @@ StatusOr<HybridResult> RunHybridOptimizer(
               << SecondsSince(search) << " s";
     }
     {
-      PlanObjective objective(plan, state, &result.frames);
+      PlanObjective objective(staged, state, &result.frames);
       StatusOr<MinimizerSummary> lm = SolveLevenbergMarquardt(options.lm, objective.problem());
       if (!lm.ok()) {
         result.status = HybridStatus::kFailed;

@@ -23,6 +23,16 @@ struct HybridOptions {
   // last `patience` outer iterations; ≥ 0.
   double relative_tolerance = 1e-4;
   int patience = 5;  // ≥ 1.
+  // Continuation on λ_EOM [deformplan]: outer iteration k < continuation_iterations runs with
+  // λ_EOM · continuation_factor^(1 − k / continuation_iterations), a geometric ramp from
+  // λ_EOM · factor up to λ_EOM; later ones with λ_EOM. From rest, quadratic drag gives the
+  // u-rows no gradient toward thrust: with the physics relaxed the task first pulls the body
+  // along, and once it moves through the water the drag's derivatives in u are non-zero, so
+  // as λ_EOM returns the P-step can replace the hand of god by strokes. Convergence is not
+  // tested during the ramp (the cost's weights change). factor in (0, 1] (1: off);
+  // iterations ≥ 0 (0: off).
+  double continuation_factor = 1.0;
+  int continuation_iterations = 0;
   LevenbergMarquardtOptions lm;  // The P-step; max_iterations from solver.lm_iterations.
   QcqpSettings qcqp;
   ControllerStepOptions controller;

@@ -39,6 +39,8 @@ HybridOptions HybridOptionsFromScene(const Scene& scene) {
   options.lm.function_tolerance = solver.function_tolerance;
   options.lm.gradient_tolerance = solver.gradient_tolerance;
   options.lm.num_threads = ResolveThreads(solver.threads);
+  options.continuation_factor = solver.continuation_factor;
+  options.continuation_iterations = solver.continuation_iterations;
   options.controller.multistart.min_frequency = controller.min_frequency;
   options.controller.multistart.frequency_step = controller.frequency_step;
   options.controller.multistart.num_candidates = controller.period_candidates;

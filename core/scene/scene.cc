@@ -275,6 +275,8 @@ class SceneBuilder {
     solver->function_tolerance = s["function_tolerance"].get<double>();
     solver->gradient_tolerance = s["gradient_tolerance"].get<double>();
     solver->threads = s["threads"].get<int>();
+    solver->continuation_factor = s["continuation_factor"].get<double>();
+    solver->continuation_iterations = s["continuation_iterations"].get<int>();
   }
 
   const Json& doc_;
@@ -483,7 +485,9 @@ std::string SceneToJson(const Scene& s) {
                    {"lm_iterations", s.solver.lm_iterations},
                    {"function_tolerance", s.solver.function_tolerance},
                    {"gradient_tolerance", s.solver.gradient_tolerance},
-                   {"threads", s.solver.threads}};
+                   {"threads", s.solver.threads},
+                   {"continuation_factor", s.solver.continuation_factor},
+                   {"continuation_iterations", s.solver.continuation_iterations}};
   doc["weights"] = {{"eom", s.weights.eom},
                     {"dmp", s.weights.dmp},
                     {"env", s.weights.env},

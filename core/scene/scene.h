@@ -190,6 +190,10 @@ struct SolverSettings {
   double function_tolerance;
   double gradient_tolerance;
   int threads;  // 0 = all cores.
+  // Continuation on λ_EOM (solvers/hybrid_optimizer.h): the first continuation_iterations
+  // outer iterations ramp λ_EOM geometrically from continuation_factor · λ_EOM.
+  double continuation_factor;
+  int continuation_iterations;
 };
 
 struct PhysicsWeights {

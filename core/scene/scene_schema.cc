@@ -222,6 +222,13 @@ const std::vector<SchemaEntry>& Table() {
        "Stop when the gradient max-norm falls below this."},
       {"solver.threads", T::kInteger, "0", Closed(0, 1024), nullptr, "",
        "Worker threads; 0: all cores."},
+      {"solver.continuation_factor", T::kNumber, "1", OpenClosed(0, 1), nullptr, "",
+       "Hybrid: lambda_EOM of the first outer iteration, as a fraction of weights.eom; it "
+       "rises geometrically to weights.eom over solver.continuation_iterations (1: off)."},
+      {"solver.continuation_iterations", T::kInteger, "0", Closed(0, 1000000), nullptr, "",
+       "Hybrid: length of the lambda_EOM ramp in outer iterations (0: off). A body at rest in "
+       "a fluid has no drag gradient toward thrust; with the physics relaxed the task first "
+       "pulls it along, and the returning lambda_EOM makes it swim instead."},
 
       {"weights", T::kObject, nullptr, Any(), nullptr, "", "Weights of the physics terms."},
       {"weights.eom", T::kNumber, "1", Positive(), nullptr, "", "lambda_EOM, physics violation."},

@@ -88,5 +88,45 @@ TEST(HybridDiscovery, RandomStartWithOneSeedIsReproducible) {
   EXPECT_GT((a.frames - c.frames).norm(), 0.0);
 }
 
+
+// The λ_EOM ramp is logged on its iterations, and convergence waits for the full λ_EOM: with
+// a tolerance that any run meets at once (1: the cost need not fall at all), the run stops
+// only after the ramp plus the patience window.
+TEST(HybridDiscovery, ContinuationRampsLambdaEomBeforeConvergenceIsTested) {
+  SwimmerPlan s(-1.0);
+  s.plan.planar_normal = Eigen::Vector3d::UnitZ();
+  HybridOptions options = FewIterations(10);
+  options.relative_tolerance = 1.0;
+  options.patience = 1;
+  options.continuation_factor = 0.01;
+  options.continuation_iterations = 3;
+  const StatusOr<HybridResult> result = RunHybridOptimizer(s.plan, options, StaticGuess(s.plan));
+  ASSERT_TRUE(result.ok()) << result.status().message();
+  const HybridResult& r = result.value();
+  EXPECT_EQ(r.status, HybridStatus::kConverged);
+  ASSERT_EQ(r.log.size(), 5u);  // 3 ramp iterations, then 1 + patience at full λ_EOM.
+  EXPECT_NE(r.log[0].event.find("continuation: lambda_EOM x 0.01"), std::string::npos)
+      << r.log[0].event;
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NE(r.log[k].event.find("continuation"), std::string::npos) << k;
+  for (int k = 3; k < 5; ++k)
+    EXPECT_EQ(r.log[k].event.find("continuation"), std::string::npos) << k;
+}
+
+TEST(HybridOptions, RejectsAContinuationFactorOutsideZeroToOne) {
+  HybridOptions options = FewIterations(1);
+  std::string why;
+  ASSERT_TRUE(options.IsValid(&why)) << why;
+  options.continuation_factor = 0;
+  EXPECT_FALSE(options.IsValid(&why));
+  EXPECT_NE(why.find("continuation_factor"), std::string::npos) << why;
+  options.continuation_factor = 1.5;
+  EXPECT_FALSE(options.IsValid(&why));
+  options.continuation_factor = 1;
+  options.continuation_iterations = -1;
+  EXPECT_FALSE(options.IsValid(&why));
+  EXPECT_NE(why.find("continuation_iterations"), std::string::npos) << why;
+}
+
 }  // namespace
 }  // namespace deformplan

@@ -207,8 +207,11 @@ TEST(SceneOptions, EveryValueJustOutsideARangeIsRejectedNamingItsKey) {
 TEST(SceneOptions, OptionsCarryTheSceneValues) {
   Json doc = SceneWith("solver");
   doc["solver"] = {{"outer_iterations", 7}, {"lm_iterations", 3}, {"threads", 1},
-                   {"function_tolerance", 1e-5}, {"gradient_tolerance", 1e-7}};
-  doc["controller"] = {{"min_frequency", 1.5}, {"frequency_step", 0.5}, {"period_candidates", 4}};
+                   {"function_tolerance", 1e-5}, {"gradient_tolerance", 1e-7},
+                   {"continuation_factor", 0.02}, {"continuation_iterations", 9}};
+  doc["controller"] = {{"min_frequency", 1.5}, {"frequency_step", 0.5}, {"period_candidates", 4},
+                       {"frequency_grid", "fixed"}, {"excitation", 0.3}, {"fit_start", true}};
+  doc["initial"] = {{"seed", 11}};
   doc["body"]["num_modes"] = 5;
   doc["body"]["material"] = {{"youngs_modulus", 2e5}};
   StatusOr<Scene> scene = ParseScene(doc.dump(), DEFORMPLAN_SOURCE_DIR, "values");
@@ -219,9 +222,15 @@ TEST(SceneOptions, OptionsCarryTheSceneValues) {
   EXPECT_EQ(hybrid.lm.num_threads, 1);
   EXPECT_EQ(hybrid.lm.function_tolerance, 1e-5);
   EXPECT_EQ(hybrid.lm.gradient_tolerance, 1e-7);
+  EXPECT_EQ(hybrid.continuation_factor, 0.02);
+  EXPECT_EQ(hybrid.continuation_iterations, 9);
   EXPECT_EQ(hybrid.controller.multistart.min_frequency, 1.5);
   EXPECT_EQ(hybrid.controller.multistart.frequency_step, 0.5);
   EXPECT_EQ(hybrid.controller.multistart.num_candidates, 4);
+  EXPECT_FALSE(hybrid.controller.automatic_grid);
+  EXPECT_EQ(hybrid.controller.excitation, 0.3);
+  EXPECT_TRUE(hybrid.controller.fit_start);
+  EXPECT_EQ(hybrid.controller.init.seed, 11u);
   const LbfgsBaselineOptions lbfgs = LbfgsOptionsFromScene(scene.value());
   EXPECT_EQ(lbfgs.num_threads, 1);
   EXPECT_EQ(lbfgs.lbfgs.function_tolerance, 1e-5);

@@ -34,8 +34,10 @@ constexpr char kFullScene[] = R"({
   "horizon": {"frames": 30, "time_step": 0.02},
   "initial": {"translation": [0, 0, 0.4], "rotation": [0, 0, 0.1], "guess": "ballistic",
               "on_ground": true, "ground_gap": 0.002,
-              "wave": {"frequency": 1.5, "amplitude": 0.2, "wavelength": 0.8, "ramp_time": 0.5}},
+              "wave": {"frequency": 1.5, "amplitude": 0.2, "wavelength": 0.8, "ramp_time": 0.5},
+              "random": {"amplitude": 0.03, "translation": 0.01, "rotation": 0.02}, "seed": 42},
   "task": {
+    "tolerance": 0.05,
     "com_target": {"point": [1, 0, 0.3], "weight": 5},
     "com_velocity": {"velocity": [0.5, 0, 0], "first_frame": 2, "last_frame": 10},
     "height": {"value": 0.7, "frame": 15},
@@ -45,9 +47,11 @@ constexpr char kFullScene[] = R"({
     "waypoints": {"weight": 2, "points": [{"point": [0.5, 0, 0.3], "frame": 10},
                                           {"point": [1, 0, 0.3], "frame": -1}]}},
   "controller": {"periodic": false, "neurons": 7, "min_frequency": 1, "frequency_step": 0.5,
-                 "period_candidates": 30},
+                 "period_candidates": 30, "frequency_grid": "fixed", "excitation": 0.2,
+                 "fit_start": true},
   "solver": {"method": "lbfgs", "outer_iterations": 50, "lm_iterations": 5,
-             "function_tolerance": 1e-6, "gradient_tolerance": 1e-9, "threads": 2},
+             "function_tolerance": 1e-6, "gradient_tolerance": 1e-9, "threads": 2,
+             "continuation_factor": 0.01, "continuation_iterations": 20},
   "weights": {"eom": 2, "dmp": 0.5, "env": 3, "shuffle": 4, "collision": 5, "self_collision": 6},
   "regularizers": {"modal_amplitude": 0.25, "modal_velocity": 1e-3},
   "contact": {"distance_threshold": 0.02, "force_ratio": 0.05, "collision_margin": 0.003},
@@ -65,6 +69,14 @@ TEST(Scene, MinimalSceneTakesTheSchemaDefaults) {
   EXPECT_EQ(s.controller.frequency_step, 0.2);
   EXPECT_EQ(s.controller.period_candidates, 25);
   EXPECT_EQ(s.initial.guess, InitialGuess::kStatic);
+  EXPECT_EQ(s.initial.seed, 0u);
+  EXPECT_EQ(s.initial.random.amplitude, 0.05);
+  EXPECT_EQ(s.initial.random.translation, 0.0);
+  EXPECT_EQ(s.initial.random.rotation, 0.0);
+  EXPECT_EQ(s.task.tolerance, 0.1);
+  EXPECT_TRUE(s.controller.automatic_grid);
+  EXPECT_EQ(s.controller.excitation, 0.05);
+  EXPECT_FALSE(s.controller.fit_start);
   EXPECT_FALSE(s.initial.on_ground);
   EXPECT_EQ(s.initial.ground_gap, 0.001);
   EXPECT_EQ(s.body.tetrahedralization.method, TetrahedralizationMethod::kVoxel);
@@ -129,6 +141,16 @@ TEST(Scene, FullSceneRoundTrips) {
   EXPECT_EQ(b.controller.min_frequency, 1.0);
   EXPECT_EQ(b.controller.frequency_step, 0.5);
   EXPECT_EQ(b.controller.period_candidates, 30);
+  EXPECT_FALSE(b.controller.automatic_grid);
+  EXPECT_EQ(b.controller.excitation, 0.2);
+  EXPECT_TRUE(b.controller.fit_start);
+  EXPECT_EQ(b.initial.seed, 42u);
+  EXPECT_EQ(b.initial.random.amplitude, 0.03);
+  EXPECT_EQ(b.initial.random.translation, 0.01);
+  EXPECT_EQ(b.initial.random.rotation, 0.02);
+  EXPECT_EQ(b.task.tolerance, 0.05);
+  EXPECT_EQ(b.solver.continuation_factor, 0.01);
+  EXPECT_EQ(b.solver.continuation_iterations, 20);
 }
 
 struct BadScene {
@@ -178,6 +200,15 @@ std::vector<BadScene> BadScenes() {
        R"({"body": {)" + mesh + R"(}, "initial": {"guess": "wave"}})",
        {"initial.guess", "environment.fluid"}},
       {"wave amplitude above the body length",
+       R"({"body": {)" + mesh + R"(}, "initial": {"random": {"amplitude": 1.5}}})",
+       {"initial.random.amplitude", "1.5"}},
+      {"negative seed",
+       R"({"body": {)" + mesh + R"(}, "initial": {"seed": -1}})",
+       {"initial.seed", "-1"}},
+      {"unknown frequency grid",
+       R"({"body": {)" + mesh + R"(}, "controller": {"frequency_grid": "log"}})",
+       {"controller.frequency_grid", "log"}},
+      {"wave amplitude above 1",
        R"({"body": {)" + mesh + R"(}, "initial": {"wave": {"amplitude": 1.5}}})",
        {"initial.wave.amplitude", "1.5"}},
       {"ballistic guess without a height task",
@@ -227,7 +258,9 @@ TEST(Scene, EveryKindOfBadSceneNamesTheKeyAndValue) {
 }
 
 TEST(Scene, LoadsTheShippedScenesAndNamesAMissingFile) {
-  for (const char* name : {"letter_t_jump.json", "swimmer.json", "fish_swim.json"}) {
+  for (const char* name : {"letter_t_jump.json", "swimmer.json", "swimmer_wave.json",
+                           "fish_swim.json", "spider_swim_static.json",
+                           "spider_swim_random.json"}) {
     StatusOr<Scene> scene = LoadScene(kScenes + "/" + name);
     EXPECT_TRUE(scene.ok()) << name << ": " << scene.status().message();
   }
