@@ -1,0 +1,116 @@
+// deformplan_optimize's account of a run (issue 11): the task verdicts, the travel of the
+// plan and of its start, "stalled", and --seed's reproducible random start.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace deformplan {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char kOptimize[] = DEFORMPLAN_BINARY_DIR "/tools/deformplan_optimize";
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << file.rdbuf();
+  return bytes.str();
+}
+
+// The letter T, coarse and short, on the ground, asked to move 0.1 m along x.
+std::string TinyScene(const std::string& guess) {
+  return R"({
+  "body": {
+    "mesh": ")" DEFORMPLAN_SOURCE_DIR R"(/scenes/meshes/letter_t.obj",
+    "tetrahedralization": {"method": "voxel", "resolution": 6},
+    "num_modes": 4,
+    "modal_derivatives": false
+  },
+  "environment": {"ground": {"enabled": true, "height": 0, "normal": [0, 0, 1]}},
+  "horizon": {"frames": 8, "time_step": 0.04},
+  "initial": {"translation": [0, 0, 0.4], "rotation": [0, 0, 0], "guess": ")" + guess + R"("},
+  "task": {"com_target": {"point": [0.1, 0, 0.4], "frame": -1, "weight": 1}},
+  "solver": {"outer_iterations": 1, "lm_iterations": 2, "threads": 1}
+})";
+}
+
+class OptimizeTool : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(fs::exists(kOptimize)) << "build the target deformplan_optimize";
+    dir_ = fs::path(::testing::TempDir()) /
+           ("deformplan_optimize_tool_" + std::to_string(getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Runs the tool on TinyScene(guess) with `flags` into dir_/out; returns the exit code.
+  int Run(const std::string& guess, const std::string& out, const std::string& flags) {
+    std::ofstream(dir_ / (guess + ".json")) << TinyScene(guess);
+    const std::string command = std::string(kOptimize) + " --scene=" +
+                                (dir_ / (guess + ".json")).string() + " --out=" +
+                                (dir_ / out).string() + " " + flags + " >" +
+                                (dir_ / (out + ".log")).string() + " 2>&1";
+    const int status = std::system(command.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  nlohmann::json Summary(const std::string& out) {
+    return nlohmann::json::parse(ReadFile(dir_ / out / "summary.json"));
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(OptimizeTool, SummaryJudgesTheTaskAgainstTheDistanceAsked) {
+  ASSERT_EQ(Run("static", "run", ""), 0) << ReadFile(dir_ / "run.log");
+  const nlohmann::json summary = Summary("run");
+  const nlohmann::json& target = summary["task_error"]["com_target"];
+  EXPECT_NEAR(target["asked"].get<double>(), 0.1, 1e-12);
+  const double value = target["value"].get<double>();
+  EXPECT_NEAR(target["relative"].get<double>(), value / 0.1, 1e-12);
+  EXPECT_EQ(target["met"].get<bool>(), value <= 0.1 * 0.1);
+  EXPECT_EQ(summary["task_tolerance"].get<double>(), 0.1);
+  EXPECT_EQ(summary["task_met"].get<bool>(), target["met"].get<bool>());
+  EXPECT_EQ(summary["start_travel"].get<double>(), 0.0);  // The static start stays put.
+  EXPECT_GE(summary["travel"].get<double>(), 0.0);
+}
+
+// A run that converges at once (tolerance 1: any cost counts as no progress) with the task
+// unmet is "stalled", not "converged".
+TEST_F(OptimizeTool, ConvergedFarFromTheTaskSaysStalled) {
+  ASSERT_EQ(Run("static", "run", "--outer_iterations=4 --relative_tolerance=1 --patience=1"), 0)
+      << ReadFile(dir_ / "run.log");
+  const nlohmann::json summary = Summary("run");
+  ASSERT_FALSE(summary["task_met"].get<bool>()) << summary.dump(2);
+  EXPECT_EQ(summary["status"].get<std::string>(), "stalled");
+  EXPECT_LT(summary["outer_iterations"].get<int>(), 4);
+}
+
+TEST_F(OptimizeTool, SeedGivesTheSameRandomRunBitForBit) {
+  ASSERT_EQ(Run("random", "a", "--seed=3"), 0) << ReadFile(dir_ / "a.log");
+  ASSERT_EQ(Run("random", "b", "--seed=3"), 0) << ReadFile(dir_ / "b.log");
+  ASSERT_EQ(Run("random", "c", "--seed=4"), 0) << ReadFile(dir_ / "c.log");
+  for (const char* file : {"start.csv", "trajectory.csv", "controller.json"})
+    EXPECT_EQ(ReadFile(dir_ / "a" / file), ReadFile(dir_ / "b" / file)) << file;
+  EXPECT_NE(ReadFile(dir_ / "a" / "start.csv"), ReadFile(dir_ / "c" / "start.csv"));
+}
+
+TEST_F(OptimizeTool, RejectsANegativeSeedNamingTheFlag) {
+  EXPECT_NE(Run("random", "bad", "--seed=-1"), 0);
+  EXPECT_NE(ReadFile(dir_ / "bad.log").find("--seed"), std::string::npos)
+      << ReadFile(dir_ / "bad.log");
+}
+
+}  // namespace
+}  // namespace deformplan
