@@ -47,6 +47,11 @@ struct FlightMetrics {
   int longest_flight = 0;
 };
 FlightMetrics ComputeFlightMetrics(const PlanProblem& plan, const Trajectory& frames);
+// The error of every task term present, keyed by term name (as PlanMetrics::task_errors).
+std::map<std::string, TaskError> TaskErrors(const PlanProblem& plan, const Trajectory& frames);
+
+// |c_T − c_0|, m: how far the centre of mass ends from where it started.
+double Travel(const PlanProblem& plan, const Trajectory& frames);
 
 PlanMetrics ComputePlanMetrics(const PlanProblem& plan, const Trajectory& frames,
                                const PlanState& state);

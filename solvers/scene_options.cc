@@ -39,9 +39,15 @@ HybridOptions HybridOptionsFromScene(const Scene& scene) {
   options.lm.function_tolerance = solver.function_tolerance;
   options.lm.gradient_tolerance = solver.gradient_tolerance;
   options.lm.num_threads = ResolveThreads(solver.threads);
+  options.continuation_factor = solver.continuation_factor;
+  options.continuation_iterations = solver.continuation_iterations;
   options.controller.multistart.min_frequency = controller.min_frequency;
   options.controller.multistart.frequency_step = controller.frequency_step;
   options.controller.multistart.num_candidates = controller.period_candidates;
+  options.controller.automatic_grid = controller.automatic_grid;
+  options.controller.excitation = controller.excitation;
+  options.controller.fit_start = controller.fit_start;
+  options.controller.init.seed = scene.initial.seed;
   return options;
 }
 
