@@ -54,6 +54,7 @@
 #include "solvers/task_verdict.h"
 #include "solvers/trajectory_csv.h"
 #include "tools/memory_flags.h"
+#include "tools/scene_body_flags.h"
 #include "tools/scene_flags.h"
 #include "tools/tool_flags.h"
 

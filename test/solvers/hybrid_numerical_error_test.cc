@@ -17,7 +17,7 @@ namespace {
 using testing_util::TinyContactPlan;
 
 // Zero force, except NaN when `poisoned` is set or when p_{i+1}'s centre of mass is past
-// `x_limit` along x. Copies (WithModel) share the switch.
+// `x_limit` along x. Copies (WithModel, WithTimeStep) share the switch.
 class PoisonedForce : public GeneralizedForce {
  public:
   PoisonedForce(int dof, int c_x, double x_limit, std::shared_ptr<std::atomic<bool>> poisoned)
@@ -34,6 +34,9 @@ class PoisonedForce : public GeneralizedForce {
   }
   const std::vector<int>& vertices() const override { return vertices_; }
   std::unique_ptr<GeneralizedForce> WithModel(const ReducedModel& /*model*/) const override {
+    return std::make_unique<PoisonedForce>(*this);
+  }
+  std::unique_ptr<GeneralizedForce> WithTimeStep(double /*time_step*/) const override {
     return std::make_unique<PoisonedForce>(*this);
   }
 
