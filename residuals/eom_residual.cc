@@ -66,21 +66,42 @@ bool EomResidual::Evaluate(double const* const* parameters, double* residuals,
   std::vector<Eigen::MatrixXd> d(num_blocks, Eigen::MatrixXd::Zero(n, n));  // ∂g/∂block.
   if (want_jacobians) d[0] = potential_hessian;
 
-  // ∂/∂p_{i+1} of Σ_k J_kᵀ W_k with W_k held: Σ_k Σ_a W_ka ∂²v_ka/∂p², one contraction.
+  // The kinetic term split as docs/method.md §2 states it: the c-rows are M Δ²c / h² exactly,
+  // and the u- and w-rows sum over the kinetic set with the relative positions y_k = v_k − c,
+  // A_k − Δ²c = Δ²y_k, and ∂y_k/∂p (∂v_k/∂p with its c-columns zero). For the full sum with
+  // Σ_j m_j x̂_j = 0 this is the same g; for a cubature subset it keeps the translational rows
+  // exact, so no shape change can move the centre of mass without an external force.
+  const int c0 = model_.layout().c();
+  Eigen::Vector3d com_acceleration = Eigen::Vector3d::Zero();
+  for (int b = 0; b < num_blocks; ++b)
+    com_acceleration += coefficients_[b] * Eigen::Map<const Eigen::VectorXd>(parameters[b], n).segment<3>(c0);
+  const double mass_h2 = model_.total_mass() * inv_h2;
+  g.segment<3>(c0) += mass_h2 * com_acceleration;
+  if (want_jacobians)
+    for (int b = 0; b < num_blocks; ++b)
+      d[b].block<3, 3>(c0, c0).diagonal().array() += mass_h2 * coefficients_[b];
+
+  // ∂/∂p_{i+1} of Σ_k J_kᵀ W_k with W_k held: Σ_k Σ_a W_ka ∂²v_ka/∂p², one contraction
+  // (∂²y_k/∂p² = ∂²v_k/∂p², v being linear in c).
   Eigen::Matrix3Xd curvature_weights(3, vertices_.size());
   const Eigen::VectorXd& masses = model_.vertex_masses();
+  std::vector<Eigen::Matrix3Xd> relative_jacobians(want_jacobians ? num_blocks : 1);
   for (int k = 0; k < num_kinetic; ++k) {
     const double wm = weights_.kinetic_weights[k] * masses[weights_.kinetic_vertices[k]] * inv_h2;
-    Eigen::Vector3d a = Eigen::Vector3d::Zero();
+    Eigen::Vector3d a = -com_acceleration;
     for (int b = 0; b < num_blocks; ++b) a += coefficients_[b] * eval[b].positions.col(k);
-    const Eigen::Matrix3Xd& j_next = eval[0].jacobians[k];
+    for (size_t b = 0; b < relative_jacobians.size(); ++b) {
+      relative_jacobians[b] = eval[b].jacobians[k];
+      relative_jacobians[b].middleCols<3>(c0).setZero();
+    }
+    const Eigen::Matrix3Xd& j_next = relative_jacobians[0];
     g.noalias() += wm * j_next.transpose() * a;
     if (!want_jacobians) continue;
-    // ∂/∂p_{i+1} of J_kᵀ A_k: the Gauss–Newton part J_kᵀ J_k (coefficient 1) plus the
-    // curvature Σ_a A_ka ∂²v_ka/∂p² (contracted below).
+    // ∂/∂p_{i+1} of J_kᵀ Δ²y_k: the Gauss–Newton part J_kᵀ J_k (coefficient 1) plus the
+    // curvature Σ_a (Δ²y_k)_a ∂²v_ka/∂p² (contracted below).
     curvature_weights.col(k) = wm * a;
     for (int b = 0; b < num_blocks; ++b)
-      d[b].noalias() += wm * coefficients_[b] * j_next.transpose() * eval[b].jacobians[k];
+      d[b].noalias() += wm * coefficients_[b] * j_next.transpose() * relative_jacobians[b];
   }
   for (int c = 0; c < static_cast<int>(frame_.contact_vertices.size()); ++c) {
     const int e = num_kinetic + c;

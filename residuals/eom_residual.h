@@ -37,10 +37,12 @@ struct EomWeights {
   Eigen::VectorXd kinetic_weights;
 };
 
-// g_i(p) = Σ_k w_k m_k (∂v_k/∂p)ᵀ A_k / h² + ∇P(p_{i+1}) − Σ_j (∂v_j/∂p)ᵀ f_j
-//          − Q(p_{i+1}, p_i) − [D(t_i); 0],
-// all derivatives at p_{i+1}, A_k = v_k(p_{i+1}) − 2 v_k(p_i) + v_k(p_{i−1}) (the discrete
-// acceleration times h²), Q the optional external_force (zero when null). The residual is
+// g_i(p) = K_i + ∇P(p_{i+1}) − Σ_j (∂v_j/∂p)ᵀ f_j − Q(p_{i+1}, p_i) − [D(t_i); 0],
+// all derivatives at p_{i+1}, Q the optional external_force (zero when null), and the kinetic
+// term K_i (docs/method.md §2) momentum-exact for any kinetic set:
+//   c-rows:      M Δ²c / h²   (M the total mass, Δ²c = c_{i+1} − 2 c_i + c_{i−1}),
+//   u-, w-rows:  Σ_k w_k m_k (∂y_k/∂p)ᵀ Δ²y_k / h²,  y_k = v_k − c = R(w) x̂_k(u),
+// which is Σ_j m_j (∂v_j/∂p)ᵀ A_j / h² (A_j = Δ²v_j) for the full sum, since Σ_j m_j x̂_j = 0. The residual is
 // S g_i / F_ref with S = diag(s_u I_r, s_rigid I_6): eliminating
 // q_i = (λ_EOM a_i + λ_DMP D_i) / (λ_EOM + λ_DMP) (docs/method.md §5.1) from
 // λ_EOM |a_i − q_i|² + λ_DMP |q_i − D_i|² leaves λ_EOM λ_DMP / (λ_EOM + λ_DMP) |a_i − D_i|²

@@ -1,5 +1,6 @@
 #include "residuals/eom_residual.h"
 
+#include <algorithm>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -48,17 +49,98 @@ struct Fixture {
   }
 };
 
+// A kinetic cubature set: a subset of the vertices with uneven positive weights.
+EomWeights CubatureWeights(const EomWeights& full, const std::vector<int>& vertices,
+                           std::mt19937* rng) {
+  EomWeights subset = full;
+  subset.kinetic_vertices = vertices;
+  subset.kinetic_weights =
+      (1.5 + testing_util::RandomVector(static_cast<int>(vertices.size()), 1.0, rng).array()).matrix();
+  return subset;
+}
+
 TEST(EomResidual, JacobiansMatchFiniteDifferences) {
   const Fixture f;
   std::mt19937 rng(11);
   const Eigen::Matrix3Xd forces = testing_util::RandomUniformMatrix(3, 2, 5.0, &rng);
+  const EomWeights subset = CubatureWeights(f.weights, {0, 3, 7, 10}, &rng);
   for (bool first_frame : {false, true}) {
-    EomResidual residual(*f.model, f.weights, f.Frame(forces, {1, 4}), first_frame);
-    for (int trial = 0; trial < 3; ++trial) {
-      std::vector<Eigen::VectorXd> blocks;
-      for (int b = 0; b < (first_frame ? 2 : 3); ++b)
-        blocks.push_back(RandomVector(f.model->dof(), 0.5, &rng));
-      ExpectJacobiansMatchFiniteDifferences(residual, blocks, 1e-6);
+    for (const EomWeights* weights : {&f.weights, &subset}) {
+      EomResidual residual(*f.model, *weights, f.Frame(forces, {1, 4}), first_frame);
+      for (int trial = 0; trial < 3; ++trial) {
+        std::vector<Eigen::VectorXd> blocks;
+        for (int b = 0; b < (first_frame ? 2 : 3); ++b)
+          blocks.push_back(RandomVector(f.model->dof(), 0.5, &rng));
+        ExpectJacobiansMatchFiniteDifferences(residual, blocks, 1e-6);
+      }
+    }
+  }
+}
+
+// The kinetic term of docs/method.md §2 written out naively, Σ_k w_k m_k (∂v_k/∂p)ᵀ A_k / h²
+// with A_k = Δ²v_k: the form C_EOM had before its c-rows were made exact.
+Eigen::VectorXd NaiveKineticForce(const ReducedModel& model, const EomWeights& weights,
+                                  const std::vector<Eigen::VectorXd>& p, double h) {
+  const std::vector<double> coefficients = {1.0, -2.0, 1.0};
+  std::vector<VertexEvaluation> eval(3);
+  for (int b = 0; b < 3; ++b)
+    model.EvaluateVertices(p[b], weights.kinetic_vertices, Derivatives::kFirst, &eval[b]);
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(model.dof());
+  for (size_t k = 0; k < weights.kinetic_vertices.size(); ++k) {
+    Eigen::Vector3d a = Eigen::Vector3d::Zero();
+    for (int b = 0; b < 3; ++b) a += coefficients[b] * eval[b].positions.col(k);
+    g += weights.kinetic_weights[k] * model.vertex_masses()[weights.kinetic_vertices[k]] *
+         eval[0].jacobians[k].transpose() * a / (h * h);
+  }
+  return g;
+}
+
+// Momentum is exact (issue 10): a free body in vacuum (no gravity, contact, drag or control)
+// whose shape and orientation follow an arbitrary trajectory while c moves uniformly gets zero
+// net force on c from C_EOM, for the full vertex sum and for every cubature subset, while the
+// naive subset sum leaks a force of the order of the inertial forces. For the full sum the
+// exact form is the naive one (Σ_j m_j x̂_j = 0).
+TEST(EomResidual, ShapeChangeAloneExertsNoNetForceForAnyKineticSet) {
+  Fixture f;
+  f.model = testing_util::MakeSmallLinearModel(Eigen::Vector3d::Zero());
+  f.weights.kinetic_vertices = testing_util::AllVertices(*f.model);
+  std::mt19937 rng(23);
+  const int c0 = f.model->layout().c();
+  const double h = 0.05;
+  std::vector<EomWeights> sets = {f.weights};
+  for (const std::vector<int>& vertices :
+       std::vector<std::vector<int>>{{0}, {2, 9}, {1, 5, 6, 11}, {0, 2, 3, 4, 7, 8, 10}})
+    sets.push_back(CubatureWeights(f.weights, vertices, &rng));
+  EomFrameData data = f.Frame(Eigen::Matrix3Xd(3, 0), {});
+  data.time_step = h;
+  data.dmp_target.setZero();
+  for (size_t s = 0; s < sets.size(); ++s) {
+    const EomResidual residual(*f.model, sets[s], data, /*first_frame=*/false);
+    double largest_leak = 0;
+    for (int trial = 0; trial < 4; ++trial) {
+      std::vector<Eigen::VectorXd> p;
+      const Eigen::Vector3d c = testing_util::RandomVector(3, 1.0, &rng);
+      const Eigen::Vector3d velocity = testing_util::RandomVector(3, 0.02, &rng);
+      for (int b = 0; b < 3; ++b) {
+        p.push_back(testing_util::RandomVector(f.model->dof(), 0.5, &rng));
+        p.back().segment<3>(c0) = c - b * velocity;  // [p_{i+1}, p_i, p_{i−1}]: Δ²c = 0.
+      }
+      const double* blocks[] = {p[0].data(), p[1].data(), p[2].data()};
+      const Eigen::VectorXd g = residual.Force(blocks);
+      const Eigen::VectorXd naive = NaiveKineticForce(*f.model, sets[s], p, h);
+      // The scale of the inertial forces in play: the u- and w-rows of the kinetic term.
+      const double inertial = naive.norm();
+      ASSERT_GT(inertial, 1.0);
+      EXPECT_LT(g.segment<3>(c0).norm(), 1e-12 * inertial) << "set " << s << " trial " << trial;
+      largest_leak = std::max(largest_leak, naive.segment<3>(c0).norm() / inertial);
+      if (s == 0) {  // The full sum: elastic force aside, the same g as the naive form.
+        Eigen::VectorXd gradient;
+        f.model->Potential(p[0], &gradient, nullptr);
+        EXPECT_LT((g - gradient - naive).norm(), 1e-10 * inertial) << "trial " << trial;
+      }
+    }
+    if (s > 0) {
+      EXPECT_GT(largest_leak, 1e-3) << "set " << s << ": the naive sum did not leak";
     }
   }
 }
