@@ -5,9 +5,12 @@
 #include <cstdint>
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <glog/logging.h>
 
+#include "core/math/triangle_distance.h"
 #include "core/mesh/box_tet_mesh.h"
+#include "core/mesh/mesh_topology.h"
 #include "core/mesh/surface_mesh_validation.h"
 #include "core/math/triangle_box_overlap.h"
 #include "core/mesh/winding_number.h"
@@ -102,6 +105,30 @@ int MarkWindingCells(const SurfaceMesh& surface, const Grid& grid, double thresh
   for (size_t c = 0; c < candidates.size(); ++c) {
     if (std::abs(w[c]) >= threshold) {
       (*state)[candidates[c]] = kWinding;
+      ++count;
+    }
+  }
+  return count;
+}
+
+// With the winding cells marked: marks the cells the surface passes through that have no
+// winding cell among their 26 neighbours (parts thinner than a cell, which no cell centre
+// lies inside); returns how many.
+int MarkIsolatedSurfaceCells(const SurfaceMesh& surface, const Grid& grid,
+                             std::vector<uint8_t>* state) {
+  std::vector<uint8_t> touched(grid.size(), kEmpty);
+  MarkSurfaceCells(surface, grid, &touched);
+  int count = 0;
+  for (int cell = 0; cell < grid.size(); ++cell) {
+    if (touched[cell] != kSurface || (*state)[cell] != kEmpty) continue;
+    const Eigen::Vector3i c = grid.Coordinates(cell);
+    bool near_winding = false;
+    for (int k = std::max(c.z() - 1, 0); k <= std::min(c.z() + 1, grid.n.z() - 1); ++k)
+      for (int j = std::max(c.y() - 1, 0); j <= std::min(c.y() + 1, grid.n.y() - 1); ++j)
+        for (int i = std::max(c.x() - 1, 0); i <= std::min(c.x() + 1, grid.n.x() - 1); ++i)
+          near_winding = near_winding || (*state)[grid.Index(i, j, k)] == kWinding;
+    if (!near_winding) {
+      (*state)[cell] = kSurface;
       ++count;
     }
   }
@@ -233,6 +260,87 @@ TetMesh BuildTets(const Grid& grid, const std::vector<uint8_t>& state) {
   return mesh;
 }
 
+// The triangles whose bounding box meets each cell (clamped into the grid).
+std::vector<std::vector<int>> BucketTriangles(const SurfaceMesh& surface, const Grid& grid) {
+  std::vector<std::vector<int>> buckets(grid.size());
+  for (int f = 0; f < surface.num_triangles(); ++f) {
+    Eigen::Matrix3d triangle;
+    for (int c = 0; c < 3; ++c) triangle.col(c) = surface.vertices.col(surface.triangles(c, f));
+    const Eigen::Vector3i lo = grid.CellOf(triangle.rowwise().minCoeff());
+    const Eigen::Vector3i hi = grid.CellOf(triangle.rowwise().maxCoeff());
+    for (int k = lo.z(); k <= hi.z(); ++k)
+      for (int j = lo.y(); j <= hi.y(); ++j)
+        for (int i = lo.x(); i <= hi.x(); ++i) buckets[grid.Index(i, j, k)].push_back(f);
+  }
+  return buckets;
+}
+
+// Moves the boundary vertices of `mesh` (corners of the kept cells that touch a dropped or
+// outside cell) to their closest surface point when it lies within one cell h, then undoes
+// the moves of every tet left with less than a quarter of its grid volume (repeated until
+// none is), so no tet inverts or flattens. Cells are kept by the winding number at their
+// centre, so the surface lies within about half a cell of the staircase boundary and the
+// snapped boundary approximates it to O(h²) in volume.
+void SnapBoundaryToSurface(const SurfaceMesh& surface, const Grid& grid,
+                           const std::vector<uint8_t>& state, TetMesh* mesh,
+                           VoxelTetrahedralizerReport* report) {
+  const auto kept = [&](const Eigen::Vector3i& c) {
+    return (c.array() >= 0).all() && (c.array() < grid.n.array()).all() &&
+           state[grid.Index(c.x(), c.y(), c.z())] != kEmpty;
+  };
+  const std::vector<std::vector<int>> buckets = BucketTriangles(surface, grid);
+  const Eigen::Matrix3Xd grid_positions = mesh->rest;
+  std::vector<char> moved(mesh->num_vertices(), 0);
+  int num_boundary = 0;
+  for (int v = 0; v < mesh->num_vertices(); ++v) {
+    const Eigen::Vector3d x = grid_positions.col(v);
+    const Eigen::Vector3i corner = ((x - grid.origin) / grid.h).array().round().cast<int>();
+    bool boundary = false;
+    for (int c = 0; c < 8 && !boundary; ++c)
+      boundary = !kept(corner - Eigen::Vector3i(c & 1, (c >> 1) & 1, c >> 2));
+    if (!boundary) continue;
+    ++num_boundary;
+    double best = grid.h * grid.h;
+    Eigen::Vector3d target = x;
+    for (int k = corner.z() - 2; k <= corner.z() + 1; ++k)
+      for (int j = corner.y() - 2; j <= corner.y() + 1; ++j)
+        for (int i = corner.x() - 2; i <= corner.x() + 1; ++i) {
+          const Eigen::Vector3i c(i, j, k);
+          if ((c.array() < 0).any() || (c.array() >= grid.n.array()).any()) continue;
+          for (int f : buckets[grid.Index(i, j, k)]) {
+            const TriangleClosestPoint closest = ClosestPointOnTriangle(
+                x, surface.vertices.col(surface.triangles(0, f)),
+                surface.vertices.col(surface.triangles(1, f)),
+                surface.vertices.col(surface.triangles(2, f)));
+            if (closest.squared_distance < best) {
+              best = closest.squared_distance;
+              target = closest.point;
+            }
+          }
+        }
+    moved[v] = target != x;
+    mesh->rest.col(v) = target;
+  }
+  const double min_volume = 0.25 * grid.h * grid.h * grid.h / 6.0;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int t = 0; t < mesh->num_tets(); ++t) {
+      const auto x = [&](int k) -> Eigen::Vector3d { return mesh->rest.col(mesh->tets(k, t)); };
+      const double volume = (x(1) - x(0)).dot((x(2) - x(0)).cross(x(3) - x(0))) / 6.0;
+      if (volume >= min_volume) continue;
+      for (int k = 0; k < 4; ++k) {
+        const int v = mesh->tets(k, t);
+        if (!moved[v]) continue;
+        moved[v] = 0;
+        mesh->rest.col(v) = grid_positions.col(v);
+        changed = true;
+      }
+    }
+  }
+  for (int v = 0; v < mesh->num_vertices(); ++v) report->num_snapped_vertices += moved[v];
+  report->num_unsnapped_vertices = num_boundary - report->num_snapped_vertices;
+}
+
 }  // namespace
 
 bool VoxelTetrahedralizerOptions::IsValid(std::string* why) const {
@@ -277,11 +385,18 @@ StatusOr<TetMesh> VoxelTetrahedralize(const SurfaceMesh& surface,
   r.origin = grid.origin;
 
   std::vector<uint8_t> state(grid.size(), kEmpty);
-  r.num_surface_cells = MarkSurfaceCells(surface, grid, &state);
-  r.num_winding_cells = MarkWindingCells(surface, grid, options.winding_threshold, &state);
+  const bool snap = options.snap_closed_surfaces && ComputeMeshTopology(surface).closed;
+  if (snap) {
+    r.num_winding_cells = MarkWindingCells(surface, grid, options.winding_threshold, &state);
+    r.num_surface_cells = MarkIsolatedSurfaceCells(surface, grid, &state);
+  } else {
+    r.num_surface_cells = MarkSurfaceCells(surface, grid, &state);
+    r.num_winding_cells = MarkWindingCells(surface, grid, options.winding_threshold, &state);
+  }
   MakeOnePiece(grid, options.connect_components, &state, &r);
   TetMesh mesh = BuildTets(grid, state);
   r.num_kept_cells = mesh.num_tets() / 6;
+  if (snap) SnapBoundaryToSurface(surface, grid, state, &mesh, &r);
   return mesh;
 }
 

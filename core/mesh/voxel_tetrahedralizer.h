@@ -1,6 +1,8 @@
 // The robust tetrahedralization path: voxelize, keep the cells inside or on the surface,
 // split each into six conforming tetrahedra. Works for open, multi-part and
-// self-intersecting surfaces, which real assets often are.
+// self-intersecting surfaces, which real assets often are. For a closed surface the body
+// matches the enclosed volume (issue 10): cells are kept by the winding number at their centre
+// alone and the boundary vertices are moved onto the surface.
 #ifndef DEFORMPLAN_CORE_MESH_VOXEL_TETRAHEDRALIZER_H_
 #define DEFORMPLAN_CORE_MESH_VOXEL_TETRAHEDRALIZER_H_
 
@@ -26,6 +28,15 @@ struct VoxelTetrahedralizerOptions {
   // true: join every separate piece to the largest one by a one-cell-wide bridge of cells
   // (the body stays one piece and no part is lost); false: drop all but the largest piece.
   bool connect_components = true;
+  // For a closed surface (every edge shared by two triangles): keep only the cells whose
+  // centre passes the winding test, plus the surface cells with no such cell among their 26
+  // neighbours (parts thinner than a cell stay, as full cells; the surface cells would add about half a cell of material
+  // all round: +58% volume and +27% bending frequency on a 20:1 beam), then move every
+  // boundary vertex of the kept cells to its closest surface point within one cell, undoing
+  // the moves of tets that would keep less than a quarter of their volume. Mass, volume and
+  // stiffness then all come from the snapped tets, so they stay consistent. Open surfaces
+  // keep the surface cells and are not snapped (their winding number is not an inside test).
+  bool snap_closed_surfaces = true;
   // Refuse grids larger than this many cells (peak memory is about 40 bytes per cell).
   int max_cells = 50'000'000;
 
@@ -37,17 +48,23 @@ struct VoxelTetrahedralizerReport {
   double voxel_size = 0.0;                           // Cell edge length h, meters.
   Eigen::Vector3i cells = Eigen::Vector3i::Zero();   // Grid size in cells per axis.
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // Grid corner with the smallest coordinates.
-  int num_surface_cells = 0;  // Cells the surface passes through; always kept (thin parts).
+  // Cells the surface passes through, kept (thin parts); when snapping, only those with no
+  // winding cell among their neighbours.
+  int num_surface_cells = 0;
   int num_winding_cells = 0;  // Other cells whose center passed the winding-number test.
   int num_components = 0;     // Face-connected pieces formed by those cells.
   int num_bridge_cells = 0;   // Cells added to join pieces (connect_components).
   int num_dropped_cells = 0;  // Cells of dropped pieces (!connect_components).
   int num_kept_cells = 0;     // Cells turned into tetrahedra, six each.
+  int num_snapped_vertices = 0;   // Boundary vertices moved onto the surface.
+  int num_unsnapped_vertices = 0; // Boundary vertices left on the grid (no surface within a
+                                  // cell, or their move would have flattened a tet).
 };
 
 // Tetrahedralizes `surface` on a regular grid covering its bounding box. A cell is kept when
 // the surface passes through it or its center is inside by the winding number, so the kept
-// cells contain the whole surface and the enclosed volume; pieces are then joined or dropped
+// cells contain the whole surface and the enclosed volume (closed surfaces with
+// snap_closed_surfaces: by the winding number alone, then snapped, see above); pieces are then joined or dropped
 // so the result is one face-connected mesh. Cells become six tets of the Freudenthal split
 // (kCubeTets), conforming across cells; grid corners no tet uses are removed. Errors for an
 // invalid surface or options, a flat bounding box, or a grid above max_cells.

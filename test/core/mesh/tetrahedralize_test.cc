@@ -1,5 +1,7 @@
 #include "core/mesh/tetrahedralize.h"
 
+#include <cstdio>
+
 #include <gtest/gtest.h>
 
 #include "test/testing/procedural_surfaces.h"
@@ -35,8 +37,10 @@ TEST(Tetrahedralize, DefaultIsVoxelAndOptionErrorsAreForwarded) {
   EXPECT_NE(result.status().message().find("resolution = -2"), std::string::npos);
 }
 
-// Every procedural case the voxel path promises to handle, each embedded with zero distance:
-// the kept cells contain the whole surface.
+// Every procedural case the voxel path promises to handle. The open box's kept cells contain
+// the whole surface (zero embedding distance); closed surfaces are snapped, their boundary
+// vertices on the surface and the boundary faces chords between them, so a surface vertex may
+// lie outside, but within one cell h.
 TEST(Tetrahedralize, VoxelPathHandlesOpenMultiPartAndSelfIntersectingSurfaces) {
   const SurfaceMesh sphere = MakeUvSphere({0, 0, 0}, 1.0, 12, 24);
   const std::vector<std::pair<std::string, SurfaceMesh>> cases = {
@@ -53,7 +57,16 @@ TEST(Tetrahedralize, VoxelPathHandlesOpenMultiPartAndSelfIntersectingSurfaces) {
     const StatusOr<TetrahedralizeResult> result = Tetrahedralize(surface, options);
     ASSERT_TRUE(result.ok()) << result.status().message();
     ExpectUsableBody(result.value(), surface, options);
-    EXPECT_EQ(result.value().embedding_report.num_outside, 0);
+    const SurfaceEmbeddingReport& embedding = result.value().embedding_report;
+    if (name == "open box") {
+      EXPECT_EQ(embedding.num_outside, 0);
+    } else {
+      const double h = (surface.vertices.rowwise().maxCoeff() - surface.vertices.rowwise().minCoeff())
+                           .maxCoeff() / options.voxel.resolution;
+      std::printf("%s: %d surface vertices outside, at most %.3g h away\n", name.c_str(),
+                  embedding.num_outside, embedding.max_distance / h);
+      EXPECT_LE(embedding.max_distance, h);
+    }
   }
 }
 

@@ -1,6 +1,7 @@
 #include "core/mesh/voxel_tetrahedralizer.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include <gtest/gtest.h>
 
@@ -18,7 +19,10 @@ using testing_util::MakeOpenBoxSurface;
 using testing_util::MakeUvSphere;
 using testing_util::SurfaceVolume;
 
-// Error bound used throughout. Kept cells = cells the surface meets ∪ other cells whose center
+// Most tests below pin the covering path (snap_closed_surfaces = false; open surfaces always
+// take it), whose kept cells contain the body; the snapped path for closed surfaces is tested
+// at the end and, for volume, mass and frequency, in test/core/fem/voxel_body_test.cc.
+// Error bound of the covering path. Kept cells = cells the surface meets ∪ other cells whose center
 // is inside. For a closed surface a cell the surface misses lies wholly inside or outside, so
 // the kept cells cover the body (V_voxel ≥ V), and what they add lies outside the body within
 // one cell diagonal √3 h of the surface: V_voxel − V ≤ |outer parallel shell of width √3 h|.
@@ -29,7 +33,7 @@ struct Voxelized {
   TetMesh mesh;
   VoxelTetrahedralizerReport report;
   TetMeshStats stats;
-  double volume;  // Kept cells × h³.
+  double volume;  // Of the tets (kept cells × h³ on the covering path).
 };
 
 Voxelized Voxelize(const SurfaceMesh& surface, const VoxelTetrahedralizerOptions& options) {
@@ -38,15 +42,19 @@ Voxelized Voxelize(const SurfaceMesh& surface, const VoxelTetrahedralizerOptions
   EXPECT_TRUE(mesh.ok()) << mesh.status().message();
   v.mesh = std::move(mesh).value();
   v.stats = ComputeTetMeshStats(v.mesh);
-  v.volume = v.report.num_kept_cells * std::pow(v.report.voxel_size, 3);
-  EXPECT_NEAR(v.stats.total_volume, v.volume, 1e-12 * v.volume);
+  v.volume = v.stats.total_volume;
+  if (!options.snap_closed_surfaces) {
+    const double cells = v.report.num_kept_cells * std::pow(v.report.voxel_size, 3);
+    EXPECT_NEAR(v.volume, cells, 1e-12 * cells);
+  }
   EXPECT_EQ(v.stats.num_components, 1);
   return v;
 }
 
-VoxelTetrahedralizerOptions Resolution(int resolution) {
+VoxelTetrahedralizerOptions Resolution(int resolution, bool snap = false) {
   VoxelTetrahedralizerOptions options;
   options.resolution = resolution;
+  options.snap_closed_surfaces = snap;
   return options;
 }
 
@@ -144,6 +152,7 @@ SurfaceMesh TwoBoxes() {
 TEST(VoxelTetrahedralizer, SeparatePartsAreBridgedIntoOnePiece) {
   VoxelTetrahedralizerOptions options;
   options.voxel_size = 0.25;
+  options.snap_closed_surfaces = false;
   const Voxelized v = Voxelize(TwoBoxes(), options);
   EXPECT_EQ(v.report.cells, Eigen::Vector3i(11, 5, 5));
   EXPECT_EQ(v.report.num_components, 2);
@@ -155,6 +164,7 @@ TEST(VoxelTetrahedralizer, SeparatePartsAreBridgedIntoOnePiece) {
 TEST(VoxelTetrahedralizer, SmallerPartIsDroppedWithoutConnecting) {
   VoxelTetrahedralizerOptions options;
   options.voxel_size = 0.25;
+  options.snap_closed_surfaces = false;
   options.connect_components = false;
   const Voxelized v = Voxelize(TwoBoxes(), options);
   EXPECT_EQ(v.report.num_components, 2);
@@ -174,6 +184,41 @@ TEST(VoxelTetrahedralizer, ThinLegDoesNotVanish) {
   SurfaceEmbeddingReport embedding;
   ASSERT_TRUE(EmbedSurface(v.mesh, body, {}, &embedding).ok());
   EXPECT_EQ(embedding.num_outside, 0);
+}
+
+// The snapped path: the box's boundary vertices land on its faces, so the volume error is far
+// below the covering path's half-cell shell (+33% at resolution 10); the tets stay positive.
+// Near the box's edges some moves are undone (they would flatten a tet), which leaves an
+// error of about 1% at these resolutions.
+TEST(VoxelTetrahedralizer, SnappedBoxHasTheEnclosedVolume) {
+  const Eigen::Vector3d lo(0.03, 0.07, 0.11), size(1.0, 0.6, 0.4);
+  for (int resolution : {10, 16, 23}) {
+    const Voxelized v = Voxelize(MakeBoxSurface(lo, lo + size), Resolution(resolution, true));
+    std::printf("snapped box, resolution %d: volume %+.3f%%, %d snapped, %d unsnapped\n",
+                resolution, 100 * (v.volume / size.prod() - 1), v.report.num_snapped_vertices,
+                v.report.num_unsnapped_vertices);
+    EXPECT_NEAR(v.volume, size.prod(), 0.02 * size.prod()) << "resolution " << resolution;
+    EXPECT_GT(v.stats.min_volume, 0);
+    EXPECT_GT(v.report.num_snapped_vertices, 0);
+    EXPECT_EQ(v.report.num_surface_cells, 0);
+  }
+}
+
+// Snapped multi-part bodies: the thin leg keeps its surface cells (no winding cell near
+// them) and the two boxes are still bridged into one piece.
+TEST(VoxelTetrahedralizer, SnappedMultiPartBodiesStayOnePiece) {
+  const SurfaceMesh leg = Concatenate(MakeBoxSurface({0, 0, 0}, {1, 1, 1}),
+                                      MakeBoxSurface({0.8, 0.5, 0.5}, {2.0, 0.502, 0.502}));
+  const Voxelized v = Voxelize(leg, Resolution(16, true));
+  EXPECT_GT(v.report.num_surface_cells, 0);
+  EXPECT_GE(v.mesh.rest.row(0).maxCoeff(), 2.0 - 1e-12);
+  EXPECT_GT(v.stats.min_volume, 0);
+  VoxelTetrahedralizerOptions options;
+  options.voxel_size = 0.25;
+  const Voxelized boxes = Voxelize(TwoBoxes(), options);
+  EXPECT_EQ(boxes.report.num_components, 2);
+  EXPECT_GT(boxes.report.num_bridge_cells, 0);
+  EXPECT_GT(boxes.stats.min_volume, 0);
 }
 
 TEST(VoxelTetrahedralizer, VoxelSizeOverridesResolution) {
