@@ -21,6 +21,20 @@ StatusOr<ContactForceStep> ContactForceStep::Create(const PlanProblem& plan,
   return ContactForceStep(plan, std::move(batch).value());
 }
 
+std::vector<int> ContactForceStep::TouchingContacts(const Trajectory& frames, int i,
+                                                   const std::vector<int>& contacts) const {
+  const PlanProblem& plan = *plan_;
+  std::vector<int> vertices;
+  for (int c : contacts) vertices.push_back(plan.contact_candidates[c]);
+  VertexEvaluation next;
+  plan.model->EvaluateVertices(frames.col(i + 1), vertices, Derivatives::kNone, &next);
+  std::vector<int> touching;
+  for (size_t k = 0; k < contacts.size(); ++k)
+    if (plan.environment->SignedDistance(next.positions.col(k)) <= plan.touch_distance)
+      touching.push_back(contacts[k]);
+  return touching;
+}
+
 StatusOr<QcqpProblem> ContactForceStep::BuildFrame(const Trajectory& frames,
                                                    const Eigen::VectorXd& dmp_target, int i,
                                                    const std::vector<int>& contacts) const {
@@ -50,8 +64,8 @@ StatusOr<QcqpProblem> ContactForceStep::BuildFrame(const Trajectory& frames,
     const Eigen::Vector3d slip = next.positions.col(j) - now.positions.col(j);
     const Eigen::Vector3d tangential = slip - nearest->normal.dot(slip) * nearest->normal;
     penalty.segment<3>(3 * j).setConstant(
-        plan.weights.env * nearest->signed_distance * nearest->signed_distance +
-        plan.weights.shuffle * tangential.squaredNorm() / (plan.time_step * plan.time_step));
+        EnvCoefficient(plan) * nearest->signed_distance * nearest->signed_distance +
+        ShuffleCoefficient(plan) * tangential.squaredNorm() / (plan.time_step * plan.time_step));
   }
   Eigen::MatrixXd hessian = 2.0 * b.transpose() * b;
   hessian.diagonal() += 2.0 * penalty;
@@ -69,9 +83,11 @@ ContactForceStepReport ContactForceStep::Solve(const Trajectory& frames,
   ContactForceStepReport report;
   std::vector<int> frame_of_problem;
   std::vector<QcqpProblem> problems;
+  std::vector<std::vector<int>> touching(plan.num_frames);
   for (int i = 0; i < plan.num_frames; ++i) {
-    if (contacts[i].empty()) continue;
-    StatusOr<QcqpProblem> problem = BuildFrame(frames, dmp_targets.col(i), i, contacts[i]);
+    if (!contacts[i].empty()) touching[i] = TouchingContacts(frames, i, contacts[i]);
+    if (touching[i].empty()) continue;
+    StatusOr<QcqpProblem> problem = BuildFrame(frames, dmp_targets.col(i), i, touching[i]);
     if (!problem.ok()) {
       LOG(WARNING) << "frame " << i << ": " << problem.status().message();
       ++report.frames_failed;
@@ -84,7 +100,7 @@ ContactForceStepReport ContactForceStep::Solve(const Trajectory& frames,
   report.warm_started = batch_.num_warm_started();
   for (size_t p = 0; p < results.size(); ++p) {
     const int i = frame_of_problem[p];
-    report.contacts += static_cast<int>(contacts[i].size());
+    report.contacts += static_cast<int>(touching[i].size());
     report.newton_steps += results[p].iterations;
     if (results[p].status != QcqpStatus::kSolved) {
       ++report.frames_failed;
@@ -93,11 +109,11 @@ ContactForceStepReport ContactForceStep::Solve(const Trajectory& frames,
     }
     ++report.frames_solved;
     (*forces)[i].setZero();
-    for (size_t j = 0; j < contacts[i].size(); ++j)
-      (*forces)[i].col(contacts[i][j]) = results[p].forces.segment<3>(3 * j);
+    for (size_t j = 0; j < touching[i].size(); ++j)
+      (*forces)[i].col(touching[i][j]) = results[p].forces.segment<3>(3 * j);
   }
   for (int i = 0; i < plan.num_frames; ++i)
-    if (contacts[i].empty()) (*forces)[i].setZero();
+    if (touching[i].empty()) (*forces)[i].setZero();
   return report;
 }
 

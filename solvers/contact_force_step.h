@@ -14,7 +14,7 @@ namespace deformplan {
 struct ContactForceStepReport {
   int frames_solved = 0;     // Frames with contacts whose QCQP ended kSolved.
   int frames_failed = 0;     // Frames with contacts whose QCQP ended otherwise (forces kept).
-  int contacts = 0;          // Contacts over all frames.
+  int contacts = 0;          // Touching contacts (given a force) over all frames.
   int warm_started = 0;      // Frames started from their previous solution.
   int newton_steps = 0;      // Interior-point iterations over all frames.
 };
@@ -29,13 +29,19 @@ class ContactForceStep {
   // `plan` must outlive the step; fails on invalid settings.
   static StatusOr<ContactForceStep> Create(const PlanProblem& plan, const QcqpSettings& settings);
 
+  // The members of `contacts` (indices into contact_candidates) of frame i whose vertex at
+  // p_{i+1}, where their force acts, is within plan.touch_distance of the world: the only
+  // contacts the step gives a force (issue 10: no support from a distance).
+  std::vector<int> TouchingContacts(const Trajectory& frames, int frame,
+                                    const std::vector<int>& contacts) const;
+
   // Builds frame i's QCQP over the forces of `contacts` (indices into contact_candidates).
   StatusOr<QcqpProblem> BuildFrame(const Trajectory& frames, const Eigen::VectorXd& dmp_target,
                                    int frame, const std::vector<int>& contacts) const;
 
-  // Solves every frame with contacts (in parallel, warm-started) and writes the forces of
-  // contact members into *forces (other entries zeroed). Frames whose solve fails keep their
-  // previous forces.
+  // Solves every frame with touching contacts (in parallel, warm-started) and writes the
+  // forces of its touching contacts into *forces (other entries zeroed). Frames whose solve
+  // fails keep their previous forces.
   ContactForceStepReport Solve(const Trajectory& frames, const Eigen::MatrixXd& dmp_targets,
                                const std::vector<std::vector<int>>& contacts,
                                ContactForces* forces);

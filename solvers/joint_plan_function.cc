@@ -21,7 +21,8 @@ Eigen::VectorXd EomResidualOf(const PlanProblem& plan, const Trajectory& frames,
   return residual;
 }
 
-// ∂C/∂f_j of the contact terms of one member: 2 (λ_ENV d² + λ_SHUFFLE |Π_t Δv|²/h²) f, the
+// ∂C/∂f_j of the contact terms of one member: 2 (λ_ENV d² + λ_SHUFFLE |Π_t Δv|²/h²) f (λ the
+// unit-free EnvCoefficient and ShuffleCoefficient), the
 // coefficients as PlanObjective builds them (shuffle normal at the closest point of v_next).
 Eigen::Vector3d ContactTermsForceGradient(const PlanProblem& plan, const Eigen::Vector3d& next,
                                           const Eigen::Vector3d& now, const Eigen::Vector3d& f) {
@@ -29,12 +30,12 @@ Eigen::Vector3d ContactTermsForceGradient(const PlanProblem& plan, const Eigen::
   if (!nearest) return Eigen::Vector3d::Zero();
   double coefficient = 0;
   if (plan.weights.env > 0)
-    coefficient += plan.weights.env * nearest->signed_distance * nearest->signed_distance;
+    coefficient += EnvCoefficient(plan) * nearest->signed_distance * nearest->signed_distance;
   if (plan.weights.shuffle > 0) {
     const Eigen::Vector3d slip = next - now;
     const Eigen::Vector3d tangential = slip - nearest->normal.dot(slip) * nearest->normal;
     coefficient +=
-        plan.weights.shuffle * tangential.squaredNorm() / (plan.time_step * plan.time_step);
+        ShuffleCoefficient(plan) * tangential.squaredNorm() / (plan.time_step * plan.time_step);
   }
   return 2.0 * coefficient * f;
 }

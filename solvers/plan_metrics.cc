@@ -104,12 +104,14 @@ PlanMetrics ComputePlanMetrics(const PlanProblem& plan, const Trajectory& frames
   metrics.rigid_residual_ratio = std::sqrt(sum / plan.num_frames);
 
   if (plan.environment != nullptr && !state.forces.empty()) {
+    const double loaded = kLoadedForceShare * force_scale;
     for (int i = 0; i < plan.num_frames; ++i) {
       if (state.contacts[i].empty()) continue;
       std::vector<int> vertices;
       for (int c : state.contacts[i]) vertices.push_back(plan.contact_candidates[c]);
       VertexEvaluation eval;
       model.EvaluateVertices(frames.col(i + 1), vertices, Derivatives::kNone, &eval);
+      bool has_loaded_contact = false;
       for (size_t k = 0; k < vertices.size(); ++k) {
         const std::optional<EnvironmentPoint> nearest = plan.environment->Query(eval.positions.col(k));
         if (!nearest) continue;
@@ -118,7 +120,14 @@ PlanMetrics ComputePlanMetrics(const PlanProblem& plan, const Trajectory& frames
         const double tangential = (f - normal * nearest->normal).norm();
         metrics.max_cone_violation =
             std::max({metrics.max_cone_violation, -normal, tangential - plan.friction * normal});
+        if (f.norm() > loaded) {
+          has_loaded_contact = true;
+          metrics.max_loaded_contact_distance =
+              std::max(metrics.max_loaded_contact_distance, nearest->signed_distance);
+        }
       }
+      if (has_loaded_contact && WorldClearance(plan, frames.col(i + 1)) > kTouchingDistance)
+        ++metrics.hover_frames;
     }
   }
   metrics.task_errors = TaskErrors(plan, frames);

@@ -25,6 +25,14 @@ struct PlanMetrics {
   double rigid_residual_ratio = 0;
   // Largest friction-cone violation over frames and contacts, max(−f_n, |f_t| − μ f_n), N.
   double max_cone_violation = 0;
+  // Contact at contact (issue 10), with an environment and forces. A contact is loaded when
+  // |f| > kLoadedForceShare × the body's weight M |g| (M L/t_end² without gravity). The force
+  // of frame i's equations acts at v_j(p_{i+1}), so distances are measured there.
+  // max_loaded_contact_distance: over all frames, the largest signed distance to the world of
+  // a loaded contact, m (0 without one). hover_frames: frames with a loaded contact while no
+  // contact candidate of p_{i+1} is within kTouchingDistance of the world.
+  double max_loaded_contact_distance = 0;
+  int hover_frames = 0;
   std::map<std::string, TaskError> task_errors;  // One per task term present.
   // Largest rise of the centre of mass above its start along "up" (−gravity, or +z), m.
   double com_rise = 0;
@@ -34,6 +42,10 @@ struct PlanMetrics {
   std::vector<double> clearance;
   int longest_flight = 0;
 };
+
+// The thresholds of the contact figures above: 1% of the weight, 2 mm.
+inline constexpr double kLoadedForceShare = 0.01;
+inline constexpr double kTouchingDistance = 0.002;
 
 // The smallest signed distance from a contact candidate of configuration p to the world, m
 // (negative: penetrating). Needs plan.environment.

@@ -163,7 +163,7 @@ void PlanObjective::AddContactTerms(const PlanState& state) {
         requests_[i + 1].Need(vertex, Derivatives::kFirst);
         Add(PlanTerm::kEnv,
             std::make_unique<ContactEnvResidual>(model(), *plan_.environment, vertex, magnitude,
-                                                 plan_.weights.env),
+                                                 EnvCoefficient(plan_)),
             {i + 1});
       }
       if (plan_.weights.shuffle > 0) {
@@ -177,7 +177,7 @@ void PlanObjective::AddContactTerms(const PlanState& state) {
         Add(PlanTerm::kShuffle,
             std::make_unique<ContactShuffleResidual>(model(), vertex, nearest->normal,
                                                      magnitude, plan_.time_step,
-                                                     plan_.weights.shuffle),
+                                                     ShuffleCoefficient(plan_)),
             {i + 1, i});
       }
     }

@@ -14,6 +14,16 @@ std::vector<int> OutOfPlaneCoordinates(const FrameLayout& layout, const Eigen::V
   return fixed;
 }
 
+double EnvCoefficient(const PlanProblem& plan) {
+  const double force_length = plan.eom.force_scale * plan.body_size;
+  return plan.weights.env / (force_length * force_length);
+}
+
+double ShuffleCoefficient(const PlanProblem& plan) {
+  const double force_length = plan.eom.force_scale * plan.body_size;
+  return plan.weights.shuffle * plan.t_end() * plan.t_end() / (force_length * force_length);
+}
+
 bool PlanProblem::IsValid(std::string* why) const {
   std::ostringstream message;
   if (model == nullptr) {
@@ -33,6 +43,8 @@ bool PlanProblem::IsValid(std::string* why) const {
     message << "PlanProblem.friction = " << friction << " must be positive with contacts";
   } else if (environment != nullptr && !(collision_margin >= 0 && std::isfinite(collision_margin))) {
     message << "PlanProblem.collision_margin = " << collision_margin << " must be non-negative";
+  } else if (environment != nullptr && !(touch_distance > 0 && std::isfinite(touch_distance))) {
+    message << "PlanProblem.touch_distance = " << touch_distance << " must be positive with contacts";
   } else if (!(weights.env >= 0) || !(weights.shuffle >= 0) || !(weights.collision >= 0) ||
              !(weights.self_collision >= 0)) {
     message << "PlanProblem.weights (env " << weights.env << ", shuffle " << weights.shuffle

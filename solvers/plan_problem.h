@@ -37,6 +37,9 @@ struct PlanProblem {
   PhysicsWeights weights{};                   // env, shuffle, collision (eom/dmp from `eom`).
   ContactSetOptions contact_set;
   double collision_margin = kUnset;           // δ ≥ 0, m (contact.collision_margin).
+  // > 0, m (contact.touch_distance): the f_E-step gives zero force to a contact whose vertex
+  // is farther than this from the world, so forces act only at contact.
+  double touch_distance = kUnset;
   // ≥ 0, m (∞: every candidate). A P-step penalizes obstacle collision only for candidates
   // within δ + slack of an obstacle at its start: a vertex farther away meets the hinge only
   // if LM moves it more than the slack within one P-step, and the next P-step re-decides.
@@ -56,6 +59,15 @@ struct PlanProblem {
   // False, naming the field and value, when a field is inconsistent.
   bool IsValid(std::string* why) const;
 };
+
+// The weights C_ENV and C_SHUFFLE enter the objective with, unit-free like C_EOM (issue 10;
+// docs/method.md §2): forces in units of F_ref = eom.force_scale, distances in units of the
+// body size L, slip velocities in units of L / t_end, so that
+//   C_ENV = λ_ENV Σ |f / F_ref|² (d / L)²,  C_SHUFFLE = λ_SHUFFLE Σ |f / F_ref|² |Π_t Δv / h|² (t_end / L)²
+// mean the same for a 5 cm and a 5 m body. The returned factors multiply |f|² d² and
+// |f|² |Π_t Δv|² / h².
+double EnvCoefficient(const PlanProblem& plan);
+double ShuffleCoefficient(const PlanProblem& plan);
 
 // Frame configurations over the horizon: column i is p_i, i = 0..T (n × (T + 1)).
 using Trajectory = Eigen::MatrixXd;

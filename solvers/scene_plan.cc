@@ -130,6 +130,7 @@ StatusOr<std::unique_ptr<ScenePlan>> BuildScenePlan(const Scene& scene, const Bo
   plan.regularizers = scene.regularizers;
   plan.contact_set = scene.contact.contact_set;
   plan.collision_margin = scene.contact.collision_margin;
+  plan.touch_distance = scene.contact.touch_distance;
   plan.task = scene.task;
   plan.dmp.kind = scene.controller.periodic ? DmpKind::kPeriodic : DmpKind::kNonPeriodic;
   plan.dmp.num_neurons = scene.controller.num_neurons;

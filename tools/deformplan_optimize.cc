@@ -217,7 +217,11 @@ std::string SummaryJson(const ScenePlan& scene_plan, const Body& body, const Run
   json["rigid_residual_ratio"] = metrics.rigid_residual_ratio;
   json["max_cone_violation"] = metrics.max_cone_violation;
   json["com_rise"] = metrics.com_rise;
-  if (plan.environment != nullptr) json["longest_flight_frames"] = metrics.longest_flight;
+  if (plan.environment != nullptr) {
+    json["longest_flight_frames"] = metrics.longest_flight;
+    json["max_loaded_contact_distance"] = metrics.max_loaded_contact_distance;
+    json["hover_frames"] = metrics.hover_frames;
+  }
   json["tau"] = result.tau;
   if (!run.details.empty()) json[run.solver] = run.details;
   if (replay != nullptr) {

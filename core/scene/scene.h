@@ -188,6 +188,7 @@ struct RegularizerWeights {
 struct ContactSettings {
   ContactSetOptions contact_set;   // ε1 (m), ε2.
   double collision_margin;  // δ, m.
+  double touch_distance;    // m: contacts farther away carry no force (docs/method.md §5.3).
 };
 
 struct Scene {

@@ -197,8 +197,13 @@ const std::vector<SchemaEntry>& Table() {
       {"weights", T::kObject, nullptr, Any(), nullptr, "", "Weights of the physics terms."},
       {"weights.eom", T::kNumber, "1", Positive(), nullptr, "", "lambda_EOM, physics violation."},
       {"weights.dmp", T::kNumber, "1", Positive(), nullptr, "", "lambda_DMP, controller fit."},
-      {"weights.env", T::kNumber, "1", AtLeast(0), nullptr, "", "C_ENV, contact integrity."},
-      {"weights.shuffle", T::kNumber, "1", AtLeast(0), nullptr, "", "C_SHUFFLE, contact sliding."},
+      {"weights.env", T::kNumber, "1", AtLeast(0), nullptr, "",
+       "C_ENV, contact integrity: env * sum |f/F|^2 (d/L)^2, d the contact's distance to the "
+       "world, F the reference force of weights.eom (M max(|g|, L/t_end^2)), L the body size "
+       "(bounding-box diagonal), so the weight means the same at any body size."},
+      {"weights.shuffle", T::kNumber, "1", AtLeast(0), nullptr, "",
+       "C_SHUFFLE, contact sliding: shuffle * sum |f/F|^2 |slip velocity / (L/t_end)|^2, the "
+       "slip velocity the tangential motion of a loaded contact per time step / h."},
       {"weights.collision", T::kNumber, "1", AtLeast(0), nullptr, "",
        "Penetration of static obstacles."},
       {"weights.self_collision", T::kNumber, "1", AtLeast(0), nullptr, "",
@@ -221,6 +226,10 @@ const std::vector<SchemaEntry>& Table() {
        "epsilon2: a far contact leaves when |f| < epsilon2 * max |f|."},
       {"contact.collision_margin", T::kNumber, "0.01", AtLeast(0), nullptr, "m",
        "delta: collision penalties start at this distance."},
+      {"contact.touch_distance", T::kNumber, "0.01", Positive(), nullptr, "m",
+       "The f_E-step gives zero force to a contact farther than this from the environment "
+       "(measured where its force acts). At 0.002 it left the tiny hovering-start test "
+       "unsupported (rigid residual ratio 0.87); weights.env keeps loaded contacts touching."},
 
       {"planar", T::kOptionalObject, nullptr, Any(), nullptr, "",
        "Restrict the motion to a vertical plane (2D problems)."},

@@ -41,6 +41,7 @@ class PlanObjectiveCacheTest : public ::testing::Test {
     plan_.weights.shuffle = 1.0;
     plan_.weights.collision = 10.0;
     plan_.collision_margin = 0.01;
+    plan_.touch_distance = 0.01;
     plan_.dmp.num_outputs = model_->num_modes();
     plan_.task.com_target = ComTargetTerm{Eigen::Vector3d(0.05, 0, 0.1), plan_.num_frames, 10.0};
     plan_.task.clearance = ClearanceTerm{0.05, {3, 4}, 2.0};

@@ -38,10 +38,13 @@ struct TinyContactPlan {
     plan.eom.eom = 1.0;
     plan.eom.dmp = 0.1;
     plan.eom.force_scale = model->total_mass() * 9.81;
-    plan.weights.env = 1.0;
-    plan.weights.shuffle = 1.0;
+    // Unit-free (EnvCoefficient, ShuffleCoefficient): about the absolute weight 1 N⁻² m⁻² these
+    // terms had before, (F_ref L)² ≈ 1.3e4 for this body.
+    plan.weights.env = 1e4;
+    plan.weights.shuffle = 1e4;
     plan.weights.collision = 100.0;
     plan.collision_margin = 0.0;
+    plan.touch_distance = 0.01;
     plan.dmp.kind = DmpKind::kNonPeriodic;
     plan.dmp.num_neurons = 4;
     plan.dmp.num_outputs = model->num_modes();
