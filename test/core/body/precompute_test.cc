@@ -10,7 +10,6 @@
 namespace deformplan {
 namespace {
 
-using testing_util::BoxShellVolume;
 using testing_util::MakeBoxSurface;
 
 // Small and fast: a coarse grid, a few modes, few cubature samples.
@@ -25,7 +24,7 @@ PrecomputeOptions SmallOptions() {
   return options;
 }
 
-TEST(Precompute, BoxVolumeAndMassMatchTheClosedFormWithinTheVoxelBound) {
+TEST(Precompute, BoxVolumeAndMassMatchTheClosedForm) {
   const Eigen::Vector3d lo(0.02, -0.1, 0.05), size(0.8, 0.5, 0.3);
   const PrecomputeOptions options = SmallOptions();
   PrecomputeReport report;
@@ -33,11 +32,10 @@ TEST(Precompute, BoxVolumeAndMassMatchTheClosedFormWithinTheVoxelBound) {
       PrecomputeFromSurface(MakeBoxSurface(lo, lo + size), options, &report);
   ASSERT_TRUE(body.ok()) << body.status().message();
 
-  // The kept cells cover the box and add at most the shell within one cell diagonal √3 h.
-  const double exact = size.prod(), h = report.voxel.voxel_size;
-  EXPECT_GE(report.volume_m3, exact * (1 - 1e-12));
-  EXPECT_LE(report.volume_m3 - exact, BoxShellVolume(size, std::sqrt(3.0) * h));
-  EXPECT_NEAR(report.volume_m3, report.voxel.num_kept_cells * h * h * h, 1e-12 * exact);
+  // A closed surface is snapped (issue 10): the body has the enclosed volume within 3%, where
+  // the kept cells alone (num_kept_cells h³) hold 66% more here.
+  const double exact = size.prod();
+  EXPECT_NEAR(report.volume_m3, exact, 0.03 * exact);
   EXPECT_NEAR(report.mass_kg, options.material.density * report.volume_m3, 1e-12 * report.mass_kg);
 
   EXPECT_TRUE(report.surface.closed);
