@@ -158,7 +158,7 @@ StatusOr<std::vector<StoredCubature>> TrainBodyCubature(const FemModel& fem,
   const KineticCubatureSamples heldout_vertices(*model.value(), std::move(heldout_frames).value());
   CubatureOptions kinetic_trainer = options.trainer;
   if (options.balance_kinetic_blocks)
-    kinetic_trainer.balance_blocks = KineticRowBlocks(static_cast<int>(modes.cols()));
+    kinetic_trainer.balance_blocks = FrameRowBlocks(static_cast<int>(modes.cols()));
   StatusOr<CubatureResult> kinetic =
       TrainCubature(train_vertices, &heldout_vertices, kinetic_trainer);
   if (!kinetic.ok()) return Status::Error("kinetic cubature: " + kinetic.status().message());

@@ -2,7 +2,6 @@
 
 #include <glog/logging.h>
 
-#include <algorithm>
 #include <random>
 #include <sstream>
 #include <utility>
@@ -26,29 +25,13 @@ void KineticCubatureSamples::Contributions(int sample, Eigen::MatrixXd* contribu
   model_.EvaluateVertices(p.col(0), vertices_, Derivatives::kNone, &previous);
   model_.EvaluateVertices(p.col(1), vertices_, Derivatives::kNone, &current);
   model_.EvaluateVertices(p.col(2), vertices_, Derivatives::kFirst, &next);
-  // Relative positions y_j = v_j − c (EomResidual's kinetic u- and w-rows); the c-rows of
-  // C_EOM are M Δ²c exactly and need no cubature, so they are zero here.
-  const int c0 = model_.layout().c();
-  const Eigen::Vector3d com_acceleration =
-      p.col(2).segment<3>(c0) - 2.0 * p.col(1).segment<3>(c0) + p.col(0).segment<3>(c0);
-  Eigen::Matrix3Xd acceleration = next.positions - 2.0 * current.positions + previous.positions;
-  acceleration.colwise() -= com_acceleration;
+  const Eigen::Matrix3Xd acceleration =
+      next.positions - 2.0 * current.positions + previous.positions;
   const Eigen::VectorXd& masses = model_.vertex_masses();
   contributions->resize(dimension(), num_items());
   for (int j = 0; j < num_items(); ++j) {
-    Eigen::Matrix3Xd jacobian = next.jacobians[j];
-    jacobian.middleCols<3>(c0).setZero();
-    contributions->col(j) = masses(j) * jacobian.transpose() * acceleration.col(j);
+    contributions->col(j) = masses(j) * next.jacobians[j].transpose() * acceleration.col(j);
   }
-}
-
-std::vector<RowBlock> KineticRowBlocks(int r) {
-  std::vector<RowBlock> blocks = FrameRowBlocks(r);
-  const int c0 = FrameLayout{r}.c();
-  blocks.erase(std::remove_if(blocks.begin(), blocks.end(),
-                              [c0](const RowBlock& block) { return block.begin == c0; }),
-               blocks.end());
-  return blocks;
 }
 
 bool KineticFrameSampling::IsValid(std::string* why) const {

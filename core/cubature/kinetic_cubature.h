@@ -1,9 +1,7 @@
 // The kinetic term of C_EOM as a cubature over vertices (docs/method.md §2, §6): item j is
 // vertex j, a sample is a frame triple (p_{i−1}, p_i, p_{i+1}) of a reduced model, and
-//   g_j = m_j (∂y_j/∂p_{i+1})ᵀ Δ²y_j,   y_j = v_j − c,  Δ²y_j = y_j(p_{i+1}) − 2 y_j(p_i) + y_j(p_{i−1}),
-// so Σ_j g_j ∈ R^n (n = r + 6) is the u- and w-rows of the frame's kinetic term (times h²),
-// as residuals/eom_residual.h defines it. Its c-rows are zero: C_EOM takes them as M Δ²c
-// exactly, so train with the u and w blocks only (KineticRowBlocks).
+//   g_j = m_j (∂v_j/∂p_{i+1})ᵀ A_j,   A_j = v_j(p_{i+1}) − 2 v_j(p_i) + v_j(p_{i−1}) ∈ R^3,
+// so Σ_j g_j ∈ R^n (n = r + 6) is the kinetic part of the frame's residual (times h²).
 #ifndef DEFORMPLAN_CORE_CUBATURE_KINETIC_CUBATURE_H_
 #define DEFORMPLAN_CORE_CUBATURE_KINETIC_CUBATURE_H_
 
@@ -33,10 +31,6 @@ class KineticCubatureSamples final : public CubatureSamples {
   std::vector<Eigen::MatrixXd> triples_;
   std::vector<int> vertices_;  // 0, 1, …, V − 1.
 };
-
-// The u and w rows of p = [u; c; w] (r modes): the rows a kinetic set is balanced and trained
-// on (its c-rows are zero).
-std::vector<RowBlock> KineticRowBlocks(int r);
 
 // How training frames are drawn, as consecutive frames of a trajectory would be.
 struct KineticFrameSampling {

@@ -60,9 +60,8 @@ TEST(KineticCubature, ReproducesTheMassWeightedVertexSumOnHeldOutFrames) {
   EXPECT_LE(result.value().indices.size(), 35u);  // Of 315 vertices.
 }
 
-// Σ_j g_j is the gradient in p_{i+1} of ½ Σ_j m_j |Δ²y_j|², y_j = v_j − c (Δ²y_j depends on
-// p_{i+1} through y_j(p_{i+1}) with unit coefficient, and not on c), which central differences
-// check independently; its c-rows are therefore zero.
+// Σ_j g_j is the gradient in p_{i+1} of ½ Σ_j m_j |A_j|² (A_j depends on p_{i+1} through
+// v_j(p_{i+1}) with unit coefficient), which central differences check independently.
 TEST(KineticCubature, ContributionsSumToTheGradientOfTheAccelerationEnergy) {
   const TetMesh mesh = MakeBoxTetMesh({2, 2, 1}, {1.0, 0.8, 0.4});
   const StatusOr<FemModel> fem = BuildFemModel(mesh, Material());
@@ -94,10 +93,7 @@ TEST(KineticCubature, ContributionsSumToTheGradientOfTheAccelerationEnergy) {
     model.value()->EvaluateVertices(triple.col(0), all, Derivatives::kNone, &a);
     model.value()->EvaluateVertices(triple.col(1), all, Derivatives::kNone, &b);
     model.value()->EvaluateVertices(triple.col(2), all, Derivatives::kNone, &c);
-    Eigen::Matrix3Xd acceleration = c.positions - 2 * b.positions + a.positions;
-    const int c0 = model.value()->layout().c();
-    acceleration.colwise() -=
-        triple.col(2).segment<3>(c0) - 2 * triple.col(1).segment<3>(c0) + triple.col(0).segment<3>(c0);
+    const Eigen::Matrix3Xd acceleration = c.positions - 2 * b.positions + a.positions;
     return 0.5 * (acceleration.colwise().squaredNorm().transpose().array() *
                   fem.value().vertex_masses.array())
                      .sum();
