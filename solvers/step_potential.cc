@@ -36,10 +36,14 @@ StepPotential::StepPotential(const ReducedModel& model, const KineticSum& kineti
   VertexEvaluation now, before;
   model.EvaluateVertices(current, kinetic.vertices, Derivatives::kNone, &now);
   model.EvaluateVertices(previous, kinetic.vertices, Derivatives::kNone, &before);
-  predicted_ = 2.0 * now.positions - before.positions;
+  const int c = model.layout().c();
+  predicted_ = 2.0 * (now.positions.colwise() - current.segment<3>(c)) -
+               (before.positions.colwise() - previous.segment<3>(c));
+  predicted_centre_ = 2.0 * current.segment<3>(c) - previous.segment<3>(c);
   const Eigen::VectorXd& masses = model.vertex_masses();
   for (size_t k = 0; k < kinetic.vertices.size(); ++k)
     rounding_force_ += kinetic.weights[k] * masses[kinetic.vertices[k]] * predicted_.col(k).norm();
+  rounding_force_ += model.total_mass() * predicted_centre_.norm();
   rounding_force_ *= std::numeric_limits<double>::epsilon() * inv_h2_;
 }
 
@@ -51,13 +55,17 @@ double StepPotential::Energy(const Eigen::VectorXd& p, const HeldForces& held,
   const Eigen::VectorXd& masses = model_.vertex_masses();
   // The rounding error of |v − ṽ|² is 2 |v − ṽ| ε (|v| + |ṽ|): near the solution it is far
   // larger than ε |v − ṽ|², so `magnitude` carries it instead.
-  double kinetic = 0, kinetic_magnitude = 0;
+  const Eigen::Vector3d centre = p.segment<3>(model_.layout().c());
+  const Eigen::Vector3d a_centre = centre - predicted_centre_;
+  double kinetic = model_.total_mass() * a_centre.squaredNorm();
+  double kinetic_magnitude =
+      model_.total_mass() * a_centre.norm() * (centre.norm() + predicted_centre_.norm());
   for (int k = 0; k < num_kinetic; ++k) {
     const double wm = kinetic_.weights[k] * masses[kinetic_.vertices[k]];
-    const Eigen::Vector3d a = eval.positions.col(k) - predicted_.col(k);
+    const Eigen::Vector3d y = eval.positions.col(k) - centre;
+    const Eigen::Vector3d a = y - predicted_.col(k);
     kinetic += wm * a.squaredNorm();
-    kinetic_magnitude +=
-        wm * a.norm() * (eval.positions.col(k).norm() + predicted_.col(k).norm());
+    kinetic_magnitude += wm * a.norm() * (y.norm() + predicted_.col(k).norm());
   }
   kinetic *= 0.5 * inv_h2_;
   kinetic_magnitude *= inv_h2_;
@@ -85,13 +93,21 @@ void StepPotential::Gradient(const Eigen::VectorXd& p, const HeldForces& held,
   model_.Potential(p, &g, hessian);
   g.head(model_.num_modes()) -= control_;
 
-  // The curvature Σ_k Σ_a W_ka ∂²v_ka/∂p² of both vertex sums, in one contraction.
+  // The centre of mass: M (c − c̃) / h², curvature M / h² I.
+  const int c = model_.layout().c();
+  const Eigen::Vector3d centre = p.segment<3>(c);
+  const double m_h2 = model_.total_mass() * inv_h2_;
+  g.segment<3>(c) += m_h2 * (centre - predicted_centre_);
+  if (hessian != nullptr) hessian->block<3, 3>(c, c).diagonal().array() += m_h2;
+  // The relative motion y_k = v_k − c (∂y_k/∂c = 0) and the curvature Σ_k Σ_a W_ka ∂²v_ka/∂p²
+  // of both vertex sums (c enters v linearly), in one contraction.
   Eigen::Matrix3Xd curvature_weights(3, vertices.size());
   const Eigen::VectorXd& masses = model_.vertex_masses();
   for (int k = 0; k < num_kinetic; ++k) {
     const double wm = kinetic_.weights[k] * masses[kinetic_.vertices[k]] * inv_h2_;
-    const Eigen::Vector3d a = eval.positions.col(k) - predicted_.col(k);
-    const Eigen::Matrix3Xd& jacobian = eval.jacobians[k];
+    const Eigen::Vector3d a = eval.positions.col(k) - centre - predicted_.col(k);
+    Eigen::Matrix3Xd jacobian = eval.jacobians[k];
+    jacobian.middleCols<3>(c).setZero();
     g.noalias() += wm * jacobian.transpose() * a;
     if (hessian == nullptr) continue;
     curvature_weights.col(k) = wm * a;

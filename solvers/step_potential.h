@@ -27,12 +27,15 @@ struct HeldForces {
   Eigen::Matrix3Xd forces;    // 3 × K world-frame forces f_j, N.
 };
 
-// For the step p_i → p (= p_{i+1}) with time step h, control q and held contact forces f:
-//   E(p) = Σ_k w_k m_k / (2 h²) |v_k(p) − ṽ_k|² + P(p) − qᵀu − Σ_j f_jᵀ v_j(p),
-//   ṽ_k = 2 v_k(p_i) − v_k(p_{i−1})  (the inertial prediction),
-// so ∇E = Σ_k w_k m_k (∂v_k/∂p)ᵀ (v_k(p) − 2 v_k(p_i) + v_k(p_{i−1})) / h² + ∇P − [q; 0]
-//       − Σ_j (∂v_j/∂p)ᵀ f_j, the g_i of EomResidual (residuals/eom_residual.h) without its
-// scaling. An external force Q(p, p_i) (the drag) has no potential in general (its normals
+// For the step p_i → p (= p_{i+1}) with time step h, control q and held contact forces f,
+// with the kinetic term split as C_EOM splits it (exact momentum: the centre of mass c carries
+// the total mass M, the kinetic set the motion relative to it, y_k = v_k − c = R x̂_k(u)):
+//   E(p) = M / (2 h²) |c − c̃|² + Σ_k w_k m_k / (2 h²) |y_k(p) − ỹ_k|² + P(p) − qᵀu
+//          − Σ_j f_jᵀ v_j(p),
+//   c̃ = 2 c_i − c_{i−1},  ỹ_k = 2 y_k(p_i) − y_k(p_{i−1})  (the inertial predictions),
+// so ∇E is the g_i of EomResidual (residuals/eom_residual.h) without its scaling: its c rows
+// M Δ²c / h², its u and w rows Σ_k w_k m_k (∂y_k/∂p)ᵀ Δ²y_k / h², plus ∇P − [q; 0] − Σ_j
+// (∂v_j/∂p)ᵀ f_j. An external force Q(p, p_i) (the drag) has no potential in general (its normals
 // turn with p): Gradient adds −Q and Hessian −∂Q/∂p, and the line search measures its work
 // along a segment with ExternalForce (trapezoidal rule).
 //
@@ -67,7 +70,8 @@ class StepPotential {
   const Eigen::VectorXd& control_;
   const Eigen::VectorXd& current_;
   const GeneralizedForce* external_force_;
-  Eigen::Matrix3Xd predicted_;  // 3 × |kinetic|: ṽ_k.
+  Eigen::Matrix3Xd predicted_;  // 3 × |kinetic|: ỹ_k.
+  Eigen::Vector3d predicted_centre_;  // c̃
   double rounding_force_ = 0;
 };
 

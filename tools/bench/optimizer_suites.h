@@ -5,8 +5,8 @@
 //            vertices with the same r (the letter T; goals 400/200 ≤ 2.2 and 50k/1k ≤ 1.5);
 //   threads: one against two threads on the same run (goal ≥ 1.7×);
 //   table41: the seed's Table 4.1, the hybrid against the L-BFGS baseline on two planar
-//            problems: outer iterations and wall time each needs to reach the baseline's best
-//            cost (goals ≥ 20× fewer iterations, ≥ 10× less time).
+//            problems: outer iterations and wall time each needs to reach a common target, the
+//            higher of their best costs (goals ≥ 20× fewer iterations, ≥ 10× less time).
 #ifndef DEFORMPLAN_TOOLS_BENCH_OPTIMIZER_SUITES_H_
 #define DEFORMPLAN_TOOLS_BENCH_OPTIMIZER_SUITES_H_
 
