@@ -9,6 +9,7 @@
 #include <map>
 #include <string>
 
+#include "test/testing/tiny_letter_t_scene.h"
 #include "test/testing/tool_runner.h"
 
 namespace deformplan {
@@ -23,22 +24,7 @@ inline const char kSweepDeadline[] = "--time-per-run=10s --kill_grace=1";
 
 // Writes tiny.json and study.json into `dir`; returns the study file.
 inline std::filesystem::path WriteTinyStudy(const std::filesystem::path& dir) {
-  std::ofstream(dir / "tiny.json") << R"({
-  "body": {
-    "mesh": ")" DEFORMPLAN_SOURCE_DIR R"(/scenes/meshes/letter_t.obj",
-    "tetrahedralization": {"method": "voxel", "resolution": 6},
-    "num_modes": 4,
-    "modal_derivatives": false
-  },
-  "environment": {"ground": {"enabled": true, "height": 0, "normal": [0, 0, 1]}},
-  "horizon": {"frames": 8, "time_step": 0.04},
-  "initial": {"translation": [0, 0, 0.4], "rotation": [0, 0, 0], "guess": "ballistic"},
-  "task": {
-    "height": {"value": 0.5, "frame": 4, "weight": 1},
-    "com_target": {"point": [0.1, 0, 0.4], "frame": -1, "weight": 1}
-  },
-  "solver": {"outer_iterations": 1, "lm_iterations": 2, "threads": 1}
-})";
+  std::ofstream(dir / "tiny.json") << TinyLetterTScene();
   std::ofstream(dir / "study.json") << R"({
   "base_scene": "tiny.json",
   "overrides": {"weights.eom": [1, 3, 10], "solver.lm_iterations": "1..2"},

@@ -12,6 +12,8 @@
 #include <sstream>
 #include <string>
 
+#include "test/testing/tiny_letter_t_scene.h"
+
 namespace deformplan {
 namespace {
 
@@ -35,26 +37,6 @@ int RunCommand(const std::string& command, const fs::path& log) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-// The letter T, coarse and short: a run of one outer iteration takes seconds.
-std::string TinyScene() {
-  return R"({
-  "body": {
-    "mesh": ")" DEFORMPLAN_SOURCE_DIR R"(/scenes/meshes/letter_t.obj",
-    "tetrahedralization": {"method": "voxel", "resolution": 6},
-    "num_modes": 4,
-    "modal_derivatives": false
-  },
-  "environment": {"ground": {"enabled": true, "height": 0, "normal": [0, 0, 1]}},
-  "horizon": {"frames": 8, "time_step": 0.04},
-  "initial": {"translation": [0, 0, 0.4], "rotation": [0, 0, 0], "guess": "ballistic"},
-  "task": {
-    "height": {"value": 0.5, "frame": 4, "weight": 1},
-    "com_target": {"point": [0.1, 0, 0.4], "frame": -1, "weight": 1}
-  },
-  "solver": {"outer_iterations": 1, "lm_iterations": 2, "threads": 1}
-})";
-}
-
 class ExportTool : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -62,7 +44,7 @@ class ExportTool : public ::testing::Test {
     dir_ = fs::path(::testing::TempDir()) / ("deformplan_export_tool_" + std::to_string(getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    std::ofstream(dir_ / "scene.json") << TinyScene();
+    std::ofstream(dir_ / "scene.json") << testing_util::TinyLetterTScene();
     run_exit_code_ =
         RunCommand(std::string(kOptimize) + " --scene=" + (dir_ / "scene.json").string() +
                        " --out=" + (dir_ / "run").string() + " --export=all",

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "test/testing/tiny_letter_t_scene.h"
 #include "test/testing/tool_runner.h"
 
 namespace deformplan {
@@ -25,26 +26,6 @@ using testing_util::RunTool;
 const char kOptimize[] = DEFORMPLAN_BINARY_DIR "/tools/deformplan_optimize";
 const char kSimulate[] = DEFORMPLAN_BINARY_DIR "/tools/deformplan_simulate";
 constexpr int kFrames = 8;
-
-// The letter T, coarse and short (as in export_tool_test), planar like the shipped scene.
-std::string TinyScene() {
-  return R"({
-  "body": {
-    "mesh": ")" DEFORMPLAN_SOURCE_DIR R"(/scenes/meshes/letter_t.obj",
-    "tetrahedralization": {"method": "voxel", "resolution": 6},
-    "num_modes": 4,
-    "modal_derivatives": false
-  },
-  "environment": {"ground": {"enabled": true, "height": 0, "normal": [0, 0, 1]}},
-  "horizon": {"frames": 8, "time_step": 0.04},
-  "initial": {"translation": [0, 0, 0.4], "rotation": [0, 0, 0], "guess": "ballistic"},
-  "task": {
-    "height": {"value": 0.5, "frame": 4, "weight": 1},
-    "com_target": {"point": [0.1, 0, 0.4], "frame": -1, "weight": 1}
-  },
-  "solver": {"outer_iterations": 1, "lm_iterations": 2, "threads": 1}
-})";
-}
 
 // The rows of a trajectory.csv as numbers, the first `columns` fields of each.
 std::vector<std::vector<double>> Rows(const std::string& csv, size_t columns) {
@@ -68,7 +49,7 @@ class SimulateTool : public ::testing::Test {
     dir_ = fs::path(::testing::TempDir()) / ("deformplan_simulate_tool_" + std::to_string(getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    std::ofstream(dir_ / "scene.json") << TinyScene();
+    std::ofstream(dir_ / "scene.json") << testing_util::TinyLetterTScene();
     optimize_ = RunTool(kOptimize, "--scene=" + (dir_ / "scene.json").string() +
                                        " --out=" + (dir_ / "run").string(), dir_);
   }
