@@ -14,12 +14,16 @@ struct TaskTermVerdict {
   TaskError error;  // The plan's.
   // The same term's error at the static start (p_0 held in every frame): the distance asked.
   double asked = 0;
-  double relative = 0;  // error / asked (0 when both are 0, ∞ when only asked is).
-  bool met = false;     // error ≤ tolerance · asked.
+  // What the error is measured against: `asked`, or, for a term that asks (almost) nothing,
+  // such as a target at the start, the body's own scale in the term's unit (body size L in m,
+  // L / t_end in m/s, 1 rad, 1 / t_end in rad/s), so that "stay here" is judged, and finitely.
+  double reference = 0;
+  double relative = 0;  // error / reference.
+  bool met = false;     // error ≤ tolerance · reference.
 };
 
 // One verdict per task term present (keys as TaskErrors). tolerance ∈ [0, 1]
-// (task.tolerance).
+// (task.tolerance). A term asks "almost nothing" when asked is below 1% of the body's scale.
 std::map<std::string, TaskTermVerdict> JudgeTask(const PlanProblem& plan,
                                                  const Trajectory& frames, double tolerance);
 

@@ -218,7 +218,8 @@ nlohmann::ordered_json SummaryJson(const ScenePlan& scene_plan, const Body& body
   nlohmann::ordered_json task;
   for (const auto& [name, verdict] : verdicts)
     task[name] = {{"value", verdict.error.value}, {"unit", verdict.error.unit},
-                  {"asked", verdict.asked}, {"relative", verdict.relative},
+                  {"asked", verdict.asked}, {"reference", verdict.reference},
+                  {"relative", verdict.relative},
                   {"met", verdict.met}};
   json["task_error"] = task;
   json["task_tolerance"] = plan.task.tolerance;

@@ -2,8 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <limits>
-
 #include "solvers/initial_guess.h"
 #include "test/testing/box_swimmer_plan.h"
 
@@ -35,16 +33,25 @@ TEST(JudgeTask, MeasuresTheErrorAgainstTheDistanceAsked) {
   EXPECT_FALSE(JudgeTask(s.plan, near, 0.01).at("com_target").met);
 }
 
-// A target at the start: nothing asked, so only a zero error is met.
-TEST(JudgeTask, NothingAskedIsMetOnlyExactly) {
+// A target at the start asks nothing: the error is judged against the body's size instead
+// (finite, so summary.json can hold it), met within the tolerance's share of it.
+TEST(JudgeTask, NothingAskedIsJudgedAgainstTheBodySize) {
   SwimmerPlan s(0.0);
   const int c = s.plan.model->layout().c();
+  const double size = s.plan.body_size;
   Trajectory moved = StaticGuess(s.plan);
-  EXPECT_TRUE(JudgeTask(s.plan, moved, 0.1).at("com_target").met);
-  moved(c, s.plan.num_frames) = 0.01;
+  const TaskTermVerdict still = JudgeTask(s.plan, moved, 0.1).at("com_target");
+  EXPECT_EQ(still.asked, 0.0);
+  EXPECT_EQ(still.reference, size);
+  EXPECT_TRUE(still.met);
+  moved(c, s.plan.num_frames) = 0.05 * size;
+  const TaskTermVerdict near = JudgeTask(s.plan, moved, 0.1).at("com_target");
+  EXPECT_NEAR(near.relative, 0.05, 1e-12);
+  EXPECT_TRUE(near.met);
+  moved(c, s.plan.num_frames) = 0.2 * size;
   const TaskTermVerdict off = JudgeTask(s.plan, moved, 0.1).at("com_target");
+  EXPECT_NEAR(off.relative, 0.2, 1e-12);
   EXPECT_FALSE(off.met);
-  EXPECT_EQ(off.relative, std::numeric_limits<double>::infinity());
 }
 
 TEST(JudgedStatus, ConvergedFarFromTheTaskIsStalled) {
