@@ -4,9 +4,7 @@
 // the trajectory, the controller, the per-iteration log, a summary and two plots (every cost
 // term per iteration, the control force over time) into --out.
 //
-// log.csv has one row per outer iteration (hybrid) or per L-BFGS iteration (lbfgs). For lbfgs
-// the columns of the hybrid's phases do not apply and are left empty: candidates,
-// qcqp_failures, seconds_controller, seconds_forces, seconds_trajectory; seconds_total is the
+// log.csv's columns: solvers/optimization_log_csv.h. For lbfgs, seconds_total is the
 // iteration's time inside L-BFGS, and contacts_added / contacts_removed are set on the first
 // iteration after a contact-set update (which restarts L-BFGS).
 
@@ -21,7 +19,6 @@
 #include <memory>
 #include <optional>
 #include <set>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -43,6 +40,7 @@
 #include "solvers/hybrid_optimizer.h"
 #include "solvers/initial_guess.h"
 #include "solvers/lbfgs_baseline.h"
+#include "solvers/optimization_log_csv.h"
 #include "solvers/plan_export.h"
 #include "solvers/plan_memory.h"
 #include "solvers/plan_metrics.h"
@@ -159,35 +157,6 @@ RunStatus StatusOf(const LbfgsBaselineResult& result) {
   run.details["restarts"] = result.restarts;
   run.details["gradient_max_norm"] = result.gradient_max_norm;
   return run;
-}
-
-// `phases`: the hybrid's per-phase columns apply (false for lbfgs: left empty).
-std::string LogCsv(const std::vector<OuterIterationLog>& log, bool phases) {
-  std::ostringstream csv;
-  csv.precision(10);
-  csv << "iteration,total";
-  for (PlanTerm term : kAllPlanTerms) csv << "," << ToString(term);
-  csv << ",dmp_cost,contacts,contacts_added,contacts_removed,self_contacts,candidates,tau,"
-         "qcqp_failures,seconds_controller,seconds_forces,seconds_trajectory,seconds_total,"
-         "event\n";
-  for (const OuterIterationLog& e : log) {
-    csv << e.iteration << "," << e.total_cost;
-    for (PlanTerm term : kAllPlanTerms) {
-      const auto it = e.terms.find(term);
-      csv << "," << (it == e.terms.end() ? 0.0 : it->second);
-    }
-    csv << "," << e.dmp_cost << "," << e.contacts << "," << e.contacts_added << ","
-        << e.contacts_removed << "," << e.self_contacts << ",";
-    if (phases) csv << e.candidates;
-    csv << "," << e.tau << ",";
-    if (phases)
-      csv << e.qcqp_failures << "," << e.seconds_controller << "," << e.seconds_forces << ","
-          << e.seconds_trajectory;
-    else
-      csv << ",,,";
-    csv << "," << e.seconds_total << ",\"" << e.event << "\"\n";
-  }
-  return csv.str();
 }
 
 // `replay`: null when --replay=false.
@@ -371,7 +340,7 @@ Status WriteOutputs(const RunInputs& in, const RunStatus& run_status, const Plan
       {FLAGS_out + "/start.csv", TrajectoryToCsv(plan, in.start, {})},
       {FLAGS_out + "/controller.json",
        ControllerToJson(plan.dmp, result.tau, result.dmp_parameters)},
-      {FLAGS_out + "/log.csv", LogCsv(result.log, /*phases=*/!in.lbfgs)},
+      {FLAGS_out + "/log.csv", OptimizationLogCsv(result.log, /*phases=*/!in.lbfgs)},
       {FLAGS_out + "/summary.json", *summary},
   };
   if (!plan.contact_candidates.empty() && !result.state.forces.empty())

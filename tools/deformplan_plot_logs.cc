@@ -12,6 +12,7 @@
 #include "core/base/atomic_file.h"
 #include "core/base/binary_io.h"
 #include "core/plot/svg_plot.h"
+#include "solvers/optimization_log_csv.h"
 #include "tools/tool_flags.h"
 
 DEFINE_string(logs, "", "Comma-separated log.csv files of deformplan_optimize runs.");
@@ -30,27 +31,16 @@ std::vector<std::string> Split(const std::string& text) {
   return parts;
 }
 
-// The "iteration" and "total" columns of a log.csv (the first two; the quoted event column,
-// which may hold commas, is last and never read).
+// The "iteration" and "total" columns of a log.csv.
 StatusOr<PlotSeries> ReadTotals(const std::string& path, const std::string& name) {
   StatusOr<std::string> text = ReadWholeFile(path);
   if (!text.ok()) return text.status();
-  std::stringstream lines(text.value());
-  std::string line;
-  if (!std::getline(lines, line) || line.rfind("iteration,total,", 0) != 0)
-    return Status::Error(path + ": not a deformplan_optimize log.csv (header " + line + ")");
+  StatusOr<OptimizationLogColumns> columns = ParseOptimizationLogCsv(text.value(), path);
+  if (!columns.ok()) return columns.status();
   PlotSeries series;
   series.name = name;
-  for (int row = 2; std::getline(lines, line); ++row) {
-    const std::vector<std::string> fields = Split(line);
-    try {
-      if (fields.size() < 2) throw std::invalid_argument("short row");
-      series.x.push_back(std::stod(fields[0]));
-      series.y.push_back(std::stod(fields[1]));
-    } catch (const std::exception&) {
-      return Status::Error(path + ":" + std::to_string(row) + ": not a number: " + line);
-    }
-  }
+  series.x = columns.value().at("iteration");
+  series.y = columns.value().at("total");
   return series;
 }
 

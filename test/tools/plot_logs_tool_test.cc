@@ -34,8 +34,9 @@ TEST(PlotLogsTool, DrawsOneLinePerRunAndRefusesOtherFiles) {
   const fs::path dir = fs::path(::testing::TempDir()) / ("plot_logs_" + std::to_string(getpid()));
   fs::create_directories(dir);
   // The event column is quoted and may hold commas; it is never read.
-  std::ofstream(dir / "a.csv") << "iteration,total,eom\n0,100,1\n1,10,\"tau changed; a, b\"\n2,1,0\n";
-  std::ofstream(dir / "b.csv") << "iteration,total,eom\n0,50,1\n1,40,1\n";
+  std::ofstream(dir / "a.csv") << "iteration,total,eom,event\n0,100,1,\"\"\n"
+                                  "1,10,1,\"tau changed; a, b\"\n2,1,0,\"\"\n";
+  std::ofstream(dir / "b.csv") << "iteration,total,eom,event\n0,50,1,\"\"\n1,40,1,\"\"\n";
   ASSERT_EQ(RunPlot("--logs=" + (dir / "a.csv").string() + "," + (dir / "b.csv").string() +
                     " --labels=static,random --out=" + (dir / "fig.svg").string(),
                 dir / "ok.log"),

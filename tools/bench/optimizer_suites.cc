@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
-#include <sstream>
 
 #include <glog/logging.h>
 #include <nlohmann/json.hpp>
@@ -12,6 +12,7 @@
 #include "core/study/run_executor.h"
 #include "core/study/study_manifest.h"
 #include "core/study/study_spec.h"
+#include "solvers/optimization_log_csv.h"
 
 namespace deformplan {
 namespace {
@@ -20,42 +21,18 @@ constexpr std::uintmax_t kMaxResultBytes = std::uintmax_t{64} << 20;
 
 // One run of a case: its overrides and what it wrote.
 struct RunOutput {
-  std::map<std::string, std::vector<double>> log;  // log.csv columns by name
+  OptimizationLogColumns log;  // log.csv columns by name
   nlohmann::json summary;
 };
 
-// CSV fields of one line; a field in double quotes may hold commas.
-std::vector<std::string> SplitCsvLine(const std::string& line) {
-  std::vector<std::string> fields(1);
-  bool quoted = false;
-  for (const char ch : line) {
-    if (ch == '"') {
-      quoted = !quoted;
-    } else if (ch == ',' && !quoted) {
-      fields.emplace_back();
-    } else {
-      fields.back() += ch;
-    }
-  }
-  return fields;
-}
-
 StatusOr<RunOutput> ReadRunOutput(const std::string& out_folder) {
   RunOutput out;
-  StatusOr<std::string> log = ReadWholeFile(out_folder + "/log.csv", kMaxResultBytes);
+  const std::string log_path = out_folder + "/log.csv";
+  StatusOr<std::string> log = ReadWholeFile(log_path, kMaxResultBytes);
   if (!log.ok()) return log.status();
-  std::istringstream lines(log.value());
-  std::string line;
-  std::getline(lines, line);
-  const std::vector<std::string> header = SplitCsvLine(line);
-  while (std::getline(lines, line)) {
-    const std::vector<std::string> fields = SplitCsvLine(line);
-    for (size_t c = 0; c < header.size() && c < fields.size(); ++c) {
-      char* end = nullptr;
-      const double value = std::strtod(fields[c].c_str(), &end);
-      if (end != fields[c].c_str()) out.log[header[c]].push_back(value);
-    }
-  }
+  StatusOr<OptimizationLogColumns> columns = ParseOptimizationLogCsv(log.value(), log_path);
+  if (!columns.ok()) return columns.status();
+  out.log = std::move(columns).value();
   StatusOr<std::string> summary = ReadWholeFile(out_folder + "/summary.json", kMaxResultBytes);
   if (!summary.ok()) return summary.status();
   out.summary = nlohmann::json::parse(summary.value(), nullptr, false);
@@ -101,11 +78,15 @@ StatusOr<std::vector<RunOutput>> RunCase(const OptimizerBenchOptions& options,
 }
 
 // Median seconds per outer iteration, the first left out (it includes the first W-step's
-// multi-start and the caches' warm-up).
+// multi-start and the caches' warm-up); NaN for a column the run's solver leaves empty (the
+// hybrid's phases in an lbfgs log).
 double MedianIteration(const RunOutput& run, const std::string& column = "seconds_total") {
   std::vector<double> seconds = run.log.at(column);
   if (seconds.size() > 1) seconds.erase(seconds.begin());
-  return Median(seconds);
+  seconds.erase(std::remove_if(seconds.begin(), seconds.end(),
+                               [](double s) { return std::isnan(s); }),
+                seconds.end());
+  return seconds.empty() ? std::numeric_limits<double>::quiet_NaN() : Median(seconds);
 }
 
 std::string Value(int v) { return std::to_string(v); }
