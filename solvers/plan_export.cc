@@ -4,6 +4,8 @@
 #include <sstream>
 #include <utility>
 
+#include <glog/logging.h>
+
 #include "core/base/atomic_file.h"
 #include "core/base/binary_io.h"
 #include "core/base/output_folder.h"
@@ -11,6 +13,8 @@
 #include "core/export/obj_sequence.h"
 #include "core/export/report_page.h"
 #include "core/export/surface_animation.h"
+#include "core/export/surface_uvs.h"
+#include "core/mesh/mesh_import.h"
 #include "core/export/vtu_series.h"
 
 namespace deformplan {
@@ -65,6 +69,24 @@ StatusOr<std::string> Report(const PlanProblem& plan, const SurfaceAnimation& an
   return page;
 }
 
+// The user's UVs on the render surface, re-read from the mesh file the body was made from
+// (the body file keeps none). Without them (no file, no UVs, or a weld that does not line up)
+// the export is the same minus TEXCOORD_0 / "vt", and the log says why.
+void AttachSourceUvs(const Body& body, SurfaceAnimation* animation) {
+  if (body.source_mesh.empty() || !body.embedding) return;
+  MeshImportOptions import;
+  import.keep_uvs = true;
+  StatusOr<ImportedMesh> mesh = ImportSurfaceMesh(body.source_mesh, import);
+  const Status attached =
+      mesh.ok() ? AttachCornerUvs(mesh.value(), animation) : mesh.status();
+  if (attached.ok()) {
+    LOG(INFO) << "export: UVs of " << body.source_mesh << " on " << animation->num_vertices()
+              << " render vertices";
+  } else {
+    LOG(INFO) << "export: no UVs (" << body.source_mesh << ": " << attached.message() << ")";
+  }
+}
+
 }  // namespace
 
 StatusOr<std::set<ExportFormat>> ParseExportFormats(const std::string& list,
@@ -98,6 +120,7 @@ Status ExportPlan(const PlanProblem& plan, const Body& body, const Trajectory& f
   if (Status shape = CheckTrajectoryShape(plan, frames); !shape.ok()) return shape;
   StatusOr<SurfaceAnimation> animation = AnimateSurface(body, *plan.model, frames);
   if (!animation.ok()) return animation.status();
+  AttachSourceUvs(body, &animation.value());
   const SceneGeometry geometry = MakeSceneGeometry(plan.environment, animation.value());
 
   ExportFiles files;

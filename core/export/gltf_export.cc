@@ -8,7 +8,10 @@
 #include <sstream>
 #include <vector>
 
+#include <glog/logging.h>
+
 #include "core/export/export_files.h"
+#include "core/export/surface_uvs.h"
 
 namespace deformplan {
 namespace {
@@ -21,10 +24,13 @@ class BufferWriter {
  public:
   explicit BufferWriter(tinygltf::Model* model) : model_(model) { model_->buffers.resize(1); }
 
-  // `columns` (rows × N) as N float VEC3 / SCALAR elements with their min and max.
+  // `columns` (rows × N) as N float VEC3 / VEC2 / SCALAR elements with their min and max.
   int Floats(const Eigen::MatrixXd& columns, int target) {
     const Eigen::MatrixXf data = columns.cast<float>();
-    const int type = columns.rows() == 3 ? TINYGLTF_TYPE_VEC3 : TINYGLTF_TYPE_SCALAR;
+    CHECK(columns.rows() >= 1 && columns.rows() <= 3) << columns.rows() << " rows";
+    const int type = columns.rows() == 3   ? TINYGLTF_TYPE_VEC3
+                     : columns.rows() == 2 ? TINYGLTF_TYPE_VEC2
+                                           : TINYGLTF_TYPE_SCALAR;
     const int accessor = Add(data.data(), data.size() * sizeof(float), target,
                              TINYGLTF_COMPONENT_TYPE_FLOAT, type, columns.cols());
     const Eigen::VectorXf low = data.rowwise().minCoeff(), high = data.rowwise().maxCoeff();
@@ -79,11 +85,13 @@ int AddMaterial(tinygltf::Model* model, const std::string& name, double r, doubl
 
 // A mesh with one triangle primitive; returns the node showing it. `normals` may be null
 // (three.js and Blender then shade flat).
+// `uv` < 0: no TEXCOORD_0.
 int AddMeshNode(tinygltf::Model* model, const std::string& name, int position, int normal,
-                int indices, int material) {
+                int uv, int indices, int material) {
   tinygltf::Primitive primitive;
   primitive.attributes["POSITION"] = position;
   if (normal >= 0) primitive.attributes["NORMAL"] = normal;
+  if (uv >= 0) primitive.attributes["TEXCOORD_0"] = uv;
   primitive.indices = indices;
   primitive.material = material;
   primitive.mode = TINYGLTF_MODE_TRIANGLES;
@@ -102,7 +110,7 @@ void AddStatic(tinygltf::Model* model, BufferWriter* writer, const std::string& 
                const SurfaceMesh& mesh, int material, std::vector<int>* children) {
   const int position = writer->Floats(mesh.vertices, kArrayBuffer);
   const int indices = writer->Indices(mesh.triangles);
-  children->push_back(AddMeshNode(model, name, position, -1, indices, material));
+  children->push_back(AddMeshNode(model, name, position, -1, -1, indices, material));
 }
 
 // Frame i's node is visible (scale 1) from t_i until t_{i+1} and collapsed (scale 0) before
@@ -144,7 +152,10 @@ StatusOr<std::string> AnimationToGltf(const SurfaceAnimation& animation,
     return Status::Error("glTF export: time step must be > 0 s, got " + std::to_string(time_step));
   const int num_frames = animation.num_frames();
   if (num_frames == 0) return Status::Error("glTF export: the animation has no frames");
-  const double bytes_per_frame = 24.0 * animation.num_vertices();
+  // Positions and normals; with UVs, of the vertices split at UV seams (at most 3F).
+  const double bytes_per_frame =
+      24.0 * (animation.corner_uvs.cols() > 0 ? animation.corner_uvs.cols()
+                                              : animation.num_vertices());
   if (bytes_per_frame * num_frames > std::numeric_limits<unsigned>::max())
     return Status::Error("glTF export: " + std::to_string(num_frames) + " frames of " +
                          std::to_string(animation.num_vertices()) +
@@ -165,13 +176,31 @@ StatusOr<std::string> AnimationToGltf(const SurfaceAnimation& animation,
   model.nodes[0].rotation = {-half, 0.0, 0.0, half};  // (x, y, z, w): −90° about x.
   std::vector<int> children;
 
-  const int indices = writer.Indices(animation.triangles);
+  // With UVs, glTF needs a vertex per (surface vertex, UV) pair; the frames' positions and
+  // normals are gathered onto those.
+  const bool has_uvs = animation.corner_uvs.cols() > 0;
+  const UvSeamSplit split = has_uvs ? SplitAtUvSeams(animation.triangles, animation.corner_uvs)
+                                    : UvSeamSplit();
+  const Eigen::Map<const Eigen::VectorXi> gather(split.surface_vertex.data(),
+                                                 static_cast<Eigen::Index>(split.surface_vertex.size()));
+  auto on_vertices = [&](const Eigen::Matrix3Xd& per_surface_vertex) -> Eigen::Matrix3Xd {
+    return has_uvs ? Eigen::Matrix3Xd(per_surface_vertex(Eigen::all, gather)) : per_surface_vertex;
+  };
+  const int indices = writer.Indices(has_uvs ? split.triangles : animation.triangles);
+  int uv = -1;
+  if (has_uvs) {
+    // glTF puts the UV origin at the image's top left, OBJ (and assimp) at its bottom left.
+    Eigen::Matrix2Xd flipped = split.uvs;
+    flipped.row(1) = 1.0 - split.uvs.row(1).array();
+    uv = writer.Floats(flipped, kArrayBuffer);
+  }
   tinygltf::Animation clip;
   clip.name = "plan";
   for (int i = 0; i < num_frames; ++i) {
-    const int position = writer.Floats(animation.positions[i], kArrayBuffer);
-    const int normal = writer.Floats(animation.normals[i], kArrayBuffer);
-    const int node = AddMeshNode(&model, FrameStem(i), position, normal, indices, body_material);
+    const int position = writer.Floats(on_vertices(animation.positions[i]), kArrayBuffer);
+    const int normal = writer.Floats(on_vertices(animation.normals[i]), kArrayBuffer);
+    const int node =
+        AddMeshNode(&model, FrameStem(i), position, normal, uv, indices, body_material);
     if (i > 0) model.nodes[node].scale = {0.0, 0.0, 0.0};  // The rest pose shows frame 0.
     AddVisibilityChannel(&writer, &clip, node, i, num_frames, time_step);
     children.push_back(node);

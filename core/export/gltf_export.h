@@ -5,7 +5,10 @@
 //
 // Why a node per frame rather than morph targets: three.js binds every morph target of a mesh
 // in one shader (a uniform per target, a texture layer per target), which caps a clip at a few
-// hundred frames on common GPUs; per-frame nodes have no such cap. Limits: the file holds every
+// hundred frames on common GPUs; per-frame nodes have no such cap. When the user's mesh has
+// UVs (SurfaceAnimation::corner_uvs), the body carries them as TEXCOORD_0 (one shared list;
+// vertices split at UV seams) with the plain body material, so a user can plug in the mesh's
+// texture in Blender or three.js. Limits: the file holds every
 // frame's positions and normals (24 bytes per render vertex per frame) and one shared index
 // list, so its size grows as frames × V_s; all frames sit in one glTF buffer, so a file is
 // capped by glTF's 32-bit byte lengths (4 GiB).

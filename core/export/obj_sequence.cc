@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "core/export/surface_uvs.h"
 #include "core/mesh/surface_obj.h"
 
 namespace deformplan {
@@ -38,13 +39,19 @@ ExportFiles AnimationToObjSequence(const SurfaceAnimation& animation, const Scen
   ExportFiles files;
   SurfaceMesh frame;
   frame.triangles = animation.triangles;
+  // With UVs, every frame shares one "vt" list: the UVs split at seams, indexed per corner.
+  const bool has_uvs = animation.corner_uvs.cols() > 0;
+  const UvSeamSplit split = has_uvs ? SplitAtUvSeams(animation.triangles, animation.corner_uvs)
+                                    : UvSeamSplit();
+  ObjUvs uvs;
+  if (has_uvs) uvs = {&split.uvs, &split.triangles};
   for (int i = 0; i < animation.num_frames(); ++i) {
     frame.vertices = animation.positions[i];
     std::ostringstream header;
     header << "deformplan frame " << i << " of " << animation.num_frames()
            << ", t = " << i * time_step << " s (world coordinates, m, z up)";
     files.push_back({"obj/" + FrameStem(i) + ".obj",
-                     SurfaceMeshToObj(frame, header.str(), &animation.normals[i])});
+                     SurfaceMeshToObj(frame, header.str(), &animation.normals[i], uvs)});
   }
   const SurfaceMesh environment = MergedEnvironment(geometry);
   if (environment.num_vertices() > 0)

@@ -27,8 +27,11 @@ namespace deformplan {
 struct SurfaceAnimation {
   // 3 × F corner indices, counter-clockwise seen from outside: the user's mesh (the body's
   // embedded render surface), or the tet mesh's boundary when the body has no embedding.
-  // The body file keeps no UVs or input normals, so none are exported.
   Eigen::Matrix3Xi triangles;
+  // 2 × 3F texture coordinates per triangle corner (column 3f + k), from the user's mesh file
+  // (core/export/surface_uvs.h); empty when it has none. The body file keeps no UVs, and
+  // normals are always recomputed from the deformed surface.
+  Eigen::Matrix2Xd corner_uvs;
   Eigen::Matrix3Xd rest;                    // 3 × V_s rest positions (body frame), m.
   std::vector<Eigen::Matrix3Xd> positions;  // One 3 × V_s per frame: world positions, m.
   std::vector<Eigen::Matrix3Xd>

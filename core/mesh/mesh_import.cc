@@ -20,11 +20,13 @@ namespace {
 
 // The triangle soup the child sends back: every triangle mesh of the file, node transforms
 // applied, concatenated, with triangle indices already offset into the joint vertex list.
-// Wire layout: int32 meshes, int64 V, int64 F, 3V doubles (x, y, z per vertex), 3F int32.
+// Wire layout: int32 meshes, int64 V, int64 F, int64 UV count (0 or 2V), 3V doubles (x, y, z
+// per vertex), 3F int32, then the UV doubles.
 struct TriangleSoup {
   int32_t num_meshes = 0;
   std::vector<double> xyz;       // 3V.
   std::vector<int32_t> corners;  // 3F.
+  std::vector<double> uv;        // 2V (u, v per vertex) or empty.
 };
 
 template <typename T>
@@ -36,11 +38,14 @@ std::string Serialize(const TriangleSoup& soup) {
   std::string out;
   const int64_t nv = static_cast<int64_t>(soup.xyz.size() / 3);
   const int64_t nf = static_cast<int64_t>(soup.corners.size() / 3);
+  const int64_t nuv = static_cast<int64_t>(soup.uv.size());
   Append(&soup.num_meshes, 1, &out);
   Append(&nv, 1, &out);
   Append(&nf, 1, &out);
+  Append(&nuv, 1, &out);
   Append(soup.xyz.data(), soup.xyz.size(), &out);
   Append(soup.corners.data(), soup.corners.size(), &out);
+  Append(soup.uv.data(), soup.uv.size(), &out);
   return out;
 }
 
@@ -53,27 +58,33 @@ TriangleSoup Deserialize(const std::string& bytes) {
     std::memcpy(dst, bytes.data() + at, size);
     at += size;
   };
-  int64_t nv = 0, nf = 0;
+  int64_t nv = 0, nf = 0, nuv = 0;
   take(&soup.num_meshes, sizeof(soup.num_meshes));
   take(&nv, sizeof(nv));
   take(&nf, sizeof(nf));
+  take(&nuv, sizeof(nuv));
+  CHECK(nuv == 0 || nuv == 2 * nv) << "mesh reply with " << nuv << " UV values for " << nv
+                                   << " vertices";
   soup.xyz.resize(3 * nv);
   soup.corners.resize(3 * nf);
+  soup.uv.resize(nuv);
   take(soup.xyz.data(), soup.xyz.size() * sizeof(double));
   take(soup.corners.data(), soup.corners.size() * sizeof(int32_t));
+  take(soup.uv.data(), soup.uv.size() * sizeof(double));
   CHECK_EQ(at, bytes.size()) << "oversized mesh reply from the importer process";
   return soup;
 }
 
 // Runs in the child process: everything assimp touches stays there.
-StatusOr<std::string> ReadWithAssimp(const std::string& path) {
+StatusOr<std::string> ReadWithAssimp(const std::string& path, bool keep_uvs) {
   Assimp::Importer importer;
-  // Only positions matter: without normals, UVs and colours, JoinIdenticalVertices merges
-  // the vertices that seams of those attributes had split. Cameras and lights go too: Debian's
+  // Only positions matter to the body: without normals, UVs and colours, JoinIdenticalVertices
+  // merges the vertices that seams of those attributes had split (with keep_uvs the UV seams
+  // stay split here and the weld by position joins them). Cameras and lights go too: Debian's
   // assimp 5.2 aborts in PreTransformVertices on OpenGEX files whose cameras lack a node.
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
                               aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
-                                  aiComponent_COLORS | aiComponent_TEXCOORDS |
+                                  aiComponent_COLORS | (keep_uvs ? 0 : static_cast<int>(aiComponent_TEXCOORDS)) |
                                   aiComponent_BONEWEIGHTS | aiComponent_CAMERAS |
                                   aiComponent_LIGHTS);
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
@@ -89,13 +100,19 @@ StatusOr<std::string> ReadWithAssimp(const std::string& path) {
   }
 
   TriangleSoup soup;
+  bool every_mesh_has_uvs = keep_uvs;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh& mesh = *scene->mMeshes[m];
     if (!(mesh.mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
     const int32_t offset = static_cast<int32_t>(soup.xyz.size() / 3);
     ++soup.num_meshes;
+    every_mesh_has_uvs = every_mesh_has_uvs && mesh.HasTextureCoords(0);
     for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
       for (int k = 0; k < 3; ++k) soup.xyz.push_back(mesh.mVertices[v][k]);
+      if (every_mesh_has_uvs) {
+        soup.uv.push_back(mesh.mTextureCoords[0][v].x);
+        soup.uv.push_back(mesh.mTextureCoords[0][v].y);
+      }
     }
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
@@ -105,6 +122,7 @@ StatusOr<std::string> ReadWithAssimp(const std::string& path) {
       }
     }
   }
+  if (!every_mesh_has_uvs) soup.uv.clear();
   return Serialize(soup);
 }
 
@@ -138,7 +156,8 @@ StatusOr<ImportedMesh> ImportSurfaceMesh(const std::string& path,
   if (Status readable = CheckReadableFile(path); !readable.ok()) return readable;
 
   StatusOr<std::string> reply = RunInChildProcess(
-      "the importer", [&path] { return ReadWithAssimp(path); }, options.importer_limits);
+      "the importer", [&] { return ReadWithAssimp(path, options.keep_uvs); },
+      options.importer_limits);
   if (!reply.ok()) return Status::Error(path + ": " + reply.status().message());
   const TriangleSoup soup = Deserialize(reply.value());
 
@@ -153,7 +172,16 @@ StatusOr<ImportedMesh> ImportSurfaceMesh(const std::string& path,
   report.num_raw_triangles = mesh.num_triangles();
   if (report.num_raw_triangles == 0) return Status::Error(path + ": contains no triangles");
 
-  report.weld = WeldVertices(options.weld, &mesh);
+  std::vector<int> source_triangles;
+  report.weld = WeldVertices(options.weld, &mesh, &source_triangles);
+  if (!soup.uv.empty()) {
+    result.corner_uvs.resize(2, 3 * mesh.num_triangles());
+    for (int f = 0; f < mesh.num_triangles(); ++f)
+      for (int k = 0; k < 3; ++k) {
+        const int32_t raw = soup.corners[3 * source_triangles[f] + k];
+        result.corner_uvs.col(3 * f + k) << soup.uv[2 * raw], soup.uv[2 * raw + 1];
+      }
+  }
   if (mesh.num_triangles() == 0) {
     return Status::Error(path + ": all " + std::to_string(report.num_raw_triangles) +
                          " triangles are degenerate (zero area after welding)");

@@ -20,6 +20,9 @@ struct MeshImportOptions {
   WeldOptions weld;                    // Merging coincident vertices across sub-meshes.
   MeshScaleOptions units;              // Real size, applied after the weld.
   ChildProcessLimits importer_limits;  // Time and memory for the isolated assimp process.
+  // Also read the first texture-coordinate set into ImportedMesh::corner_uvs (for exports;
+  // the weld by position is the same either way).
+  bool keep_uvs = false;
 
   bool IsValid(std::string* why) const;
 };
@@ -37,11 +40,15 @@ struct MeshImportReport {
 struct ImportedMesh {
   SurfaceMesh mesh;
   MeshImportReport report;
+  // With MeshImportOptions::keep_uvs and a file whose every triangle mesh has UVs: 2 × 3F,
+  // column 3f + k the (u, v) of corner k of mesh.triangles' column f (seams keep their two
+  // UVs, one per side). Empty otherwise.
+  Eigen::Matrix2Xd corner_uvs;
 };
 
 // Reads every triangle of every mesh of `path` into one body: node transforms applied,
-// polygons triangulated, points and lines discarded, normals/UVs/colours dropped, vertices
-// welded by position, degenerate triangles dropped, then scaled by `options.units`.
+// polygons triangulated, points and lines discarded, normals/colours (and UVs unless
+// options.keep_uvs) dropped, vertices welded by position, degenerate triangles dropped, then scaled by `options.units`.
 // Every failure (missing file, directory, empty, malformed, unsupported, no triangles,
 // importer crash or timeout) is an error whose message starts with `path`.
 StatusOr<ImportedMesh> ImportSurfaceMesh(const std::string& path,

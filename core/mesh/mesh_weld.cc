@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <sstream>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace deformplan {
@@ -65,7 +66,8 @@ bool WeldOptions::IsValid(std::string* why) const {
   return true;
 }
 
-WeldReport WeldVertices(const WeldOptions& options, SurfaceMesh* mesh) {
+WeldReport WeldVertices(const WeldOptions& options, SurfaceMesh* mesh,
+                        std::vector<int>* source_triangles) {
   std::string why;
   CHECK(options.IsValid(&why)) << why;
   WeldReport report;
@@ -73,6 +75,7 @@ WeldReport WeldVertices(const WeldOptions& options, SurfaceMesh* mesh) {
   if (num_input == 0) {
     report.num_repeated_index_triangles = mesh->num_triangles();
     mesh->triangles.resize(3, 0);
+    if (source_triangles != nullptr) source_triangles->clear();
     return report;
   }
   const Eigen::Vector3d lo = mesh->vertices.rowwise().minCoeff();
@@ -101,6 +104,7 @@ WeldReport WeldVertices(const WeldOptions& options, SurfaceMesh* mesh) {
   // Drop degenerate triangles, then renumber the vertices still in use.
   std::vector<Eigen::Vector3i> faces;
   faces.reserve(mesh->num_triangles());
+  std::vector<int> sources;
   for (int f = 0; f < mesh->num_triangles(); ++f) {
     Eigen::Vector3i t;
     for (int k = 0; k < 3; ++k) {
@@ -120,6 +124,7 @@ WeldReport WeldVertices(const WeldOptions& options, SurfaceMesh* mesh) {
       continue;
     }
     faces.push_back(t);
+    sources.push_back(f);
   }
 
   // Renumber the used vertices in first-seen order, so a clean input comes back unchanged.
@@ -140,6 +145,7 @@ WeldReport WeldVertices(const WeldOptions& options, SurfaceMesh* mesh) {
   for (size_t f = 0; f < faces.size(); ++f) {
     for (int k = 0; k < 3; ++k) mesh->triangles(k, f) = renumber[faces[f][k]];
   }
+  if (source_triangles != nullptr) *source_triangles = std::move(sources);
   return report;
 }
 

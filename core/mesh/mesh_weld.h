@@ -4,6 +4,7 @@
 #define DEFORMPLAN_CORE_MESH_MESH_WELD_H_
 
 #include <string>
+#include <vector>
 
 #include "core/mesh/surface_mesh.h"
 
@@ -33,8 +34,11 @@ struct WeldReport {
 // tolerance (greedy, in input order). A triangle is zero-area when its height over its longest
 // side is at most the weld tolerance: flat within the precision the weld assumes.
 // Vertices keep their first-seen order; triangles keep their order and winding.
-// CHECKs that `options` is valid and every index is in range.
-WeldReport WeldVertices(const WeldOptions& options, SurfaceMesh* mesh);
+// CHECKs that `options` is valid and every index is in range. With `source_triangles`, it
+// receives for each output triangle the index of the input triangle it came from (so
+// per-corner data such as UVs can follow the weld).
+WeldReport WeldVertices(const WeldOptions& options, SurfaceMesh* mesh,
+                        std::vector<int>* source_triangles = nullptr);
 
 }  // namespace deformplan
 

@@ -17,6 +17,16 @@ namespace deformplan {
 std::string SurfaceMeshToObj(const SurfaceMesh& mesh, const std::string& header,
                              const Eigen::Matrix3Xd* normals = nullptr);
 
+// Texture coordinates for SurfaceMeshToObj: "vt" lines of `uvs` (2 × U) and, per triangle
+// corner, its UV's index (`corners`, 3 × F like the mesh's triangles), so faces read
+// "f a/ta/a …" (or "f a/ta …" without normals).
+struct ObjUvs {
+  const Eigen::Matrix2Xd* uvs = nullptr;
+  const Eigen::Matrix3Xi* corners = nullptr;
+};
+std::string SurfaceMeshToObj(const SurfaceMesh& mesh, const std::string& header,
+                             const Eigen::Matrix3Xd* normals, const ObjUvs& uvs);
+
 }  // namespace deformplan
 
 #endif  // DEFORMPLAN_CORE_MESH_SURFACE_OBJ_H_

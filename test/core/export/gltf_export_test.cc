@@ -119,6 +119,41 @@ TEST(AnimationToGltf, EmbeddedTextReadsBackTheSame) {
   ExpectAnimationReadsBack(GltfContainer::kEmbedded);
 }
 
+TEST(AnimationToGltf, CarriesTheUsersUvsOnVerticesSplitAtSeams) {
+  SurfaceAnimation animation = MakeTinyAnimation(3);
+  // Face 3 on a chart of its own: its three vertices carry a second UV.
+  animation.corner_uvs.resize(2, 3 * animation.triangles.cols());
+  for (Eigen::Index c = 0; c < animation.corner_uvs.cols(); ++c) {
+    const int v = animation.triangles(c % 3, c / 3);
+    animation.corner_uvs.col(c) = Eigen::Vector2d(0.1 * v + (c / 3 == 3 ? 0.5 : 0.0), 0.2 * v);
+  }
+  StatusOr<std::string> bytes =
+      AnimationToGltf(animation, SceneGeometry(), 0.05, GltfContainer::kBinary);
+  ASSERT_TRUE(bytes.ok()) << bytes.status().message();
+  const tinygltf::Model model = Parse(bytes.value(), GltfContainer::kBinary);
+  const int node = FrameNode(model, 2);
+  ASSERT_GE(node, 0);
+  const tinygltf::Primitive& primitive = model.meshes.at(model.nodes[node].mesh).primitives.at(0);
+  ASSERT_EQ(primitive.attributes.count("TEXCOORD_0"), 1u);
+  const Eigen::MatrixXd uv = ReadFloats(model, primitive.attributes.at("TEXCOORD_0"), 2);
+  const Eigen::MatrixXd x = ReadFloats(model, primitive.attributes.at("POSITION"), 3);
+  ASSERT_EQ(uv.cols(), 7);
+  ASSERT_EQ(x.cols(), 7);
+  // Every corner: the position of its surface vertex at frame 2, its UV with v flipped.
+  const tinygltf::Accessor& index_accessor = model.accessors.at(primitive.indices);
+  const tinygltf::BufferView& view = model.bufferViews.at(index_accessor.bufferView);
+  const unsigned* indices = reinterpret_cast<const unsigned*>(
+      model.buffers.at(view.buffer).data.data() + view.byteOffset + index_accessor.byteOffset);
+  ASSERT_EQ(index_accessor.count, static_cast<size_t>(animation.corner_uvs.cols()));
+  for (Eigen::Index c = 0; c < animation.corner_uvs.cols(); ++c) {
+    const unsigned u = indices[c];
+    const int v = animation.triangles(c % 3, c / 3);
+    EXPECT_LT((x.col(u) - animation.positions[2].col(v)).norm(), 1e-6) << "corner " << c;
+    EXPECT_NEAR(uv(0, u), animation.corner_uvs(0, c), 1e-6) << "corner " << c;
+    EXPECT_NEAR(uv(1, u), 1.0 - animation.corner_uvs(1, c), 1e-6) << "corner " << c;
+  }
+}
+
 TEST(AnimationToGltf, RejectsANonPositiveTimeStep) {
   StatusOr<std::string> bytes =
       AnimationToGltf(MakeTinyAnimation(2), SceneGeometry(), 0.0, GltfContainer::kBinary);
