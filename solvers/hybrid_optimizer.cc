@@ -3,8 +3,11 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <glog/logging.h>
 
@@ -49,6 +52,211 @@ std::string NonFiniteIn(const PlanState& state, const std::map<PlanTerm, double>
   return "";
 }
 
+
+// What ended an outer iteration early.
+struct PhaseFailure {
+  std::string phase;  // "W-step", "f_E-step" or "P-step".
+  std::string why;
+  bool numerical;  // A non-finite value (the last finite state is restored), not a solver error.
+};
+
+// The hybrid loop's state across outer iterations (docs/method.md §5): the staged problem
+// whose λ_EOM the continuation sets, the three steps (Q/W, f_E, P), the contact sets and the
+// last finite controller. Not movable: the steps hold references to staged_.
+class HybridLoop {
+ public:
+  HybridLoop(const PlanProblem& plan, const HybridOptions& options, const Trajectory& initial)
+      : plan_(plan),
+        options_(options),
+        staged_(plan),
+        has_contacts_(plan.environment != nullptr && !plan.contact_candidates.empty()),
+        contact_set_(plan.num_frames, std::max(static_cast<int>(plan.contact_candidates.size()), 1),
+                     plan.contact_set),
+        controller_(staged_, options.controller),
+        self_contacts_(MakeSelfContactSet(staged_)) {
+    result_.frames = initial;
+    result_.frames.col(0) = plan.initial;
+    good_parameters_ = controller_.parameters();
+    good_tau_ = controller_.tau();
+  }
+  HybridLoop(const HybridLoop&) = delete;
+  HybridLoop& operator=(const HybridLoop&) = delete;
+
+  // The f_E step's solver, and the contact sets of the initial trajectory.
+  Status Init() {
+    StatusOr<ContactForceStep> force_step = ContactForceStep::Create(staged_, options_.qcqp);
+    if (!force_step.ok()) return force_step.status();
+    force_step_.emplace(std::move(force_step).value());
+    PlanState& state = result_.state;
+    state.contacts.assign(plan_.num_frames, {});
+    if (has_contacts_) {
+      state.forces.assign(plan_.num_frames,
+                          Eigen::Matrix3Xd::Zero(3, plan_.contact_candidates.size()));
+      UpdateContacts();
+    }
+    return Status::Ok();
+  }
+
+  // Outer iteration k; false when the loop is to end (result's status says why).
+  bool Iterate(int k, const std::function<void(const OuterIterationLog&)>& progress) {
+    OuterIterationLog entry;
+    entry.iteration = k;
+    const auto iteration_start = std::chrono::steady_clock::now();
+    staged_.eom.eom = plan_.eom.eom * ContinuationFactor(options_, k);
+    if (k < options_.continuation_iterations)
+      entry.event += "continuation: lambda_EOM x " +
+                     std::to_string(ContinuationFactor(options_, k)) + "; ";
+    // Outside the P-step's solve only: frames rolled near a full turn (initial guess or last
+    // P-step) get back a well-conditioned w (core/model/frame_rotations.h).
+    ReanchorFrameRotations(plan_.model->layout(), 1, &result_.frames);
+    // The last state whose values are all finite, restored if a phase of this one is not.
+    const Trajectory good_frames = result_.frames;
+    const PlanState good_state = result_.state;
+
+    std::optional<PhaseFailure> failure = ControllerPhase(k, &entry);
+    if (!failure) failure = ForcePhase(&entry);
+    if (!failure) failure = TrajectoryPhase(&entry);
+    if (failure) {
+      if (failure->numerical) {
+        result_.frames = good_frames;
+        result_.state = good_state;
+        result_.dmp_parameters = good_parameters_;
+        result_.tau = good_tau_;
+        result_.status = HybridStatus::kNumericalError;
+        result_.message = failure->phase + ": " + failure->why + " (iteration " +
+                          std::to_string(k + 1) + "); kept the state of the iteration before";
+        LOG(WARNING) << result_.message;
+      } else {
+        result_.status = HybridStatus::kFailed;
+        result_.message = failure->phase + ": " + failure->why;
+      }
+      return false;
+    }
+
+    // Contact sets follow the new trajectory.
+    if (has_contacts_) {
+      const ContactSetChange change = UpdateContacts();
+      entry.contacts_added = change.added;
+      entry.contacts_removed = change.removed;
+      if (change.added + change.removed > 0) entry.event += "contacts changed; ";
+      for (const std::vector<int>& frame : result_.state.contacts)
+        entry.contacts += static_cast<int>(frame.size());
+    }
+    entry.seconds_total = SecondsSince(iteration_start);
+    result_.log.push_back(entry);
+    if (progress) progress(entry);
+    if (options_.stop_requested && options_.stop_requested()) {
+      result_.status = HybridStatus::kStopped;
+      return false;
+    }
+    if (ShouldStop(result_.log, options_)) {
+      result_.status = HybridStatus::kConverged;
+      return false;
+    }
+    result_.status = HybridStatus::kMaxIterations;
+    good_parameters_ = controller_.parameters();
+    good_tau_ = controller_.tau();
+    return true;
+  }
+
+  HybridResult Finish(std::chrono::steady_clock::time_point start) {
+    // The user's trajectory is continuous in w (core/model/frame_rotations.h).
+    UnwrapFrameRotations(plan_.model->layout(), &result_.frames);
+    if (result_.status != HybridStatus::kNumericalError) {
+      result_.dmp_parameters = controller_.parameters();
+      result_.tau = controller_.tau();
+    }
+    result_.wall_seconds = SecondsSince(start);
+    return std::move(result_);
+  }
+
+ private:
+  // Q and W: the controller's targets D(t_i; W) for the current trajectory and forces.
+  std::optional<PhaseFailure> ControllerPhase(int k, OuterIterationLog* entry) {
+    const auto phase = std::chrono::steady_clock::now();
+    PlanState& state = result_.state;
+    if (Status s = controller_.Step(k, result_.frames, state); !s.ok())
+      return PhaseFailure{"W-step", s.message(), false};
+    state.dmp_targets = controller_.targets();
+    if (!state.dmp_targets.allFinite() || !std::isfinite(controller_.dmp_cost()))
+      return PhaseFailure{"W-step", "the controller is not finite", true};
+    entry->dmp_cost = controller_.dmp_cost();
+    entry->candidates = controller_.num_candidates();
+    entry->tau = controller_.tau();
+    if (k > 0 && entry->tau != 0 && std::abs(entry->tau - previous_tau_) > 1e-3 * previous_tau_)
+      entry->event += "tau changed; ";
+    previous_tau_ = entry->tau;
+    entry->seconds_controller = SecondsSince(phase);
+    return std::nullopt;
+  }
+
+  // f_E: the per-frame QCQPs for the contact forces.
+  std::optional<PhaseFailure> ForcePhase(OuterIterationLog* entry) {
+    const auto phase = std::chrono::steady_clock::now();
+    PlanState& state = result_.state;
+    if (has_contacts_) {
+      const ContactForceStepReport report =
+          force_step_->Solve(result_.frames, state.dmp_targets, state.contacts, &state.forces);
+      entry->qcqp_failures = report.frames_failed;
+    }
+    entry->seconds_forces = SecondsSince(phase);
+    if (const std::string why = NonFiniteIn(state, nullptr); !why.empty())
+      return PhaseFailure{"f_E-step", why, true};
+    return std::nullopt;
+  }
+
+  // P: Levenberg–Marquardt on the trajectory with the controller and forces held.
+  std::optional<PhaseFailure> TrajectoryPhase(OuterIterationLog* entry) {
+    const auto phase = std::chrono::steady_clock::now();
+    PlanState& state = result_.state;
+    if (self_contacts_) {
+      // Refit to the current trajectory; the pairs (and their barycentric weights) then stay
+      // fixed through this P-step, like the contact sets.
+      const auto search = std::chrono::steady_clock::now();
+      entry->self_contacts = self_contacts_->Update(result_.frames);
+      state.self_contacts = self_contacts_->all_pairs();
+      VLOG(1) << "self-contact search: " << entry->self_contacts << " pairs in "
+              << SecondsSince(search) << " s";
+    }
+    {
+      PlanObjective objective(staged_, state, &result_.frames);
+      StatusOr<MinimizerSummary> lm = SolveLevenbergMarquardt(options_.lm, objective.problem());
+      if (!lm.ok()) return PhaseFailure{"P-step", lm.status().message(), false};
+      entry->terms = objective.TermCosts();
+    }
+    if (const std::string why = NonFiniteIn(state, &entry->terms); !why.empty())
+      return PhaseFailure{"P-step", why, true};
+    if (!result_.frames.allFinite())
+      return PhaseFailure{"P-step", "the trajectory is not finite", true};
+    entry->seconds_trajectory = SecondsSince(phase);
+    for (const auto& [term, cost] : entry->terms) entry->total_cost += cost;
+    return std::nullopt;
+  }
+
+  ContactSetChange UpdateContacts() {
+    PlanState& state = result_.state;
+    const ContactSetChange change = contact_set_.Update(
+        *plan_.environment, CandidatePositions(plan_, result_.frames), state.forces);
+    for (int i = 0; i < plan_.num_frames; ++i) state.contacts[i] = contact_set_.env_members(i);
+    return change;
+  }
+
+  const PlanProblem& plan_;
+  const HybridOptions& options_;
+  // Every step reads its weights from here (they hold references to it).
+  PlanProblem staged_;
+  const bool has_contacts_;
+  HybridResult result_;
+  ContactSet contact_set_;
+  std::optional<ContactForceStep> force_step_;
+  ControllerStep controller_;
+  const std::unique_ptr<SelfContactSet> self_contacts_;
+  double previous_tau_ = 0;
+  // The controller of the last finite state (ControllerStep keeps W and τ inside).
+  Eigen::VectorXd good_parameters_;
+  double good_tau_ = 0;
+};
+
 }  // namespace
 
 bool HybridOptions::IsValid(std::string* why) const {
@@ -91,156 +299,11 @@ StatusOr<HybridResult> RunHybridOptimizer(
   if (Status inputs = CheckOptimizerInputs(plan, options, initial); !inputs.ok()) return inputs;
   if (Status finite = CheckStartIsFinite(plan, initial); !finite.ok()) return finite;
   const auto start = std::chrono::steady_clock::now();
-  // Every step reads its weights from `staged`, whose λ_EOM the continuation sets per
-  // iteration (the steps hold references to it).
-  PlanProblem staged_problem = plan;
-  const PlanProblem& staged = staged_problem;
-
-  HybridResult result;
-  result.frames = initial;
-  result.frames.col(0) = plan.initial;
-  const bool has_contacts = plan.environment != nullptr && !plan.contact_candidates.empty();
-  const int num_candidates = static_cast<int>(plan.contact_candidates.size());
-
-  PlanState& state = result.state;
-  state.contacts.assign(plan.num_frames, {});
-  if (has_contacts)
-    state.forces.assign(plan.num_frames, Eigen::Matrix3Xd::Zero(3, num_candidates));
-  ContactSet contact_set(plan.num_frames, std::max(num_candidates, 1), plan.contact_set);
-  StatusOr<ContactForceStep> force_step = ContactForceStep::Create(staged, options.qcqp);
-  if (!force_step.ok()) return force_step.status();
-  ControllerStep controller(staged, options.controller);
-  const std::unique_ptr<SelfContactSet> self_contacts = MakeSelfContactSet(staged);
-  if (has_contacts) {
-    contact_set.Update(*plan.environment, CandidatePositions(plan, result.frames), state.forces);
-    for (int i = 0; i < plan.num_frames; ++i) state.contacts[i] = contact_set.env_members(i);
-  }
-
-  double previous_tau = 0;
-  // The controller of the last finite state (ControllerStep keeps W and τ inside).
-  Eigen::VectorXd good_parameters = controller.parameters();
-  double good_tau = controller.tau();
-  for (int k = 0; k < options.outer_iterations; ++k) {
-    OuterIterationLog entry;
-    entry.iteration = k;
-    const auto iteration_start = std::chrono::steady_clock::now();
-    staged_problem.eom.eom = plan.eom.eom * ContinuationFactor(options, k);
-    if (k < options.continuation_iterations)
-      entry.event += "continuation: lambda_EOM x " + std::to_string(ContinuationFactor(options, k)) + "; ";
-    // Outside the P-step's solve only: frames rolled near a full turn (initial guess or last
-    // P-step) get back a well-conditioned w (core/model/frame_rotations.h).
-    ReanchorFrameRotations(plan.model->layout(), 1, &result.frames);
-    // The last state whose values are all finite, restored if a phase of this one is not.
-    const Trajectory good_frames = result.frames;
-    const PlanState good_state = state;
-    const auto restore = [&](const std::string& phase, const std::string& why) {
-      result.frames = good_frames;
-      state = good_state;
-      result.dmp_parameters = good_parameters;
-      result.tau = good_tau;
-      result.status = HybridStatus::kNumericalError;
-      result.message = phase + ": " + why + " (iteration " + std::to_string(k + 1) +
-                       "); kept the state of the iteration before";
-      LOG(WARNING) << result.message;
-    };
-
-    // Q and W.
-    auto phase = std::chrono::steady_clock::now();
-    if (Status s = controller.Step(k, result.frames, state); !s.ok()) {
-      result.status = HybridStatus::kFailed;
-      result.message = "W-step: " + s.message();
-      break;
-    }
-    state.dmp_targets = controller.targets();
-    if (!state.dmp_targets.allFinite() || !std::isfinite(controller.dmp_cost())) {
-      restore("W-step", "the controller is not finite");
-      break;
-    }
-    entry.dmp_cost = controller.dmp_cost();
-    entry.candidates = controller.num_candidates();
-    entry.tau = controller.tau();
-    if (k > 0 && entry.tau != 0 && std::abs(entry.tau - previous_tau) > 1e-3 * previous_tau)
-      entry.event += "tau changed; ";
-    previous_tau = entry.tau;
-    entry.seconds_controller = SecondsSince(phase);
-
-    // f_E.
-    phase = std::chrono::steady_clock::now();
-    if (has_contacts) {
-      const ContactForceStepReport report =
-          force_step.value().Solve(result.frames, state.dmp_targets, state.contacts, &state.forces);
-      entry.qcqp_failures = report.frames_failed;
-    }
-    entry.seconds_forces = SecondsSince(phase);
-    if (const std::string why = NonFiniteIn(state, nullptr); !why.empty()) {
-      restore("f_E-step", why);
-      break;
-    }
-
-    // P.
-    phase = std::chrono::steady_clock::now();
-    if (self_contacts) {
-      // Refit to the current trajectory; the pairs (and their barycentric weights) then stay
-      // fixed through this P-step, like the contact sets.
-      const auto search = std::chrono::steady_clock::now();
-      entry.self_contacts = self_contacts->Update(result.frames);
-      state.self_contacts = self_contacts->all_pairs();
-      VLOG(1) << "self-contact search: " << entry.self_contacts << " pairs in "
-              << SecondsSince(search) << " s";
-    }
-    {
-      PlanObjective objective(staged, state, &result.frames);
-      StatusOr<MinimizerSummary> lm = SolveLevenbergMarquardt(options.lm, objective.problem());
-      if (!lm.ok()) {
-        result.status = HybridStatus::kFailed;
-        result.message = "P-step: " + lm.status().message();
-        break;
-      }
-      entry.terms = objective.TermCosts();
-    }
-    if (const std::string why = NonFiniteIn(state, &entry.terms); !why.empty() ||
-        !result.frames.allFinite()) {
-      restore("P-step", why.empty() ? "the trajectory is not finite" : why);
-      break;
-    }
-    entry.seconds_trajectory = SecondsSince(phase);
-    for (const auto& [term, cost] : entry.terms) entry.total_cost += cost;
-
-    // Contact sets follow the new trajectory.
-    if (has_contacts) {
-      const ContactSetChange change = contact_set.Update(
-          *plan.environment, CandidatePositions(plan, result.frames), state.forces);
-      entry.contacts_added = change.added;
-      entry.contacts_removed = change.removed;
-      if (change.added + change.removed > 0) entry.event += "contacts changed; ";
-      for (int i = 0; i < plan.num_frames; ++i) {
-        state.contacts[i] = contact_set.env_members(i);
-        entry.contacts += static_cast<int>(state.contacts[i].size());
-      }
-    }
-    entry.seconds_total = SecondsSince(iteration_start);
-    result.log.push_back(entry);
-    if (progress) progress(entry);
-    if (options.stop_requested && options.stop_requested()) {
-      result.status = HybridStatus::kStopped;
-      break;
-    }
-    if (ShouldStop(result.log, options)) {
-      result.status = HybridStatus::kConverged;
-      break;
-    }
-    result.status = HybridStatus::kMaxIterations;
-    good_parameters = controller.parameters();
-    good_tau = controller.tau();
-  }
-  // The user's trajectory is continuous in w (core/model/frame_rotations.h).
-  UnwrapFrameRotations(plan.model->layout(), &result.frames);
-  if (result.status != HybridStatus::kNumericalError) {
-    result.dmp_parameters = controller.parameters();
-    result.tau = controller.tau();
-  }
-  result.wall_seconds = SecondsSince(start);
-  return result;
+  HybridLoop loop(plan, options, initial);
+  if (Status init = loop.Init(); !init.ok()) return init;
+  for (int k = 0; k < options.outer_iterations; ++k)
+    if (!loop.Iterate(k, progress)) break;
+  return loop.Finish(start);
 }
 
 }  // namespace deformplan
