@@ -54,6 +54,50 @@ std::vector<int> BoundaryVertices(const SurfacePatches& patches) {
   return vertices;
 }
 
+// The start p_0: the scene's pose, or resting on the ground with initial.on_ground.
+Eigen::VectorXd StartConfiguration(const Scene& scene, const ReducedModel& m) {
+  Eigen::VectorXd initial = Eigen::VectorXd::Zero(m.dof());
+  initial.segment<3>(m.layout().c()) = scene.initial.translation;
+  initial.segment<3>(m.layout().w()) = scene.initial.rotation;
+  if (!scene.initial.on_ground) return initial;
+  CHECK(scene.environment.ground) << "the scene loader requires a ground for initial.on_ground";
+  return RestOnGround(m, initial, *scene.environment.ground, scene.initial.ground_gap);
+}
+
+// C_EOM's kinetic vertices: the body's trained kinetic cubature, or every vertex with weight 1.
+void SetKineticCubature(const Body& body, const ReducedModel& m, EomWeights* eom) {
+  if (const StoredCubature* kinetic = FindCubature(body, "kinetic")) {
+    eom->kinetic_vertices.assign(kinetic->indices.data(),
+                                 kinetic->indices.data() + kinetic->indices.size());
+    eom->kinetic_weights = kinetic->weights;
+    return;
+  }
+  eom->kinetic_vertices.resize(m.num_vertices());
+  std::iota(eom->kinetic_vertices.begin(), eom->kinetic_vertices.end(), 0);
+  eom->kinetic_weights = Eigen::VectorXd::Ones(m.num_vertices());
+}
+
+// The fluid's drag over the body's surface patches with the drag cubature (solvers/scene_drag.h).
+Status AddFluidDrag(const Scene& scene, const Body& body, const SceneDragOptions& drag_options,
+                    ScenePlan* result) {
+  StatusOr<SurfacePatches> patches = ExtractSurfacePatches(body.mesh);
+  if (!patches.ok()) return patches.status();
+  FluidDragOptions drag;
+  drag.density = scene.environment.fluid->density;
+  drag.fluid_velocity = scene.environment.fluid->velocity;
+  StatusOr<FluidDrag> full = FluidDrag::Create(
+      *result->model, patches.value().triangles,
+      Eigen::VectorXd::Ones(patches.value().num_patches()), drag, scene.horizon.time_step);
+  if (!full.ok()) return full.status();
+  StatusOr<SceneDrag> fluid =
+      BuildSceneDrag(full.value(), body.mesh.rest, body.modes, body.eigenvalues, drag_options);
+  if (!fluid.ok()) return fluid.status();
+  result->drag = std::make_unique<FluidDrag>(std::move(fluid.value().drag));
+  result->drag_cubature = std::move(fluid.value().trained);
+  result->plan.external_force = result->drag.get();
+  return Status::Ok();
+}
+
 }  // namespace
 
 StatusOr<ModelKind> ParseModelKind(const std::string& name) {
@@ -116,6 +160,7 @@ StatusOr<std::unique_ptr<ScenePlan>> BuildScenePlan(const Scene& scene, const Bo
     result->environment = std::make_unique<Environment>(std::move(environment).value());
   }
 
+  // Horizon, body and start.
   PlanProblem& plan = result->plan;
   plan.model = result->model.get();
   plan.environment = result->environment.get();
@@ -125,13 +170,9 @@ StatusOr<std::unique_ptr<ScenePlan>> BuildScenePlan(const Scene& scene, const Bo
   plan.gravity = scene.gravity;
   const Eigen::Vector3d extent = body.mesh.rest.rowwise().maxCoeff() - body.mesh.rest.rowwise().minCoeff();
   plan.body_size = extent.norm();
-  plan.initial = Eigen::VectorXd::Zero(m.dof());
-  plan.initial.segment<3>(m.layout().c()) = scene.initial.translation;
-  plan.initial.segment<3>(m.layout().w()) = scene.initial.rotation;
-  if (scene.initial.on_ground) {
-    CHECK(world.ground) << "the scene loader requires a ground for initial.on_ground";
-    plan.initial = RestOnGround(m, plan.initial, *world.ground, scene.initial.ground_gap);
-  }
+  plan.initial = StartConfiguration(scene, m);
+
+  // Contact candidates (the boundary vertices) and the surface for self-collision.
   if (plan.environment != nullptr || scene.weights.self_collision > 0) {
     StatusOr<SurfacePatches> patches = ExtractSurfacePatches(body.mesh);
     if (!patches.ok()) return patches.status();
@@ -140,15 +181,9 @@ StatusOr<std::unique_ptr<ScenePlan>> BuildScenePlan(const Scene& scene, const Bo
   }
   if (const std::string warning = StartPenetrationWarning(scene, plan); !warning.empty())
     LOG(WARNING) << warning;
-  if (const StoredCubature* kinetic = FindCubature(body, "kinetic")) {
-    plan.eom.kinetic_vertices.assign(kinetic->indices.data(),
-                                     kinetic->indices.data() + kinetic->indices.size());
-    plan.eom.kinetic_weights = kinetic->weights;
-  } else {
-    plan.eom.kinetic_vertices.resize(m.num_vertices());
-    std::iota(plan.eom.kinetic_vertices.begin(), plan.eom.kinetic_vertices.end(), 0);
-    plan.eom.kinetic_weights = Eigen::VectorXd::Ones(m.num_vertices());
-  }
+
+  // The objective's weights, task and controller.
+  SetKineticCubature(body, m, &plan.eom);
   plan.eom.eom = scene.weights.eom;
   plan.eom.dmp = scene.weights.dmp;
   const double acceleration =
@@ -166,21 +201,8 @@ StatusOr<std::unique_ptr<ScenePlan>> BuildScenePlan(const Scene& scene, const Bo
   plan.dmp.t_end = plan.t_end();
   plan.planar_normal = scene.planar_normal;
   if (world.fluid) {
-    StatusOr<SurfacePatches> patches = ExtractSurfacePatches(body.mesh);
-    if (!patches.ok()) return patches.status();
-    FluidDragOptions drag;
-    drag.density = world.fluid->density;
-    drag.fluid_velocity = world.fluid->velocity;
-    StatusOr<FluidDrag> full =
-        FluidDrag::Create(m, patches.value().triangles,
-                          Eigen::VectorXd::Ones(patches.value().num_patches()), drag, plan.time_step);
-    if (!full.ok()) return full.status();
-    StatusOr<SceneDrag> fluid =
-        BuildSceneDrag(full.value(), body.mesh.rest, body.modes, body.eigenvalues, drag_options);
-    if (!fluid.ok()) return fluid.status();
-    result->drag = std::make_unique<FluidDrag>(std::move(fluid.value().drag));
-    result->drag_cubature = std::move(fluid.value().trained);
-    plan.external_force = result->drag.get();
+    if (Status drag = AddFluidDrag(scene, body, drag_options, result.get()); !drag.ok())
+      return drag;
   }
   std::string why;
   if (!plan.IsValid(&why)) return Status::Error(why);
