@@ -100,7 +100,223 @@ struct Renderer::Impl {
   float* body_vertices = nullptr;  // Embree's vertex buffer of the body, 3 floats per vertex.
   RenderWorld world;
   RenderOptions options;
+
+  // The body's Embree geometry moved to `positions`, the scene recommitted.
+  Status RefitBody(const Eigen::Matrix3Xd& positions, const Eigen::Matrix3Xd& normals) {
+    if (positions.cols() != world.num_body_vertices)
+      return Status::Error("Render: " + std::to_string(positions.cols()) +
+                           " body positions for a body of " +
+                           std::to_string(world.num_body_vertices) + " vertices");
+    if (!positions.allFinite()) return Status::Error("Render: a body position is not finite");
+    if (normals.cols() != 0 && normals.cols() != positions.cols())
+      return Status::Error("Render: " + std::to_string(normals.cols()) + " normals for " +
+                           std::to_string(positions.cols()) + " body positions");
+    Eigen::Map<Eigen::Matrix3Xf>(body_vertices, 3, positions.cols()) = positions.cast<float>();
+    rtcUpdateGeometryBuffer(body.get(), RTC_BUFFER_TYPE_VERTEX, 0);
+    rtcCommitGeometry(body.get());
+    rtcCommitScene(scene.get());
+    return device.FirstError();
+  }
 };
+
+namespace {
+
+// What stays fixed over one frame's pixels: the view, the light and the ground's frame.
+struct FrameSetup {
+  FrameSetup(const Camera& camera, const RenderWorld& world, const RenderOptions& options)
+      : view(camera, options.width, options.height),
+        forward((camera.target - camera.eye).normalized()),
+        right(forward.cross(camera.up).normalized()),
+        up(world.ground ? world.ground->normal.normalized() : camera.up.normalized()),
+        // The light: above, to the left of and behind the camera, so shadows fall back and right.
+        light((up + 0.6 * (-right) + 0.5 * (-forward)).normalized()),
+        light_a(light.cross(forward).normalized()),
+        light_b(light.cross(light_a)),
+        light_radius(std::tan(0.5 * options.light_size_deg * kPi / 180.0)),
+        view_distance((camera.target - camera.eye).norm()),
+        epsilon(static_cast<float>(1e-4 * view_distance)),
+        ground_height(world.ground ? world.ground->height / world.ground->normal.norm() : 0),
+        ground_e1(up.unitOrthogonal()),
+        ground_e2(up.cross(ground_e1)),
+        grid_line(0.04 * world.grid_spacing) {}
+
+  CameraView view;
+  Eigen::Vector3d forward, right, up;
+  Eigen::Vector3d light, light_a, light_b;  // Unit direction to the light and its disc's axes.
+  double light_radius;
+  double view_distance;
+  float epsilon;  // Ray offset off a surface, m.
+  double ground_height;
+  Eigen::Vector3d ground_e1, ground_e2;
+  double grid_line;  // Grid line width, m.
+};
+
+// One frame's per-pixel buffers.
+struct FrameBuffers {
+  FrameBuffers(int width, int height)
+      : width(width),
+        height(height),
+        samples(static_cast<size_t>(width) * height),
+        surfaces(samples.size(), Surface::kSky),
+        lit(samples.size(), 1.0f),
+        frame(width, height) {}
+
+  int width, height;
+  std::vector<PixelSample> samples;
+  // What the shadow filter reads of the neighbours, packed apart from the samples.
+  std::vector<Surface> surfaces;
+  std::vector<float> lit;  // 1 where the pixel's shadow ray reached the light.
+  Framebuffer frame;
+};
+
+// The primary ray of a pixel (Embree for the body and obstacles, the ground analytically),
+// its shading terms and one shadow ray toward a stratified point of the light.
+struct PixelShader {
+  RTCScene scene;
+  unsigned body_id;
+  const RenderWorld& world;
+  bool shadows;
+  const Camera& camera;
+  const FrameSetup& setup;
+  const Eigen::Matrix3Xd& normals;
+  const RTCBounds& bounds;
+  FrameBuffers* buffers;
+
+  void Shade(int x, int y) const {
+    const size_t pixel = static_cast<size_t>(y) * buffers->width + x;
+    const Eigen::Vector3d d = setup.view.RayDirection(x + 0.5, y + 0.5);
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRayHit rh;
+    rh.ray.org_x = static_cast<float>(camera.eye.x());
+    rh.ray.org_y = static_cast<float>(camera.eye.y());
+    rh.ray.org_z = static_cast<float>(camera.eye.z());
+    rh.ray.dir_x = static_cast<float>(d.x());
+    rh.ray.dir_y = static_cast<float>(d.y());
+    rh.ray.dir_z = static_cast<float>(d.z());
+    rh.ray.tnear = 0;
+    rh.ray.tfar = kInf;
+    rh.ray.mask = ~0u;
+    rh.ray.flags = 0;
+    rh.ray.time = 0;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    if (RayMeetsBox(camera.eye, d, bounds)) rtcIntersect1(scene, &context, &rh);
+    double t = rh.hit.geomID != RTC_INVALID_GEOMETRY_ID ? rh.ray.tfar : kInf;
+    PixelSample& s = buffers->samples[pixel];
+    Eigen::Vector3d n;
+    const Eigen::Vector3d& up = setup.up;
+    const double dn = d.dot(up);
+    const double t_ground =
+        world.ground && dn < 0 ? (setup.ground_height - camera.eye.dot(up)) / dn : -1;
+    if (t_ground > 0 && t_ground < t) {
+      t = t_ground;
+      s.surface = Surface::kGround;
+      n = up;
+      ShadeGround(camera.eye + t * d, t, dn, &s);
+    } else if (t < kInf) {
+      if (rh.hit.geomID == body_id) {
+        s.surface = Surface::kBody;
+        s.albedo = kBodyAlbedo;
+        if (normals.cols() == 0) {
+          n = Eigen::Vector3d(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
+        } else {
+          const Eigen::Vector3i tri = world.body_triangles.col(rh.hit.primID);
+          n = (1 - rh.hit.u - rh.hit.v) * normals.col(tri[0]) + rh.hit.u * normals.col(tri[1]) +
+              rh.hit.v * normals.col(tri[2]);
+        }
+      } else {
+        s.surface = Surface::kObstacle;
+        s.albedo = kObstacleAlbedo;
+        n = Eigen::Vector3d(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
+      }
+      if (n.norm() > 0) n.normalize();
+      if (n.dot(d) > 0) n = -n;  // Two-sided: the side the camera sees.
+    } else {
+      s.surface = Surface::kSky;
+      buffers->frame.color[pixel] = SkyColor(d, up);
+      return;
+    }
+    buffers->surfaces[pixel] = s.surface;
+    buffers->frame.depth[pixel] = static_cast<float>(t * d.dot(setup.forward));
+    s.ambient = kAmbient * static_cast<float>(0.75 + 0.25 * n.dot(up));
+    const double cosine = n.dot(setup.light);
+    s.direct = kSun * static_cast<float>(std::max(0.0, cosine));
+    if (!shadows || cosine <= 0) return;
+    if (Occluded(x, y, camera.eye + t * d, n)) buffers->lit[pixel] = 0;
+  }
+
+  // The ground's albedo (anti-aliased grid lines) and haze at point p, ray length t.
+  void ShadeGround(const Eigen::Vector3d& p, double t, double dn, PixelSample* s) const {
+    const double spacing = world.grid_spacing;
+    const double footprint = t * setup.view.pixel_angle() / std::max(-dn, 0.1);
+    const float ca = GridLineCoverage(p.dot(setup.ground_e1), spacing, setup.grid_line, footprint);
+    const float cb = GridLineCoverage(p.dot(setup.ground_e2), spacing, setup.grid_line, footprint);
+    const float line = 1 - (1 - ca) * (1 - cb);
+    s->albedo = (1 - line) * kGroundAlbedo + line * kGridAlbedo;
+    // Haze 1 − exp(−(t / 6D)²); below 0.05 the first-order term is exact to 2e-6.
+    const double haze = t / (6 * setup.view_distance);
+    const double h2 = haze * haze;
+    s->fog = static_cast<float>(h2 < 0.05 ? h2 : 1 - std::exp(-h2));
+  }
+
+  // Whether the shadow ray from `point` (normal n) toward pixel (x, y)'s point of the light
+  // disc — a 3 × 3 stratification by pixel position — meets anything.
+  bool Occluded(int x, int y, const Eigen::Vector3d& point, const Eigen::Vector3d& n) const {
+    const double sa = ((x % 3) - 1) * (2.0 / 3.0), sb = ((y % 3) - 1) * (2.0 / 3.0);
+    const Eigen::Vector3d l =
+        (setup.light + setup.light_radius * (sa * setup.light_a + sb * setup.light_b))
+            .normalized();
+    const Eigen::Vector3d o = point + double(setup.epsilon) * n;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRay ray;
+    ray.org_x = static_cast<float>(o.x());
+    ray.org_y = static_cast<float>(o.y());
+    ray.org_z = static_cast<float>(o.z());
+    ray.dir_x = static_cast<float>(l.x());
+    ray.dir_y = static_cast<float>(l.y());
+    ray.dir_z = static_cast<float>(l.z());
+    ray.tnear = setup.epsilon;
+    ray.tfar = kInf;
+    ray.mask = ~0u;
+    ray.flags = 0;
+    ray.time = 0;
+    if (RayMeetsBox(o, l, bounds)) rtcOccluded1(scene, &context, &ray);
+    return ray.tfar < 0;  // Embree sets tfar = −∞ on a hit.
+  }
+};
+
+// The shadow filter — the mean lit fraction over the 3 × 3 neighbours on the same surface —
+// and the pixel colours with haze.
+void ComposeWithSoftShadows(bool shadows, FrameBuffers* buffers) {
+  const int width = buffers->width, height = buffers->height;
+  tbb::parallel_for(0, height, [&](int y) {
+    for (int x = 0; x < width; ++x) {
+      const PixelSample& s = buffers->samples[static_cast<size_t>(y) * width + x];
+      if (s.surface == Surface::kSky) continue;
+      float fraction_lit = 1;
+      if (shadows && s.direct > 0) {  // Only a lit face has a shadow to filter.
+        float sum = 0;
+        int count = 0;
+        for (int yy = std::max(0, y - 1); yy <= std::min(height - 1, y + 1); ++yy) {
+          for (int xx = std::max(0, x - 1); xx <= std::min(width - 1, x + 1); ++xx) {
+            const size_t k = static_cast<size_t>(yy) * width + xx;
+            if (buffers->surfaces[k] != s.surface) continue;
+            sum += buffers->lit[k];
+            ++count;
+          }
+        }
+        fraction_lit = sum / count;
+      }
+      const Eigen::Vector3f color = s.albedo * (s.ambient + s.direct * fraction_lit);
+      buffers->frame.color[static_cast<size_t>(y) * width + x] =
+          (1 - s.fog) * color + s.fog * kHorizon;
+    }
+  });
+}
+
+}  // namespace
 
 Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Renderer::~Renderer() = default;
@@ -167,166 +383,26 @@ StatusOr<std::unique_ptr<Renderer>> Renderer::Create(RenderWorld world,
 
 StatusOr<RgbImage> Renderer::Render(const Camera& camera, const Eigen::Matrix3Xd& positions,
                                     const Eigen::Matrix3Xd& normals, const FrameOverlay& overlay) {
-  const RenderWorld& world = impl_->world;
-  const RenderOptions& options = impl_->options;
   std::string why;
   if (!camera.IsValid(&why)) return Status::Error("Camera: " + why);
-  if (positions.cols() != world.num_body_vertices)
-    return Status::Error("Render: " + std::to_string(positions.cols()) +
-                         " body positions for a body of " +
-                         std::to_string(world.num_body_vertices) + " vertices");
-  if (!positions.allFinite()) return Status::Error("Render: a body position is not finite");
-  if (normals.cols() != 0 && normals.cols() != positions.cols())
-    return Status::Error("Render: " + std::to_string(normals.cols()) + " normals for " +
-                         std::to_string(positions.cols()) + " body positions");
-
-  Eigen::Map<Eigen::Matrix3Xf>(impl_->body_vertices, 3, positions.cols()) =
-      positions.cast<float>();
-  RTCScene scene = impl_->scene.get();
-  rtcUpdateGeometryBuffer(impl_->body.get(), RTC_BUFFER_TYPE_VERTEX, 0);
-  rtcCommitGeometry(impl_->body.get());
-  rtcCommitScene(scene);
-  if (Status error = impl_->device.FirstError(); !error.ok()) return error;
+  if (Status refit = impl_->RefitBody(positions, normals); !refit.ok()) return refit;
   RTCBounds bounds;
-  rtcGetSceneBounds(scene, &bounds);
+  rtcGetSceneBounds(impl_->scene.get(), &bounds);
 
-  const int width = options.width, height = options.height;
-  const CameraView view(camera, width, height);
-  const Eigen::Vector3d forward = (camera.target - camera.eye).normalized();
-  const Eigen::Vector3d right = forward.cross(camera.up).normalized();
-  const Eigen::Vector3d up =
-      world.ground ? world.ground->normal.normalized() : camera.up.normalized();
-  // The light: above, to the left of and behind the camera, so shadows fall back and right.
-  const Eigen::Vector3d light = (up + 0.6 * (-right) + 0.5 * (-forward)).normalized();
-  const Eigen::Vector3d light_a = light.cross(forward).normalized();
-  const Eigen::Vector3d light_b = light.cross(light_a);
-  const double light_radius = std::tan(0.5 * options.light_size_deg * kPi / 180.0);
-  const double view_distance = (camera.target - camera.eye).norm();
-  const float epsilon = static_cast<float>(1e-4 * view_distance);
-  const double ground_height = world.ground ? world.ground->height / world.ground->normal.norm() : 0;
-  const Eigen::Vector3d ground_e1 = up.unitOrthogonal();
-  const Eigen::Vector3d ground_e2 = up.cross(ground_e1);
-  const double grid_line = 0.04 * world.grid_spacing;
-
-  std::vector<PixelSample> samples(static_cast<size_t>(width) * height);
-  // What the shadow filter reads of the neighbours, packed apart from the samples.
-  std::vector<Surface> surfaces(samples.size(), Surface::kSky);
-  std::vector<float> lit(samples.size(), 1.0f);
-  Framebuffer frame(width, height);
-  const auto shade = [&](int x, int y) {
-    const Eigen::Vector3d d = view.RayDirection(x + 0.5, y + 0.5);
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    RTCRayHit rh;
-    rh.ray.org_x = static_cast<float>(camera.eye.x());
-    rh.ray.org_y = static_cast<float>(camera.eye.y());
-    rh.ray.org_z = static_cast<float>(camera.eye.z());
-    rh.ray.dir_x = static_cast<float>(d.x());
-    rh.ray.dir_y = static_cast<float>(d.y());
-    rh.ray.dir_z = static_cast<float>(d.z());
-    rh.ray.tnear = 0;
-    rh.ray.tfar = kInf;
-    rh.ray.mask = ~0u;
-    rh.ray.flags = 0;
-    rh.ray.time = 0;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    if (RayMeetsBox(camera.eye, d, bounds)) rtcIntersect1(scene, &context, &rh);
-    double t = rh.hit.geomID != RTC_INVALID_GEOMETRY_ID ? rh.ray.tfar : kInf;
-    PixelSample& s = samples[static_cast<size_t>(y) * width + x];
-    Eigen::Vector3d n;
-    const double dn = d.dot(up);
-    const double t_ground = world.ground && dn < 0 ? (ground_height - camera.eye.dot(up)) / dn : -1;
-    if (t_ground > 0 && t_ground < t) {
-      t = t_ground;
-      s.surface = Surface::kGround;
-      n = up;
-      const Eigen::Vector3d p = camera.eye + t * d;
-      const double footprint = t * view.pixel_angle() / std::max(-dn, 0.1);
-      const float ca = GridLineCoverage(p.dot(ground_e1), world.grid_spacing, grid_line, footprint);
-      const float cb = GridLineCoverage(p.dot(ground_e2), world.grid_spacing, grid_line, footprint);
-      const float line = 1 - (1 - ca) * (1 - cb);
-      s.albedo = (1 - line) * kGroundAlbedo + line * kGridAlbedo;
-      // Haze 1 − exp(−(t / 6D)²); below 0.05 the first-order term is exact to 2e-6.
-      const double haze = t / (6 * view_distance);
-      const double h2 = haze * haze;
-      s.fog = static_cast<float>(h2 < 0.05 ? h2 : 1 - std::exp(-h2));
-    } else if (t < kInf) {
-      if (rh.hit.geomID == impl_->body_id) {
-        s.surface = Surface::kBody;
-        s.albedo = kBodyAlbedo;
-        if (normals.cols() == 0) {
-          n = Eigen::Vector3d(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
-        } else {
-          const Eigen::Vector3i tri = world.body_triangles.col(rh.hit.primID);
-          n = (1 - rh.hit.u - rh.hit.v) * normals.col(tri[0]) + rh.hit.u * normals.col(tri[1]) +
-              rh.hit.v * normals.col(tri[2]);
-        }
-      } else {
-        s.surface = Surface::kObstacle;
-        s.albedo = kObstacleAlbedo;
-        n = Eigen::Vector3d(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
-      }
-      if (n.norm() > 0) n.normalize();
-      if (n.dot(d) > 0) n = -n;  // Two-sided: the side the camera sees.
-    } else {
-      s.surface = Surface::kSky;
-      frame.color[static_cast<size_t>(y) * width + x] = SkyColor(d, up);
-      return;
-    }
-    surfaces[static_cast<size_t>(y) * width + x] = s.surface;
-    frame.depth[static_cast<size_t>(y) * width + x] = static_cast<float>(t * d.dot(forward));
-    s.ambient = kAmbient * static_cast<float>(0.75 + 0.25 * n.dot(up));
-    const double cosine = n.dot(light);
-    s.direct = kSun * static_cast<float>(std::max(0.0, cosine));
-    if (!options.shadows || cosine <= 0) return;
-    // A 3 × 3 stratified point of the light disc, by pixel position.
-    const double sa = ((x % 3) - 1) * (2.0 / 3.0), sb = ((y % 3) - 1) * (2.0 / 3.0);
-    const Eigen::Vector3d l = (light + light_radius * (sa * light_a + sb * light_b)).normalized();
-    const Eigen::Vector3d o = camera.eye + t * d + double(epsilon) * n;
-    RTCRay ray;
-    ray.org_x = static_cast<float>(o.x());
-    ray.org_y = static_cast<float>(o.y());
-    ray.org_z = static_cast<float>(o.z());
-    ray.dir_x = static_cast<float>(l.x());
-    ray.dir_y = static_cast<float>(l.y());
-    ray.dir_z = static_cast<float>(l.z());
-    ray.tnear = epsilon;
-    ray.tfar = kInf;
-    ray.mask = ~0u;
-    ray.flags = 0;
-    ray.time = 0;
-    if (RayMeetsBox(o, l, bounds)) rtcOccluded1(scene, &context, &ray);
-    if (ray.tfar < 0) lit[static_cast<size_t>(y) * width + x] = 0;  // Embree: tfar = −∞ on a hit.
-  };
+  const int width = impl_->options.width, height = impl_->options.height;
+  const FrameSetup setup(camera, impl_->world, impl_->options);
+  FrameBuffers buffers(width, height);
+  const PixelShader shader{impl_->scene.get(), impl_->body_id, impl_->world,
+                           impl_->options.shadows, camera, setup, normals, bounds, &buffers};
   tbb::parallel_for(tbb::blocked_range2d<int>(0, height, 16, 0, width, 16),
                     [&](const tbb::blocked_range2d<int>& tile) {
                       for (int y = tile.rows().begin(); y < tile.rows().end(); ++y)
-                        for (int x = tile.cols().begin(); x < tile.cols().end(); ++x) shade(x, y);
+                        for (int x = tile.cols().begin(); x < tile.cols().end(); ++x)
+                          shader.Shade(x, y);
                     });
-  // The shadow filter: the mean lit fraction over the 3 × 3 neighbours on the same surface.
-  tbb::parallel_for(0, height, [&](int y) {
-    for (int x = 0; x < width; ++x) {
-      const PixelSample& s = samples[static_cast<size_t>(y) * width + x];
-      if (s.surface == Surface::kSky) continue;
-      float fraction_lit = 1;
-      if (options.shadows && s.direct > 0) {  // Only a lit face has a shadow to filter.
-        float sum = 0;
-        int count = 0;
-        for (int yy = std::max(0, y - 1); yy <= std::min(height - 1, y + 1); ++yy) {
-          for (int xx = std::max(0, x - 1); xx <= std::min(width - 1, x + 1); ++xx) {
-            const size_t k = static_cast<size_t>(yy) * width + xx;
-            if (surfaces[k] != s.surface) continue;
-            sum += lit[k];
-            ++count;
-          }
-        }
-        fraction_lit = sum / count;
-      }
-      const Eigen::Vector3f color = s.albedo * (s.ambient + s.direct * fraction_lit);
-      frame.color[static_cast<size_t>(y) * width + x] = (1 - s.fog) * color + s.fog * kHorizon;
-    }
-  });
+  ComposeWithSoftShadows(impl_->options.shadows, &buffers);
+  Framebuffer& frame = buffers.frame;
+  const CameraView& view = setup.view;
 
   LineStyle path_style;
   DrawPolyline(view, overlay.path, path_style, &frame);
