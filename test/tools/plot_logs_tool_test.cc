@@ -1,13 +1,12 @@
 // deformplan_plot_logs on two hand-written log.csv files, as a user runs it.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
+
+#include "test/testing/tool_runner.h"
 
 namespace deformplan {
 namespace {
@@ -16,17 +15,11 @@ namespace fs = std::filesystem;
 
 const char kPlot[] = DEFORMPLAN_BINARY_DIR "/tools/deformplan_plot_logs";
 
-std::string ReadFile(const fs::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  std::ostringstream bytes;
-  bytes << file.rdbuf();
-  return bytes.str();
-}
-
-int RunPlot(const std::string& arguments, const fs::path& log) {
-  const int status =
-      std::system((std::string(kPlot) + " " + arguments + " >" + log.string() + " 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+// The tool's exit code; its stdout and stderr go to files in `dir`, `err` receives stderr.
+int RunPlot(const std::string& arguments, const fs::path& dir, std::string* err) {
+  const testing_util::ToolRun run = testing_util::RunTool(kPlot, arguments, dir);
+  *err = run.err;
+  return run.exit_code;
 }
 
 TEST(PlotLogsTool, DrawsOneLinePerRunAndRefusesOtherFiles) {
@@ -37,12 +30,13 @@ TEST(PlotLogsTool, DrawsOneLinePerRunAndRefusesOtherFiles) {
   std::ofstream(dir / "a.csv") << "iteration,total,eom,event\n0,100,1,\"\"\n"
                                   "1,10,1,\"tau changed; a, b\"\n2,1,0,\"\"\n";
   std::ofstream(dir / "b.csv") << "iteration,total,eom,event\n0,50,1,\"\"\n1,40,1,\"\"\n";
+  std::string err;
   ASSERT_EQ(RunPlot("--logs=" + (dir / "a.csv").string() + "," + (dir / "b.csv").string() +
-                    " --labels=static,random --out=" + (dir / "fig.svg").string(),
-                dir / "ok.log"),
+                        " --labels=static,random --out=" + (dir / "fig.svg").string(),
+                    dir, &err),
             0)
-      << ReadFile(dir / "ok.log");
-  const std::string svg = ReadFile(dir / "fig.svg");
+      << err;
+  const std::string svg = testing_util::ReadFile(dir / "fig.svg");
   EXPECT_NE(svg.find("static"), std::string::npos);
   EXPECT_NE(svg.find("random"), std::string::npos);
   size_t lines = 0;
@@ -52,14 +46,13 @@ TEST(PlotLogsTool, DrawsOneLinePerRunAndRefusesOtherFiles) {
 
   std::ofstream(dir / "bad.csv") << "frame,t,u0\n0,0,0\n";
   EXPECT_NE(RunPlot("--logs=" + (dir / "bad.csv").string() + " --out=" + (dir / "x.svg").string(),
-                dir / "bad.log"),
+                    dir, &err),
             0);
-  EXPECT_NE(ReadFile(dir / "bad.log").find("not a deformplan_optimize log.csv"), std::string::npos)
-      << ReadFile(dir / "bad.log");
+  EXPECT_NE(err.find("not a deformplan_optimize log.csv"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(dir / "x.svg"));
   EXPECT_NE(RunPlot("--logs=" + (dir / "a.csv").string() + " --labels=x,y --out=" +
-                    (dir / "y.svg").string(),
-                dir / "labels.log"),
+                        (dir / "y.svg").string(),
+                    dir, &err),
             0);
   fs::remove_all(dir);
 }
