@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "solvers/airborne_frames.h"
+
 namespace deformplan {
 
 nlohmann::ordered_json ReplaySummary(const ControllerReplay& replay, double time_step,
@@ -30,7 +32,10 @@ nlohmann::ordered_json ReplaySummary(const ControllerReplay& replay, double time
   json["real_time_factor"] = steps * time_step / seconds;
   json["travel"] = replay.travel;
   json["com_rise"] = replay.flight.com_rise;
-  if (has_environment) json["longest_flight_frames"] = replay.flight.longest_flight;
+  if (has_environment) {
+    json["longest_flight_frames"] = replay.flight.longest_flight;
+    json["airborne_frames"] = LongestAirborneRun(replay.flight.clearance);
+  }
   if (replay.plan) {
     const PlanComparison& plan = *replay.plan;
     json["plan"] = {{"com_gap", plan.com_gaps},

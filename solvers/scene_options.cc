@@ -51,6 +51,13 @@ HybridOptions HybridOptionsFromScene(const Scene& scene) {
   return options;
 }
 
+SeededMultiStartOptions SeededMultiStartOptionsFromScene(const Scene& scene) {
+  SeededMultiStartOptions options;
+  options.starts = scene.solver.starts;
+  options.probe_iterations = scene.solver.start_iterations;
+  return options;
+}
+
 LbfgsBaselineOptions LbfgsOptionsFromScene(const Scene& scene) {
   LbfgsBaselineOptions options;
   options.lbfgs.function_tolerance = scene.solver.function_tolerance;

@@ -11,6 +11,7 @@
 #include "core/scene/scene.h"
 #include "solvers/hybrid_optimizer.h"
 #include "solvers/lbfgs_baseline.h"
+#include "solvers/seeded_multistart.h"
 
 namespace deformplan {
 
@@ -22,6 +23,8 @@ PrecomputeOptions PrecomputeOptionsFromScene(const BodySettings& body);
 
 // solver.* and controller.*: iterations, tolerances, threads and the period multi-start.
 HybridOptions HybridOptionsFromScene(const Scene& scene);
+// solver.starts and solver.start_iterations.
+SeededMultiStartOptions SeededMultiStartOptionsFromScene(const Scene& scene);
 // solver.*: the L-BFGS baseline's tolerances and threads (its iteration budget is not a key).
 LbfgsBaselineOptions LbfgsOptionsFromScene(const Scene& scene);
 

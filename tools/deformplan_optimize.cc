@@ -37,6 +37,7 @@
 #include "core/scene/finite_json.h"
 #include "core/scene/scene.h"
 #include "core/scene/scene_schema.h"
+#include "solvers/airborne_frames.h"
 #include "solvers/contact_forces_csv.h"
 #include "solvers/controller_json.h"
 #include "solvers/controller_replay.h"
@@ -61,13 +62,14 @@
 DEFINE_string(scene, "", "Scene file (JSON); see --helpscene.");
 DEFINE_string(out, "", "Output folder (created if missing).");
 DEFINE_bool(helpscene, false, "Print every scene key with its type, default, range and doc.");
-// The five flags below override a scene key when given; the schema checks their values.
+// The six flags below override a scene key when given; the schema checks their values.
 DEFINE_string(solver, "", "Overrides solver.method: hybrid or lbfgs (the L-BFGS baseline).");
 DEFINE_int32(outer_iterations, 0, "Overrides solver.outer_iterations.");
 DEFINE_int32(lm_iterations, 0, "Overrides solver.lm_iterations.");
 DEFINE_int32(threads, 0, "Overrides solver.threads (0 = all cores).");
 DEFINE_int32(seed, 0, "Overrides initial.seed (the random start and the DMP's initial alpha, "
                       "beta).");
+DEFINE_int32(starts, 0, "Overrides solver.starts (the seeded multi-start's number of runs).");
 DEFINE_double(relative_tolerance, 1e-4,
               "Stop when the cost falls by less than this fraction over --patience iterations.");
 DEFINE_int32(patience, 5, "Outer iterations over which --relative_tolerance is measured.");
@@ -102,6 +104,7 @@ std::vector<SceneOverride> FlagOverrides() {
   add("lm_iterations", "solver.lm_iterations", std::to_string(FLAGS_lm_iterations));
   add("threads", "solver.threads", std::to_string(FLAGS_threads));
   add("seed", "initial.seed", std::to_string(FLAGS_seed));
+  add("starts", "solver.starts", std::to_string(FLAGS_starts));
   return overrides;
 }
 
@@ -230,8 +233,11 @@ nlohmann::ordered_json SummaryJson(const ScenePlan& scene_plan, const Body& body
   json["rigid_residual_ratio"] = metrics.rigid_residual_ratio;
   json["max_cone_violation"] = metrics.max_cone_violation;
   json["com_rise"] = metrics.com_rise;
+  // Attribution of a rise, as start_travel is of a travel: a start that already jumps.
+  json["start_com_rise"] = ComputeFlightMetrics(plan, start).com_rise;
   if (plan.environment != nullptr) {
     json["longest_flight_frames"] = metrics.longest_flight;
+    json["airborne_frames"] = LongestAirborneRun(metrics.clearance);
     json["max_loaded_contact_distance"] = metrics.max_loaded_contact_distance;
     json["hover_frames"] = metrics.hover_frames;
   }
@@ -261,6 +267,7 @@ struct RunInputs {
   Scene scene;
   bool lbfgs = false;  // The L-BFGS baseline instead of the hybrid optimizer.
   HybridOptions hybrid;
+  SeededMultiStartOptions multistart;
   LbfgsBaselineOptions lbfgs_options;
   std::unique_ptr<ScenePlanInputs> loaded;  // The body and the plan.
   const ScenePlan* scene_plan = nullptr;     // loaded->scene_plan.
@@ -290,8 +297,10 @@ StatusOr<std::unique_ptr<RunInputs>> LoadInputs() {
   in->lbfgs = in->scene.solver.method == SolverMethod::kLbfgs;
   in->hybrid = HybridOptionsFor(in->scene);
   in->lbfgs_options = LbfgsOptionsFor(in->scene);
+  in->multistart = SeededMultiStartOptionsFromScene(in->scene);
   std::string why;
-  if (!(in->lbfgs ? in->lbfgs_options.IsValid(&why) : in->hybrid.IsValid(&why)))
+  if (!(in->lbfgs ? in->lbfgs_options.IsValid(&why)
+                  : in->hybrid.IsValid(&why) && in->multistart.IsValid(&why)))
     return Status::Error(why);
 
   std::printf("deformplan_optimize: scene %s\n", FLAGS_scene.c_str());
@@ -311,8 +320,10 @@ StatusOr<std::unique_ptr<RunInputs>> LoadInputs() {
   return in;
 }
 
-// Runs the chosen optimizer with one progress line per iteration.
-StatusOr<std::pair<RunStatus, PlanResult>> Optimize(const RunInputs& in) {
+// Runs the chosen optimizer with one progress line per iteration. With solver.starts > 1 the
+// kept start replaces in->start (start.csv and start_travel are that start's).
+StatusOr<std::pair<RunStatus, PlanResult>> Optimize(RunInputs* inputs) {
+  RunInputs& in = *inputs;
   const PlanProblem& plan = in.scene_plan->plan;
   const int threads = in.lbfgs ? in.lbfgs_options.num_threads : in.hybrid.lm.num_threads;
   // The thread count bounds TBB too (the frame cache, contact sets), not only Ceres.
@@ -328,10 +339,32 @@ StatusOr<std::pair<RunStatus, PlanResult>> Optimize(const RunInputs& in) {
     RunStatus status = StatusOf(run.value());
     return std::make_pair(std::move(status), PlanResult(std::move(run).value()));
   }
-  StatusOr<HybridResult> run = RunHybridOptimizer(plan, in.hybrid, in.start, progress);
+  // Every start is the scene's guess drawn with its seed, or --initial_trajectory for all.
+  const SeededStart make_start = [&](std::uint32_t seed) -> StatusOr<Trajectory> {
+    if (!FLAGS_initial_trajectory.empty()) return in.start;
+    InitialPose initial = in.scene.initial;
+    initial.seed = seed;
+    return SceneGuess(initial, plan);
+  };
+  StatusOr<SeededMultiStartResult> run = RunSeededMultiStart(
+      plan, in.hybrid, in.multistart, in.scene.initial.seed, make_start, progress);
   if (!run.ok()) return run.status();
-  RunStatus status = StatusOf(run.value());
-  return std::make_pair(std::move(status), PlanResult(std::move(run).value()));
+  if (in.multistart.starts > 1) {
+    std::printf("multi-start: kept start %d of %d (seed %u); costs after %d iterations:",
+                run.value().kept, in.multistart.starts,
+                in.scene.initial.seed + static_cast<std::uint32_t>(run.value().kept),
+                in.multistart.probe_iterations);
+    for (double cost : run.value().probe_costs) std::printf(" %.4g", cost);
+    std::printf("\n");
+  }
+  in.start = std::move(run.value().start);
+  RunStatus status = StatusOf(run.value().result);
+  if (in.multistart.starts > 1)
+    status.details["multistart"] = {{"starts", in.multistart.starts},
+                                    {"start_iterations", in.multistart.probe_iterations},
+                                    {"kept", run.value().kept},
+                                    {"probe_costs", run.value().probe_costs}};
+  return std::make_pair(std::move(status), PlanResult(std::move(run.value().result)));
 }
 
 // --replay: the controller driven open loop from p_0, compared with the plan.
@@ -419,12 +452,12 @@ int Run() {
   }
   StatusOr<std::unique_ptr<RunInputs>> inputs = LoadInputs();
   if (!inputs.ok()) return Fail(inputs.status().message());
-  const RunInputs& in = *inputs.value();
+  RunInputs& in = *inputs.value();
   const PlanProblem& plan = in.scene_plan->plan;
 
   // Only the hybrid optimizer asks for the stop; the L-BFGS baseline keeps SIGTERM's default.
   if (!in.lbfgs) std::signal(SIGTERM, RequestStop);
-  StatusOr<std::pair<RunStatus, PlanResult>> optimized = Optimize(in);
+  StatusOr<std::pair<RunStatus, PlanResult>> optimized = Optimize(&in);
   if (!optimized.ok()) return Fail(optimized.status().message());
   const auto& [run_status, result] = optimized.value();
   const PlanMetrics metrics = ComputePlanMetrics(plan, result.frames, result.state);

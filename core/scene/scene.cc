@@ -278,6 +278,8 @@ class SceneBuilder {
     solver->threads = s["threads"].get<int>();
     solver->continuation_factor = s["continuation_factor"].get<double>();
     solver->continuation_iterations = s["continuation_iterations"].get<int>();
+    solver->starts = s["starts"].get<int>();
+    solver->start_iterations = s["start_iterations"].get<int>();
   }
 
   const Json& doc_;
@@ -488,7 +490,9 @@ std::string SceneToJson(const Scene& s) {
                    {"gradient_tolerance", s.solver.gradient_tolerance},
                    {"threads", s.solver.threads},
                    {"continuation_factor", s.solver.continuation_factor},
-                   {"continuation_iterations", s.solver.continuation_iterations}};
+                   {"continuation_iterations", s.solver.continuation_iterations},
+                   {"starts", s.solver.starts},
+                   {"start_iterations", s.solver.start_iterations}};
   doc["weights"] = {{"eom", s.weights.eom},
                     {"dmp", s.weights.dmp},
                     {"env", s.weights.env},

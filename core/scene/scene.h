@@ -194,6 +194,10 @@ struct SolverSettings {
   // outer iterations ramp λ_EOM geometrically from continuation_factor · λ_EOM.
   double continuation_factor;
   int continuation_iterations;
+  // Seeded multi-start (solvers/seeded_multistart.h): `starts` runs of start_iterations outer
+  // iterations with seeds initial.seed + k; the lowest cost is continued (starts 1: off).
+  int starts;
+  int start_iterations;
 };
 
 struct PhysicsWeights {

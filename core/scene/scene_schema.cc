@@ -237,6 +237,12 @@ const std::vector<SchemaEntry>& Table() {
        "Hybrid: length of the lambda_EOM ramp in outer iterations (0: off). A body at rest in "
        "a fluid has no drag gradient toward thrust; with the physics relaxed the task first "
        "pulls it along, and the returning lambda_EOM makes it swim instead."},
+      {"solver.starts", T::kInteger, "1", Closed(1, 64), nullptr, "",
+       "Hybrid: seeded multi-start. K runs with seeds initial.seed + k (the DMP's initial "
+       "alpha, beta and the random start) each run solver.start_iterations outer iterations; "
+       "the lowest total cost is continued for the rest (1: one run)."},
+      {"solver.start_iterations", T::kInteger, "5", Closed(1, 1000), nullptr, "",
+       "Hybrid: outer iterations of each start of solver.starts before the best is kept."},
 
       {"weights", T::kObject, nullptr, Any(), nullptr, "", "Weights of the physics terms."},
       {"weights.eom", T::kNumber, "1", OpenClosed(0, 1e8), nullptr, "", "lambda_EOM, physics violation."},

@@ -51,7 +51,8 @@ constexpr char kFullScene[] = R"({
                  "fit_start": true},
   "solver": {"method": "lbfgs", "outer_iterations": 50, "lm_iterations": 5,
              "function_tolerance": 1e-6, "gradient_tolerance": 1e-9, "threads": 2,
-             "continuation_factor": 0.01, "continuation_iterations": 20},
+             "continuation_factor": 0.01, "continuation_iterations": 20,
+             "starts": 4, "start_iterations": 3},
   "weights": {"eom": 2, "dmp": 0.5, "env": 3, "shuffle": 4, "collision": 5, "self_collision": 6},
   "regularizers": {"modal_amplitude": 0.25, "modal_velocity": 1e-3},
   "contact": {"distance_threshold": 0.02, "force_ratio": 0.05, "collision_margin": 0.003},
@@ -151,6 +152,8 @@ TEST(Scene, FullSceneRoundTrips) {
   EXPECT_EQ(b.task.tolerance, 0.05);
   EXPECT_EQ(b.solver.continuation_factor, 0.01);
   EXPECT_EQ(b.solver.continuation_iterations, 20);
+  EXPECT_EQ(b.solver.starts, 4);
+  EXPECT_EQ(b.solver.start_iterations, 3);
 }
 
 struct BadScene {
@@ -241,6 +244,12 @@ std::vector<BadScene> BadScenes() {
       {"unknown regularizer",
        R"({"body": {)" + mesh + R"(}, "regularizers": {"control_smoothness": 1}})",
        {"'regularizers.control_smoothness'", "modal_amplitude, modal_velocity"}},
+      {"no start at all",
+       R"({"body": {)" + mesh + R"(}, "solver": {"starts": 0}})",
+       {"solver.starts = 0", "[1, 64]"}},
+      {"a start of no iterations",
+       R"({"body": {)" + mesh + R"(}, "solver": {"start_iterations": 0}})",
+       {"solver.start_iterations = 0", "[1, 1000]"}},
       {"size and scale", R"({"body": {)" + mesh + R"(, "size": 1, "scale": 2}})",
        {"body.size = 1", "body.scale = 2"}},
   };
@@ -260,7 +269,8 @@ TEST(Scene, EveryKindOfBadSceneNamesTheKeyAndValue) {
 TEST(Scene, LoadsTheShippedScenesAndNamesAMissingFile) {
   for (const char* name : {"letter_t_jump.json", "swimmer.json", "swimmer_wave.json",
                            "fish_swim.json", "spider_swim_static.json",
-                           "spider_swim_random.json"}) {
+                           "spider_swim_random.json", "letter_t_walk.json",
+                           "letter_t_far.json"}) {
     StatusOr<Scene> scene = LoadScene(kScenes + "/" + name);
     EXPECT_TRUE(scene.ok()) << name << ": " << scene.status().message();
   }

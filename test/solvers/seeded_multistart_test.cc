@@ -1,0 +1,93 @@
+#include "solvers/seeded_multistart.h"
+
+#include <algorithm>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "solvers/random_guess.h"
+#include "test/testing/tiny_contact_plan.h"
+
+namespace deformplan {
+namespace {
+
+using testing_util::TinyContactPlan;
+
+HybridOptions TinyOptions() {
+  HybridOptions options;
+  options.outer_iterations = 4;
+  options.lm.max_iterations = 3;
+  options.relative_tolerance = 0;  // Run every iteration.
+  return options;
+}
+
+// Each seed draws its own random start, so the starts' probe costs differ.
+SeededStart RandomStarts(const PlanProblem& plan, std::set<std::uint32_t>* seeds) {
+  return [&plan, seeds](std::uint32_t seed) -> StatusOr<Trajectory> {
+    seeds->insert(seed);
+    RandomGuessOptions random;
+    random.seed = seed;
+    return RandomGuess(plan, random);
+  };
+}
+
+// Three seeded starts, two outer iterations each; the lowest cost is kept and continued, and
+// the result is that start's probe followed by the rest of the run, numbered on.
+TEST(SeededMultiStart, KeepsTheLowestCostStartAndContinuesIt) {
+  TinyContactPlan scene;
+  SeededMultiStartOptions multistart;
+  multistart.starts = 3;
+  multistart.probe_iterations = 2;
+  std::set<std::uint32_t> seeds;
+  const StatusOr<SeededMultiStartResult> run =
+      RunSeededMultiStart(scene.plan, TinyOptions(), multistart, 7,
+                          RandomStarts(scene.plan, &seeds));
+  ASSERT_TRUE(run.ok()) << run.status().message();
+  const SeededMultiStartResult& r = run.value();
+  EXPECT_EQ(seeds, (std::set<std::uint32_t>{7, 8, 9}));
+  ASSERT_EQ(r.probe_costs.size(), 3u);
+  EXPECT_EQ(r.kept, std::min_element(r.probe_costs.begin(), r.probe_costs.end()) -
+                        r.probe_costs.begin());
+  EXPECT_NE(r.probe_costs[0], r.probe_costs[1]);
+  ASSERT_EQ(r.result.log.size(), 4u);
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(r.result.log[k].iteration, k);
+  EXPECT_EQ(r.result.log[1].total_cost, r.probe_costs[r.kept]);
+  EXPECT_NE(r.result.log[2].event.find("multi-start: kept start"), std::string::npos)
+      << r.result.log[2].event;
+  // The kept start is the trajectory drawn with the kept seed.
+  RandomGuessOptions kept;
+  kept.seed = 7 + r.kept;
+  EXPECT_EQ(r.start, RandomGuess(scene.plan, kept));
+  EXPECT_TRUE(r.result.frames.allFinite());
+}
+
+TEST(SeededMultiStart, OneStartIsOneRunOfTheHybridOptimizer) {
+  TinyContactPlan scene;
+  std::set<std::uint32_t> seeds;
+  const StatusOr<SeededMultiStartResult> run = RunSeededMultiStart(
+      scene.plan, TinyOptions(), SeededMultiStartOptions(), 3, RandomStarts(scene.plan, &seeds));
+  ASSERT_TRUE(run.ok()) << run.status().message();
+  RandomGuessOptions random;
+  random.seed = 3;
+  const StatusOr<HybridResult> direct =
+      RunHybridOptimizer(scene.plan, TinyOptions(), RandomGuess(scene.plan, random));
+  ASSERT_TRUE(direct.ok());
+  EXPECT_EQ(run.value().result.frames, direct.value().frames);
+  EXPECT_TRUE(run.value().probe_costs.empty());
+}
+
+TEST(SeededMultiStart, RejectsBadOptionsByName) {
+  SeededMultiStartOptions options;
+  std::string why;
+  EXPECT_TRUE(options.IsValid(&why));
+  options.starts = 0;
+  EXPECT_FALSE(options.IsValid(&why));
+  EXPECT_NE(why.find("starts = 0"), std::string::npos) << why;
+  options.starts = 2;
+  options.probe_iterations = 0;
+  EXPECT_FALSE(options.IsValid(&why));
+  EXPECT_NE(why.find("probe_iterations = 0"), std::string::npos) << why;
+}
+
+}  // namespace
+}  // namespace deformplan
