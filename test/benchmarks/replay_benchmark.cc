@@ -1,5 +1,5 @@
 // Steps per second of the open-loop replay (solvers/controller_replay.h, the code of
-// deformplan_simulate) on the shipped scenes: scenes/letter_t_jump.json (ground contact,
+// deformplan_simulate) on the shipped scenes: scenes/letter_t_jump_ballistic.json (ground contact,
 // planar), scenes/swimmer.json and scenes/fish_swim.json (drag cubature). Each scene's body
 // is precomputed once at start-up as deformplan_simulate does (RS model, drag cubature); one
 // benchmark iteration replays the scene's whole horizon, single-threaded.
@@ -28,7 +28,7 @@
 namespace deformplan {
 namespace {
 
-const char* const kScenes[] = {"letter_t_jump", "swimmer", "fish_swim"};
+const char* const kScenes[] = {"letter_t_jump_ballistic", "swimmer", "fish_swim"};
 
 void BM_Replay(benchmark::State& state) {
   const std::string name = kScenes[state.range(0)];

@@ -1,7 +1,9 @@
 // The contact gallery's walk at small size (issue 12): the tiny letter T on the ground, asked to
 // travel along x from the static start, judged by deformplan_optimize's own physical figures.
 // It is the integration test of scenes/letter_t_walk.json's task kind, cheap enough to run
-// with every ctest (a coarse body: 300 tets, r = 4, 16 frames).
+// with every ctest (a coarse body: 174 tets, r = 4, 16 frames of 40 ms, 60 outer iterations;
+// about 5 s). The T rests on the ground (its centre of mass then at z = 0.3445 m) and is asked
+// to be 0.1 m along x at the end, with the gallery scenes' physics weights.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -32,12 +34,14 @@ std::string TinyWalkScene() {
   },
   "environment": {"ground": {"enabled": true, "height": 0, "normal": [0, 0, 1]}, "friction": 0.8},
   "horizon": {"frames": 16, "time_step": 0.04},
-  "initial": {"translation": [0, 0, 0.325], "guess": "static"},
+  "initial": {"on_ground": true, "guess": "static"},
   "task": {
-    "com_target": {"point": [0.1, 0, 0.325], "frame": -1, "weight": 10},
+    "com_target": {"point": [0.1, 0, 0.3445], "frame": -1, "weight": 100},
     "orientation": {"weight": 1}
   },
-  "solver": {"outer_iterations": 20, "lm_iterations": 5, "threads": 1},
+  "solver": {"outer_iterations": 60, "lm_iterations": 5, "threads": 1},
+  "weights": {"eom": 3, "dmp": 0.1, "env": 2500, "shuffle": 2500, "collision": 10, "self_collision": 1},
+  "contact": {"distance_threshold": 0.01, "force_ratio": 0.01, "collision_margin": 0},
   "planar": {"normal": [0, 1, 0]}
 })";
 }

@@ -128,7 +128,7 @@ StatusOr<std::vector<BenchCase>> RunScalingSuite(const OptimizerBenchOptions& op
   std::vector<BenchCase> cases;
   {
     // tiny_t's task frames end at 16, the letter T's at 40 (its clearance range ends at 27).
-    const std::string scene = options.quick ? "studies/tiny_t.json" : "letter_t_jump.json";
+    const std::string scene = options.quick ? "studies/tiny_t.json" : "letter_t_jump_ballistic.json";
     const std::vector<int> frames = options.quick ? std::vector<int>{16, 32}
                                                   : std::vector<int>{50, 100, 200, 400};
     StudyAxis axis{"horizon.frames", {}};
@@ -151,7 +151,7 @@ StatusOr<std::vector<BenchCase>> RunScalingSuite(const OptimizerBenchOptions& op
   }
   {
     // Voxel resolutions giving about 1k, 10k and 50k vertices on the letter T (12 gives 376).
-    const std::string scene = options.quick ? "studies/tiny_t.json" : "letter_t_jump.json";
+    const std::string scene = options.quick ? "studies/tiny_t.json" : "letter_t_jump_ballistic.json";
     const std::vector<int> resolutions =
         options.quick ? std::vector<int>{4, 6} : std::vector<int>{17, 37, 63};
     StudyAxis axis{"body.tetrahedralization.resolution", {}};
@@ -180,7 +180,7 @@ StatusOr<std::vector<BenchCase>> RunScalingSuite(const OptimizerBenchOptions& op
 }
 
 StatusOr<std::vector<BenchCase>> RunThreadsSuite(const OptimizerBenchOptions& options) {
-  const std::string scene = options.quick ? "studies/tiny_t.json" : "letter_t_jump.json";
+  const std::string scene = options.quick ? "studies/tiny_t.json" : "letter_t_jump_ballistic.json";
   const int iterations = options.quick ? 2 : 6;
   StatusOr<std::vector<RunOutput>> runs =
       RunCase(options, "threads", scene,
@@ -210,7 +210,7 @@ StatusOr<std::vector<BenchCase>> RunTable41Suite(const OptimizerBenchOptions& op
        {{"planar.normal", {"[0, 1, 0]"}},
         {"solver.outer_iterations", {options.quick ? "3" : "60"}}}}};
   if (!options.quick)
-    problems.push_back({"letter T jump", "letter_t_jump.json", {{"solver.outer_iterations", {"60"}}}});
+    problems.push_back({"letter T jump", "letter_t_jump_ballistic.json", {{"solver.outer_iterations", {"60"}}}});
   std::vector<BenchCase> cases;
   for (const Problem& problem : problems) {
     std::vector<StudyAxis> axes = problem.axes;

@@ -267,7 +267,7 @@ TEST(Scene, EveryKindOfBadSceneNamesTheKeyAndValue) {
 }
 
 TEST(Scene, LoadsTheShippedScenesAndNamesAMissingFile) {
-  for (const char* name : {"letter_t_jump.json", "swimmer.json", "swimmer_wave.json",
+  for (const char* name : {"letter_t_jump.json", "letter_t_jump_ballistic.json", "swimmer.json", "swimmer_wave.json",
                            "fish_swim.json", "spider_swim_static.json",
                            "spider_swim_random.json", "letter_t_walk.json",
                            "letter_t_far.json"}) {
