@@ -8,6 +8,8 @@
 #include <glog/logging.h>
 
 #include "core/math/rotation.h"
+#include "solvers/obstacle_clearance.h"
+#include "solvers/rotation_swept.h"
 
 namespace deformplan {
 namespace {
@@ -151,6 +153,7 @@ PlanMetrics ComputePlanMetrics(const PlanProblem& plan, const Trajectory& frames
       if (has_loaded_contact && WorldClearance(plan, frames.col(i + 1)) > kTouchingDistance)
         ++metrics.hover_frames;
     }
+    metrics.slip = ComputeSlip(plan, frames, state, loaded);
   }
   metrics.task_errors = TaskErrors(plan, frames);
 
@@ -158,6 +161,8 @@ PlanMetrics ComputePlanMetrics(const PlanProblem& plan, const Trajectory& frames
   metrics.com_rise = flight.com_rise;
   metrics.clearance = std::move(flight.clearance);
   metrics.longest_flight = flight.longest_flight;
+  metrics.rotation_swept = RotationSwept(plan, frames);
+  metrics.min_obstacle_clearance = MinObstacleClearance(plan, frames);
   return metrics;
 }
 

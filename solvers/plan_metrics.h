@@ -3,10 +3,12 @@
 #define DEFORMPLAN_SOLVERS_PLAN_METRICS_H_
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "solvers/plan_objective.h"
+#include "solvers/slip_ratio.h"
 
 namespace deformplan {
 
@@ -41,6 +43,13 @@ struct PlanMetrics {
   // body airborne); empty and 0 without one.
   std::vector<double> clearance;
   int longest_flight = 0;
+  // Rolling and navigation (issue 12): the angle the rigid frame sweeps (solvers/
+  // rotation_swept.h), rad; the loaded contacts' slip (solvers/slip_ratio.h, with an
+  // environment and forces); the closest approach to an obstacle mesh (solvers/
+  // obstacle_clearance.h, with obstacles), m.
+  double rotation_swept = 0;
+  SlipFigures slip;
+  std::optional<double> min_obstacle_clearance;
 };
 
 // The thresholds of the contact figures above: 1% of the weight, 2 mm.

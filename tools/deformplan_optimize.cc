@@ -234,7 +234,13 @@ nlohmann::ordered_json SummaryJson(const ScenePlan& scene_plan, const Body& body
     json["longest_flight_frames"] = metrics.longest_flight;
     json["max_loaded_contact_distance"] = metrics.max_loaded_contact_distance;
     json["hover_frames"] = metrics.hover_frames;
+    json["slip_travel"] = metrics.slip.slip_travel;
+    json["com_path"] = metrics.slip.com_path;
+    if (metrics.slip.slip_ratio) json["slip_ratio"] = *metrics.slip.slip_ratio;
   }
+  json["rotation_swept"] = metrics.rotation_swept;
+  if (metrics.min_obstacle_clearance)
+    json["min_obstacle_clearance"] = *metrics.min_obstacle_clearance;
   json["tau"] = result.tau;
   if (!run.details.empty()) json[run.solver] = run.details;
   if (replay != nullptr)

@@ -20,6 +20,7 @@ struct ToolFlags {
 std::vector<ToolFlags> Tools() {
   return {{"deformplan_precompute", {"mesh", "out", "modes", "tet_method", "vtk"}},
           {"deformplan_make_fish", {"out", "rings", "segments"}},
+          {"deformplan_make_sphere", {"out", "radius", "rings", "segments"}},
           {"deformplan_optimize", {"scene", "out", "body", "outer_iterations", "helpscene", "seed"}},
           {"deformplan_plot_logs", {"logs", "labels", "out", "title"}},
           {"deformplan_export", {"scene", "trajectory", "out", "format"}},
