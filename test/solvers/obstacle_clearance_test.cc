@@ -18,7 +18,7 @@ TEST(ObstacleClearance, IsTheClosestApproachToTheMeshesNotTheGround) {
   EXPECT_FALSE(MinObstacleClearance(scene.plan, scene.StaticStart()).has_value());
   const Eigen::Matrix3Xd& rest = scene.model->centred_rest();
   const double front = rest.row(0).maxCoeff();
-  const SurfaceMesh block = testing_util::MakeBoxSurface(Eigen::Vector3d(front + 0.1, -1, -1),
+  const SurfaceMesh block = testing_meshes::MakeBoxSurface(Eigen::Vector3d(front + 0.1, -1, -1),
                                                          Eigen::Vector3d(front + 0.5, 1, 1));
   const Environment world =
       std::move(Environment::Create(GroundPlane(), {{block, MeshPose()}}).value());
