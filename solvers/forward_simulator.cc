@@ -12,7 +12,7 @@
 
 #include <Eigen/LU>
 
-#include "solvers/modified_cholesky.h"
+#include "solvers/modified_hessian.h"
 
 namespace deformplan {
 namespace {
@@ -47,11 +47,11 @@ Eigen::MatrixXd Gather(const Eigen::MatrixXd& x, const std::vector<int>& indices
 // The Newton direction for the system J d = rhs. The drag makes the Jacobian J unsymmetric,
 // and the symmetrized H̃ then converges only linearly: J's own solution is taken when it is a
 // descent direction for the line search's merit (whose gradient is −rhs), that is when
-// rhsᵀ d > 0; otherwise, and always for an indefinite J (H̃ shifted), the H̃ one.
-Eigen::VectorXd Direction(const Eigen::MatrixXd& jacobian, const ModifiedCholesky& modified,
+// rhsᵀ d > 0; otherwise, and always for an indefinite J (H̃ modified), the H̃ one.
+Eigen::VectorXd Direction(const Eigen::MatrixXd& jacobian, const ModifiedHessian& modified,
                           const Eigen::VectorXd& rhs) {
   const bool symmetric = (jacobian - jacobian.transpose()).norm() == 0;
-  if (!symmetric && modified.shift() == 0) {
+  if (!symmetric && !modified.modified()) {
     const Eigen::VectorXd exact = jacobian.partialPivLu().solve(rhs);
     if (exact.allFinite() && rhs.dot(exact) > 0) return exact;
   }
@@ -106,6 +106,8 @@ bool ForwardSimulationOptions::IsValid(std::string* why) const {
   if (max_halvings < 0) return fail("max_halvings", max_halvings, ">= 0");
   if (!(contact_regularization >= 0 && contact_regularization <= 1e-3))
     return fail("contact_regularization", contact_regularization, "in [0, 1e-3]");
+  if (max_shift_iterations < 1) return fail("max_shift_iterations", max_shift_iterations, ">= 1");
+  if (shift_memory < 1) return fail("shift_memory", shift_memory, ">= 1");
   std::string qcqp_why;
   if (!qcqp.IsValid(&qcqp_why)) {
     if (why) *why = "ForwardSimulationOptions.qcqp: " + qcqp_why;
@@ -216,6 +218,8 @@ ForwardSimulator::ForwardSimulator(const ReducedModel& model, const Environment&
   contact_model_.friction = options.friction;
   contact_model_.distance = options.contact_distance;
   contact_model_.regularization = options.contact_regularization;
+  contact_model_.max_shift_iterations = options.max_shift_iterations;
+  contact_model_.shift_memory = options.shift_memory;
   contact_model_.qcqp = options.qcqp;
   external_forces_.push_back(coupling_.external_force);
   for (int level = 1; level <= options.max_halvings && coupling_.external_force; ++level) {
@@ -339,12 +343,15 @@ ForwardSimulator::Attempt ForwardSimulator::Solve(const Motion& motion,
     }
     const Eigen::VectorXd g_free = Gather(g, free_);
     const Eigen::MatrixXd hessian_free = Gather(hessian, free_);
-    const ModifiedCholesky newton(hessian_free);
+    const ModifiedHessian newton(hessian_free, attempt.contacts.held.vertices.empty()
+                                                   ? HessianModification::kShift
+                                                   : HessianModification::kFlip);
     Eigen::VectorXd rhs = -g_free;
     double change = 0;
     if (!attempt.contacts.held.vertices.empty()) {
       if (SolveStepContacts(contact_model_, p, motion.current, free_, g_free, newton,
-                            &attempt.contacts, &force_change) != QcqpStatus::kSolved)
+                            options_.contact_tolerance * force_scale, &attempt.contacts,
+                            &force_change) != QcqpStatus::kSolved)
         return attempt;  // Not converged: the caller halves the step.
       rhs += force_change;
       change = force_change.lpNorm<Eigen::Infinity>();
@@ -353,7 +360,7 @@ ForwardSimulator::Attempt ForwardSimulator::Solve(const Motion& motion,
     VLOG(2) << "level " << level << " iteration " << attempt.iterations << ": |g|/F "
             << attempt.residual << ", |B^T df|/F " << change / force_scale << ", contacts "
             << attempt.contacts.held.vertices.size() << (same_set ? "" : " (grew)")
-            << ", shift " << newton.shift();
+            << (newton.modified() ? ", Hessian modified" : "");
     if (g_free.lpNorm<Eigen::Infinity>() <= tolerance &&
         change <= options_.contact_tolerance * force_scale && same_set) {
       attempt.converged = true;

@@ -58,6 +58,11 @@ struct ForwardSimulationOptions {
   // diagonal; in [0, 1e-3]. It makes the QCQP strictly convex when contacts outnumber the
   // coordinates; the gap it allows is this × h² g-sized, far below contact_distance.
   double contact_regularization = 1e-9;
+  // QCQP solves per Newton iteration for the De Saxcé shift's fixed point on that iteration's
+  // linearization (SolveStepContacts), Anderson-accelerated with shift_memory past solves; ≥ 1
+  // each (max_shift_iterations = 1 is the plain shift lagged by one Newton iteration).
+  int max_shift_iterations = 12;
+  int shift_memory = 6;
   QcqpSettings qcqp;  // The per-iteration friction-cone QCQP.
 
   // False, naming the field and value in *why, if a field is out of range.
@@ -113,13 +118,15 @@ struct ForwardSimulationResult {
 // solvers/step_potential.h (its gradient is the plan's C_EOM residual g_i with q_i = D(t_i)),
 // subject to the friction cones of the contacts:
 //   - Newton with a descent guarantee: the Hessian (symmetrized; the drag's Jacobian is not
-//     symmetric) is made positive definite by ModifiedCholesky, and an Armijo backtracking
+//     symmetric) is made positive definite by ModifiedHessian (a diagonal shift without
+//     contacts, an eigenvalue flip with them), and an Armijo backtracking
 //     line search on E (with the contact forces held, plus the trapezoidal work of the drag
 //     along the step) accepts the step, so an indefinite Hessian (large rotations, compressed
 //     RS strains) cannot send the iteration uphill;
 //   - in every Newton iteration with contacts, one convex QCQP in the forces on that Newton
 //     system (SolveStepContacts: regularized, warm-started from the previous iteration, the
-//     De Saxcé shift from its slip), so forces and configuration converge together;
+//     De Saxcé shift iterated to its fixed point from the last slip, Anderson-accelerated),
+//     so forces and configuration converge together;
 //   - a step that does not meet its tolerance in max_newton_iterations is halved
 //     (max_halvings), then reported as kNotConverged; it never stops the simulation silently.
 // The discretization is implicit (backward) Euler: contacts are inelastic and elastic

@@ -1,9 +1,12 @@
 #include "solvers/step_contacts.h"
 
 #include <algorithm>
+#include <limits>
+#include <utility>
 
 #include <glog/logging.h>
 
+#include "solvers/anderson_acceleration.h"
 #include "solvers/qcqp_problem.h"
 
 namespace deformplan {
@@ -35,8 +38,9 @@ void GrowContacts(const ContactModel& world, const Eigen::VectorXd& p, StepConta
 
 QcqpStatus SolveStepContacts(const ContactModel& world, const Eigen::VectorXd& p_bar,
                              const Eigen::VectorXd& current, const std::vector<int>& free,
-                             const Eigen::VectorXd& gradient, const ModifiedCholesky& hessian,
-                             StepContactState* state, Eigen::VectorXd* force_change) {
+                             const Eigen::VectorXd& gradient, const ModifiedHessian& hessian,
+                             double force_tolerance, StepContactState* state,
+                             Eigen::VectorXd* force_change) {
   const std::vector<int>& vertices = state->held.vertices;
   const int k = static_cast<int>(vertices.size());
   const int nf = static_cast<int>(free.size());
@@ -65,28 +69,52 @@ QcqpStatus SolveStepContacts(const ContactModel& world, const Eigen::VectorXd& p
   delassus.diagonal().array() += world.regularization * mean_diagonal;
   const Eigen::Map<const Eigen::VectorXd> f_bar(state->held.forces.data(), 3 * k);
   const Eigen::VectorXd offset = y_bar - delassus * f_bar - b * hessian.Solve(gradient);
-  Eigen::VectorXd shifted = offset;
-  for (int j = 0; j < k; ++j)
-    shifted.segment<3>(3 * j) += world.friction * state->slip[j].norm() * normals.col(j);
 
-  // A ~ h²/M is tiny in SI units, while the QCQP's tolerances are relative to max(1, ·):
-  // dividing the objective by A's mean diagonal (same minimizer) makes them bite on y.
-  StatusOr<QcqpProblem> problem =
-      QcqpProblem::Create(QcqpHessian::Dense(delassus / mean_diagonal), shifted / mean_diagonal,
-                          normals, Eigen::VectorXd::Constant(k, world.friction));
-  CHECK(problem.ok()) << problem.status().message();
-  StatusOr<QcqpResult> solved = SolveQcqp(
-      problem.value(), world.qcqp, state->warm_start ? &*state->warm_start : nullptr);
-  CHECK(solved.ok()) << solved.status().message();
-  ++state->solves;
-  if (solved.value().status != QcqpStatus::kSolved) return solved.value().status;
+  // The De Saxcé shift σ_j = μ |y_t,j| on this linearization, a fixed point σ = G(σ) of
+  // "solve the QCQP with shift σ, measure the slip": the plain iteration contracts only by a
+  // constant factor per solve (≈ 0.86 on a sliding letter-T landing, so 40 Newton iterations
+  // left the forces 1e-4 F from the fixed point), Anderson acceleration solves the sliding
+  // (affine) regime in about K + 1 solves. It starts from the last iteration's slip and stops
+  // when a solve moves Bᵀ f by at most `force_tolerance`.
+  Eigen::VectorXd shift(k);
+  for (int j = 0; j < k; ++j) shift[j] = world.friction * state->slip[j].norm();
+  AndersonAcceleration anderson(world.shift_memory);
+  std::optional<QcqpResult> last;  // The last solved QCQP.
+  Eigen::VectorXd next_shift(k);
+  for (int iteration = 0; iteration < world.max_shift_iterations; ++iteration) {
+    Eigen::VectorXd shifted = offset;
+    for (int j = 0; j < k; ++j) shifted.segment<3>(3 * j) += shift[j] * normals.col(j);
+    // A ~ h²/M is tiny in SI units, while the QCQP's tolerances are relative to max(1, ·):
+    // dividing the objective by A's mean diagonal (same minimizer) makes them bite on y.
+    StatusOr<QcqpProblem> problem =
+        QcqpProblem::Create(QcqpHessian::Dense(delassus / mean_diagonal), shifted / mean_diagonal,
+                            normals, Eigen::VectorXd::Constant(k, world.friction));
+    CHECK(problem.ok()) << problem.status().message();
+    StatusOr<QcqpResult> solved = SolveQcqp(
+        problem.value(), world.qcqp, state->warm_start ? &*state->warm_start : nullptr);
+    CHECK(solved.ok()) << solved.status().message();
+    ++state->solves;
+    if (solved.value().status != QcqpStatus::kSolved) {
+      if (!last) return solved.value().status;
+      break;  // Keep the last solved shift; the Newton iterations go on from there.
+    }
+    const double moved =
+        last ? (b.transpose() * (solved.value().forces - last->forces)).lpNorm<Eigen::Infinity>()
+             : std::numeric_limits<double>::infinity();
+    state->warm_start = QcqpWarmStart::FromResult(solved.value());
+    last = std::move(solved).value();
+    if (moved <= force_tolerance) break;
+    const Eigen::VectorXd y = delassus * last->forces + offset;
+    for (int j = 0; j < k; ++j)
+      next_shift[j] = world.friction * Tangential(y.segment<3>(3 * j), normals.col(j)).norm();
+    shift = anderson.Next(shift, next_shift).cwiseMax(0.0);  // A shift is a length, ≥ 0.
+  }
 
-  const Eigen::VectorXd& f = solved.value().forces;
+  const Eigen::VectorXd& f = last->forces;
   *force_change = b.transpose() * (f - f_bar);
   const Eigen::VectorXd y = delassus * f + offset;
   for (int j = 0; j < k; ++j) state->slip[j] = Tangential(y.segment<3>(3 * j), normals.col(j));
   state->held.forces = Eigen::Map<const Eigen::Matrix3Xd>(f.data(), 3, k);
-  state->warm_start = QcqpWarmStart::FromResult(solved.value());
   return QcqpStatus::kSolved;
 }
 

@@ -11,7 +11,7 @@
 
 #include "core/model/reduced_model.h"
 #include "core/world/environment.h"
-#include "solvers/modified_cholesky.h"
+#include "solvers/modified_hessian.h"
 #include "solvers/qcqp_settings.h"
 #include "solvers/qcqp_solver.h"
 #include "solvers/step_potential.h"
@@ -28,6 +28,10 @@ struct ContactModel {
   // Compliance added to the Delassus matrix, relative to its mean diagonal: makes the QCQP
   // strictly convex when there are more contact rows (3K) than coordinates.
   double regularization = 0;
+  // QCQP solves per contact solve for the De Saxcé shift's fixed point (≥ 1; 1 is the plain
+  // lagged shift), and the Anderson memory that accelerates it (≥ 1).
+  int max_shift_iterations = 1;
+  int shift_memory = 1;
   QcqpSettings qcqp;
 };
 
@@ -52,13 +56,17 @@ void GrowContacts(const ContactModel& world, const Eigen::VectorXd& p, StepConta
 // and normal gap) are then affine in f, y = A f + b with A = B H̃⁻¹ Bᵀ (+ the compliance), and
 //   min ½ fᵀ A f + (b + μ |y_t| n)ᵀ f  over the friction cones
 // has as KKT conditions y + μ|y_t| n ∈ K*, f ∈ K, f ⊥ (y + μ|y_t| n) (De Saxcé): with the
-// shift taken from the last iteration's slip, its fixed point is Coulomb friction with no
-// penetration. On kSolved it replaces the forces, slips and warm start of `state` and sets
-// *force_change = Bᵀ (f − f̄) (|free|); otherwise it leaves `state` and returns the status.
+// shift μ|y_t| held from a previous solve, its fixed point is Coulomb friction with no
+// penetration. The shift is iterated on this linearization (Anderson-accelerated, starting
+// from the last Newton iteration's slip) until a solve moves Bᵀ f by at most
+// `force_tolerance` (N) or max_shift_iterations solves are spent. On kSolved it replaces the
+// forces, slips and warm start of `state` and sets *force_change = Bᵀ (f − f̄) (|free|);
+// if the first QCQP fails it leaves `state` and returns the status.
 QcqpStatus SolveStepContacts(const ContactModel& world, const Eigen::VectorXd& p_bar,
                              const Eigen::VectorXd& current, const std::vector<int>& free,
-                             const Eigen::VectorXd& gradient, const ModifiedCholesky& hessian,
-                             StepContactState* state, Eigen::VectorXd* force_change);
+                             const Eigen::VectorXd& gradient, const ModifiedHessian& hessian,
+                             double force_tolerance, StepContactState* state,
+                             Eigen::VectorXd* force_change);
 
 }  // namespace deformplan
 

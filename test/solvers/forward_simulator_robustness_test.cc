@@ -8,7 +8,7 @@
 #include <utility>
 
 #include "solvers/forward_simulator.h"
-#include "solvers/modified_cholesky.h"
+#include "solvers/modified_hessian.h"
 #include "test/testing/rigid_box_body.h"
 #include "test/testing/stiff_box.h"
 
@@ -28,25 +28,52 @@ ForwardSimulationOptions Options(double time_step) {
   return options;
 }
 
-TEST(ModifiedCholesky, KeepsAPositiveDefiniteMatrixAndShiftsAnIndefiniteOne) {
+TEST(ModifiedHessian, KeepsAPositiveDefiniteMatrixAndModifiesAnIndefiniteOne) {
   Eigen::Matrix3d spd;
   spd << 4, 1, 0, 1, 3, 1, 0, 1, 2;
   const Eigen::Vector3d b(1, -2, 0.5);
-  const ModifiedCholesky kept(spd);
-  EXPECT_EQ(kept.shift(), 0.0);
-  EXPECT_LT((spd * kept.Solve(b) - b).norm(), 1e-12);
-
+  // Scales 1e6 and 1 (metres and radians): coordinate 0 is decoupled and positive, the other
+  // two form an indefinite block.
   Eigen::Matrix3d indefinite;
-  indefinite << 1e6, 0, 0, 0, -2, 0.5, 0, 0.5, 1e-3;  // Scales 1e6 and 1: one shift for both.
-  const ModifiedCholesky shifted(indefinite);
-  EXPECT_GT(shifted.shift(), 0.0);
-  // −H̃⁻¹ b is a descent direction for any b: bᵀ H̃⁻¹ b > 0.
-  for (const Eigen::Vector3d& g : {Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(0, 1, 0),
-                                   Eigen::Vector3d(0, 0, -1)})
-    EXPECT_GT(g.dot(shifted.Solve(g)), 0.0);
-  // The plain Newton direction is not: −H⁻¹ g goes uphill along the negative eigenvector.
+  indefinite << 1e6, 0, 0, 0, -2, 0.5, 0, 0.5, 1e-3;
   const Eigen::Vector3d uphill(0, 1, 0);
+  // The plain Newton direction goes uphill along the negative eigenvector.
   EXPECT_LT(uphill.dot(indefinite.inverse() * uphill), 0.0);
+  for (HessianModification how : {HessianModification::kShift, HessianModification::kFlip}) {
+    const ModifiedHessian kept(spd, how);
+    EXPECT_FALSE(kept.modified());
+    EXPECT_LT((spd * kept.Solve(b) - b).norm(), 1e-12);
+    const ModifiedHessian modified(indefinite, how);
+    EXPECT_TRUE(modified.modified());
+    // −H̃⁻¹ g is a descent direction for any g: gᵀ H̃⁻¹ g > 0.
+    for (const Eigen::Vector3d& g : {Eigen::Vector3d(1, 1, 1), uphill, Eigen::Vector3d(0, 0, -1)})
+      EXPECT_GT(g.dot(modified.Solve(g)), 0.0);
+  }
+  // The flip keeps the stiff, positive coordinate's exact Newton step, which the shift λ D
+  // shortens by 1 / (1 + λ).
+  const Eigen::Vector3d along_stiff(1e6, 0, 0);
+  EXPECT_NEAR(ModifiedHessian(indefinite, HessianModification::kFlip).Solve(along_stiff)[0], 1.0,
+              1e-12);
+  EXPECT_LT(ModifiedHessian(indefinite, HessianModification::kShift).Solve(along_stiff)[0],
+            0.99);
+  // The flip's H̃ = D^{1/2} Q Λ̃ Qᵀ D^{1/2}: in D-scaled coordinates the eigenvalues
+  // (−λ, 1, λ) of this matrix become (λ, 1, λ), the negative one raised to the largest.
+  const Eigen::Vector3d root = indefinite.diagonal().cwiseAbs().cwiseSqrt();
+  const Eigen::Matrix3d flipped_inverse =
+      ModifiedHessian(indefinite, HessianModification::kFlip)
+          .Solve(Eigen::Matrix3d::Identity().eval());
+  const Eigen::Matrix3d scaled_flipped =
+      (root.asDiagonal() * flipped_inverse * root.asDiagonal()).inverse();
+  const Eigen::Vector3d scaled_values =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(
+          root.cwiseInverse().asDiagonal() * indefinite * root.cwiseInverse().asDiagonal())
+          .eigenvalues();
+  const Eigen::Vector3d flipped_values =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scaled_flipped).eigenvalues();
+  EXPECT_LT(scaled_values[0], 0.0);
+  EXPECT_NEAR(flipped_values[0], 1.0, 1e-9);
+  EXPECT_NEAR(flipped_values[1], scaled_values[2], 1e-9 * scaled_values[2]);
+  EXPECT_NEAR(flipped_values[2], scaled_values[2], 1e-9 * scaled_values[2]);
 }
 
 TEST(ForwardSimulatorRobustness, SolvesIndefiniteStepsOfAFastSpinningBody) {

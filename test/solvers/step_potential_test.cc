@@ -1,5 +1,6 @@
 // The step's incremental potential against central differences, and its gradient against the
-// plan's C_EOM residual (a separate code path: residuals/eom_residual.cc).
+// plan's C_EOM residual (a separate code path: residuals/eom_residual.cc), on the linear modal
+// and the rotation-strain models.
 #include "solvers/step_potential.h"
 
 #include <gtest/gtest.h>
@@ -7,8 +8,12 @@
 #include <numeric>
 #include <random>
 
+#include "core/fem/fem.h"
+#include "core/mesh/box_tet_mesh.h"
+#include "core/model/rs_model.h"
 #include "core/world/fluid_drag.h"
 #include "residuals/eom_residual.h"
+#include "test/testing/dense_modes.h"
 #include "test/testing/rigid_box_body.h"
 #include "test/testing/stiff_box.h"
 
@@ -17,14 +22,31 @@ namespace {
 
 constexpr double kStep = 0.02;
 
+// The rotation-strain model of a small beam (the gallery's model), with gravity and modes
+// of unit maximum displacement, so u of order 0.3 is a large deformation.
+std::unique_ptr<ReducedModel> MakeRsBeam() {
+  Material material;
+  material.youngs_modulus = 1e5;
+  material.poisson_ratio = 0.4;
+  StatusOr<FemModel> fem = BuildFemModel(MakeBoxTetMesh({3, 1, 1}, {0.6, 0.2, 0.2}), material);
+  CHECK(fem.ok()) << fem.status().message();
+  Eigen::MatrixXd basis = testing::ComputeDenseModes(fem.value(), 3).basis;
+  for (int k = 0; k < basis.cols(); ++k) basis.col(k) /= basis.col(k).cwiseAbs().maxCoeff();
+  RsModelOptions options;
+  options.gravity = Eigen::Vector3d(0, 0, -9.81);
+  StatusOr<std::unique_ptr<RsModel>> model = RsModel::CreateExact(fem.value(), basis, options);
+  CHECK(model.ok()) << model.status().message();
+  return std::move(model).value();
+}
+
 struct Fixture {
-  std::unique_ptr<LinearModalModel> model = testing_util::MakeStiffBox();
+  std::unique_ptr<ReducedModel> model;
   KineticSum kinetic;
-  Eigen::VectorXd control = Eigen::Vector2d(3.0, -2.0);
+  Eigen::VectorXd control;
   Eigen::VectorXd current, previous, p;
   HeldForces held;
 
-  Fixture() {
+  explicit Fixture(std::unique_ptr<ReducedModel> m) : model(std::move(m)) {
     // A cubature-like subset with uneven weights, so the weights are exercised.
     kinetic.vertices = {0, 2, 3, 5, 7};
     kinetic.weights = Eigen::VectorXd::LinSpaced(5, 0.5, 2.5);
@@ -33,9 +55,10 @@ struct Fixture {
     const auto random = [&](double scale) {
       return Eigen::VectorXd::NullaryExpr(model->dof(), [&] { return scale * unit(rng); }).eval();
     };
+    control = Eigen::VectorXd::LinSpaced(model->num_modes(), 3.0, -2.0);
     // Rotations of about a radian, so the rotation's curvature matters.
     current = random(0.8);
-    current.head(2) *= 1e-3;
+    current.head(model->num_modes()) *= 1e-3;
     previous = current + random(0.05);
     p = current + random(0.1);
     held.vertices = {1, 6};
@@ -43,8 +66,8 @@ struct Fixture {
   }
 };
 
-TEST(StepPotential, GradientAndHessianMatchCentralDifferences) {
-  Fixture f;
+// ∇E against central differences of E, and the Hessian against central differences of ∇E.
+void ExpectDerivativesMatchCentralDifferences(const Fixture& f) {
   const StepPotential potential(*f.model, f.kinetic, kStep, f.control, f.current, f.previous,
                                 nullptr);
   Eigen::VectorXd g;
@@ -68,8 +91,17 @@ TEST(StepPotential, GradientAndHessianMatchCentralDifferences) {
   EXPECT_LT((h - h.transpose()).norm(), 1e-9 * h.norm());  // A Hessian without drag.
 }
 
-TEST(StepPotential, GradientIsTheEomResidualsForceMinusTheControl) {
-  Fixture f;
+TEST(StepPotential, GradientAndHessianMatchCentralDifferences) {
+  ExpectDerivativesMatchCentralDifferences(Fixture(testing_util::MakeStiffBox()));
+}
+
+TEST(StepPotential, GradientAndHessianMatchCentralDifferencesOnTheRsModel) {
+  // The replays run the RS model, whose vertex Hessians (ContractVertexHessians) enter both
+  // the kinetic term's curvature and the held contact forces'.
+  ExpectDerivativesMatchCentralDifferences(Fixture(MakeRsBeam()));
+}
+
+void ExpectGradientIsTheEomResidualsForceMinusTheControl(const Fixture& f) {
   const StepPotential potential(*f.model, f.kinetic, kStep, f.control, f.current, f.previous,
                                 nullptr);
   EomWeights weights;
@@ -77,14 +109,20 @@ TEST(StepPotential, GradientIsTheEomResidualsForceMinusTheControl) {
   weights.kinetic_weights = f.kinetic.weights;
   const EomResidual residual(
       *f.model, weights,
-      EomFrameData{kStep, Eigen::VectorXd::Zero(2), f.held.vertices, f.held.forces, nullptr},
+      EomFrameData{kStep, Eigen::VectorXd::Zero(f.model->num_modes()), f.held.vertices,
+                   f.held.forces, nullptr},
       false);
   const double* blocks[] = {f.p.data(), f.current.data(), f.previous.data()};
   Eigen::VectorXd expected = residual.Force(blocks);
-  expected.head(2) -= f.control;
+  expected.head(f.model->num_modes()) -= f.control;
   Eigen::VectorXd g;
   potential.Gradient(f.p, f.held, &g, nullptr);
   EXPECT_LT((g - expected).lpNorm<Eigen::Infinity>(), 1e-9 * expected.lpNorm<Eigen::Infinity>());
+}
+
+TEST(StepPotential, GradientIsTheEomResidualsForceMinusTheControl) {
+  ExpectGradientIsTheEomResidualsForceMinusTheControl(Fixture(testing_util::MakeStiffBox()));
+  ExpectGradientIsTheEomResidualsForceMinusTheControl(Fixture(MakeRsBeam()));
 }
 
 TEST(StepPotential, DragEntersTheGradientAndItsJacobian) {

@@ -82,12 +82,9 @@ TEST_F(SimulateTool, ReplaysTheOptimizersControllerWithTheSameCode) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json summary = nlohmann::json::parse(ReadFile(dir_ / "sim" / "summary.json"));
   EXPECT_EQ(summary["steps"], kFrames);
-  // Every step is accounted for in the status histogram. (Since issue 10's exact-momentum
-  // kinetic term, 2 of this tiny scene's 8 steps end NotConverged after 4 halvings; what this
-  // test checks is that the replay is the optimizer's, frame for frame.)
-  int counted = 0;
-  for (const auto& [status, count] : summary["statuses"].items()) counted += count.get<int>();
-  EXPECT_EQ(counted, kFrames) << summary.dump();
+  // Every step meets its tolerances (a landing step of this scene did not before the De
+  // Saxcé shift was iterated to its fixed point per Newton iteration).
+  EXPECT_TRUE(summary["all_converged"].get<bool>()) << summary.dump();
   EXPECT_GT(summary["real_time_factor"].get<double>(), 0.0);
   EXPECT_GT(summary["frames_per_second"].get<double>(), 0.0);
   ASSERT_EQ(summary["plan"]["com_gap"].size(), static_cast<size_t>(kFrames + 1));
