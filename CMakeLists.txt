@@ -15,6 +15,20 @@ option(DEFORMPLAN_WITH_TETGEN
        "Link TetGen (AGPL-3+) for the conforming tetrahedralization path" ON)
 option(DEFORMPLAN_BUILD_TESTS "Build the gtest suite" ON)
 option(DEFORMPLAN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# Sanitizers for every target of this build folder (tools/sanitize.sh: address,undefined).
+set(DEFORMPLAN_SANITIZE "" CACHE STRING
+    "Comma-separated -fsanitize= list for every target, e.g. address,undefined; empty: none")
+# libFuzzer targets for the file readers (test/fuzz; clang only, tools/fuzz.sh). Without it
+# the same entry points are built with a corpus-replaying main() and run by ctest.
+option(DEFORMPLAN_FUZZ "Build the test/fuzz targets with -fsanitize=fuzzer (clang)" OFF)
+if(DEFORMPLAN_SANITIZE)
+  add_compile_options(-fsanitize=${DEFORMPLAN_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${DEFORMPLAN_SANITIZE})
+endif()
+if(DEFORMPLAN_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)  # Coverage for libFuzzer in every library.
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Ceres 2.1 REQUIRED)
@@ -72,6 +86,7 @@ if(DEFORMPLAN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test)
 endif()
+add_subdirectory(test/fuzz)
 if(DEFORMPLAN_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED CONFIG)
   add_subdirectory(test/benchmarks)

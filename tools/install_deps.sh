@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages deformplan needs that are missing (works as root, or as a
-# user with sudo), then the npm packages of the report page (tools/report: three.js, esbuild,
-# playwright-core; `npm ci` from package-lock.json) and builds its player bundle. Prints
-# nothing from apt when everything is already installed.
+# user with sudo; with DEFORMPLAN_FUZZ_DEPS=1 also clang and libFuzzer for tools/sanitize.sh),
+# then the npm packages of the report page (tools/report: three.js, esbuild, playwright-core;
+# `npm ci` from package-lock.json) and builds its player bundle. Prints nothing from apt when
+# everything is already installed.
 set -euo pipefail
 
 DEPS=(cmake g++ make pkg-config
@@ -13,6 +14,10 @@ DEPS=(cmake g++ make pkg-config
       libgtest-dev libgmock-dev libbenchmark-dev
       coinor-libipopt-dev  # Ipopt: test-only reference solver for the QCQP.
       slurmctld slurmd slurm-client munge)  # The sweep's test on a private one-node Slurm.
+# The sanitizer and libFuzzer build (tools/sanitize.sh) only: Debian's clang and its runtimes.
+if [ "${DEFORMPLAN_FUZZ_DEPS:-0}" = 1 ]; then
+  DEPS+=(clang libclang-rt-dev)
+fi
 
 missing=()
 for p in "${DEPS[@]}"; do
