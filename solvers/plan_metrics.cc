@@ -79,6 +79,12 @@ double Travel(const PlanProblem& plan, const Trajectory& frames) {
 }
 
 
+double LoadedForceThreshold(const PlanProblem& plan) {
+  const double acceleration =
+      std::max(plan.gravity.norm(), plan.body_size / (plan.t_end() * plan.t_end()));
+  return kLoadedForceShare * plan.model->total_mass() * acceleration;
+}
+
 double WorldClearance(const PlanProblem& plan, const Eigen::VectorXd& p) {
   CHECK(plan.environment != nullptr);
   VertexEvaluation eval;
@@ -126,7 +132,7 @@ PlanMetrics ComputePlanMetrics(const PlanProblem& plan, const Trajectory& frames
   metrics.rigid_residual_ratio = std::sqrt(sum / plan.num_frames);
 
   if (plan.environment != nullptr && !state.forces.empty()) {
-    const double loaded = kLoadedForceShare * force_scale;
+    const double loaded = LoadedForceThreshold(plan);
     for (int i = 0; i < plan.num_frames; ++i) {
       if (state.contacts[i].empty()) continue;
       std::vector<int> vertices;

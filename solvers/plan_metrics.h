@@ -47,6 +47,9 @@ struct PlanMetrics {
 inline constexpr double kLoadedForceShare = 0.01;
 inline constexpr double kTouchingDistance = 0.002;
 
+// The force above which a contact counts as loaded, N: kLoadedForceShare × M max(|g|, L/t_end²).
+double LoadedForceThreshold(const PlanProblem& plan);
+
 // The smallest signed distance from a contact candidate of configuration p to the world, m
 // (negative: penetrating). Needs plan.environment.
 double WorldClearance(const PlanProblem& plan, const Eigen::VectorXd& p);

@@ -37,6 +37,7 @@
 #include "core/scene/finite_json.h"
 #include "core/scene/scene.h"
 #include "core/scene/scene_schema.h"
+#include "solvers/contact_clusters_json.h"
 #include "solvers/contact_forces_csv.h"
 #include "solvers/controller_json.h"
 #include "solvers/controller_replay.h"
@@ -234,6 +235,7 @@ nlohmann::ordered_json SummaryJson(const ScenePlan& scene_plan, const Body& body
     json["longest_flight_frames"] = metrics.longest_flight;
     json["max_loaded_contact_distance"] = metrics.max_loaded_contact_distance;
     json["hover_frames"] = metrics.hover_frames;
+    json["contact_clusters"] = ContactClustersJson(ComputeContactClusters(plan, result.state));
   }
   json["tau"] = result.tau;
   if (!run.details.empty()) json[run.solver] = run.details;
