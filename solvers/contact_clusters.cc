@@ -20,13 +20,16 @@ std::vector<std::vector<bool>> LoadedCandidates(const PlanProblem& plan, const P
   return frames;
 }
 
-int Root(std::vector<int>& parent, int k) {
-  while (parent[k] != k) k = parent[k] = parent[parent[k]];
+// The representative of k in the union-find forest `parent` (path halving on the way).
+int Root(std::vector<int>* parent, int k) {
+  std::vector<int>& up = *parent;
+  while (up[k] != k) k = up[k] = up[up[k]];
   return k;
 }
 
-// Single-linkage groups of `members` (candidate indices, ascending) in the rest shape, each
-// ascending, ordered by their first member.
+// Single-linkage groups of `members` (candidate indices, ascending) at the initial pose (u = 0:
+// the rest shape, placed rigidly), as positions into `members`, each ascending, ordered by
+// their first position. `rest` gets the members' positions there (3 × members).
 std::vector<std::vector<int>> LinkClusters(const PlanProblem& plan, const std::vector<int>& members,
                                            Eigen::Matrix3Xd* rest) {
   std::vector<int> vertices;
@@ -40,12 +43,12 @@ std::vector<std::vector<int>> LinkClusters(const PlanProblem& plan, const std::v
   for (size_t a = 0; a < members.size(); ++a)
     for (size_t b = a + 1; b < members.size(); ++b)
       if ((rest->col(a) - rest->col(b)).norm() < link)
-        parent[Root(parent, static_cast<int>(b))] = Root(parent, static_cast<int>(a));
+        parent[Root(&parent, static_cast<int>(b))] = Root(&parent, static_cast<int>(a));
   // Roots keyed by first appearance, so clusters come out ordered by their smallest member.
   std::map<int, int> cluster_of_root;
   std::vector<std::vector<int>> clusters;
   for (size_t k = 0; k < members.size(); ++k) {
-    const int root = Root(parent, static_cast<int>(k));
+    const int root = Root(&parent, static_cast<int>(k));
     auto [it, inserted] = cluster_of_root.emplace(root, static_cast<int>(clusters.size()));
     if (inserted) clusters.emplace_back();
     clusters[it->second].push_back(static_cast<int>(k));  // Position in `members`.
