@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
-#include <sstream>
 
 #include <glog/logging.h>
 #include <nlohmann/json.hpp>
@@ -12,6 +12,7 @@
 #include "core/study/run_executor.h"
 #include "core/study/study_manifest.h"
 #include "core/study/study_spec.h"
+#include "solvers/optimization_log_csv.h"
 
 namespace deformplan {
 namespace {
@@ -20,42 +21,18 @@ constexpr std::uintmax_t kMaxResultBytes = std::uintmax_t{64} << 20;
 
 // One run of a case: its overrides and what it wrote.
 struct RunOutput {
-  std::map<std::string, std::vector<double>> log;  // log.csv columns by name
+  OptimizationLogColumns log;  // log.csv columns by name
   nlohmann::json summary;
 };
 
-// CSV fields of one line; a field in double quotes may hold commas.
-std::vector<std::string> SplitCsvLine(const std::string& line) {
-  std::vector<std::string> fields(1);
-  bool quoted = false;
-  for (const char ch : line) {
-    if (ch == '"') {
-      quoted = !quoted;
-    } else if (ch == ',' && !quoted) {
-      fields.emplace_back();
-    } else {
-      fields.back() += ch;
-    }
-  }
-  return fields;
-}
-
 StatusOr<RunOutput> ReadRunOutput(const std::string& out_folder) {
   RunOutput out;
-  StatusOr<std::string> log = ReadWholeFile(out_folder + "/log.csv", kMaxResultBytes);
+  const std::string log_path = out_folder + "/log.csv";
+  StatusOr<std::string> log = ReadWholeFile(log_path, kMaxResultBytes);
   if (!log.ok()) return log.status();
-  std::istringstream lines(log.value());
-  std::string line;
-  std::getline(lines, line);
-  const std::vector<std::string> header = SplitCsvLine(line);
-  while (std::getline(lines, line)) {
-    const std::vector<std::string> fields = SplitCsvLine(line);
-    for (size_t c = 0; c < header.size() && c < fields.size(); ++c) {
-      char* end = nullptr;
-      const double value = std::strtod(fields[c].c_str(), &end);
-      if (end != fields[c].c_str()) out.log[header[c]].push_back(value);
-    }
-  }
+  StatusOr<OptimizationLogColumns> columns = ParseOptimizationLogCsv(log.value(), log_path);
+  if (!columns.ok()) return columns.status();
+  out.log = std::move(columns).value();
   StatusOr<std::string> summary = ReadWholeFile(out_folder + "/summary.json", kMaxResultBytes);
   if (!summary.ok()) return summary.status();
   out.summary = nlohmann::json::parse(summary.value(), nullptr, false);
@@ -101,11 +78,15 @@ StatusOr<std::vector<RunOutput>> RunCase(const OptimizerBenchOptions& options,
 }
 
 // Median seconds per outer iteration, the first left out (it includes the first W-step's
-// multi-start and the caches' warm-up).
+// multi-start and the caches' warm-up); NaN for a column the run's solver leaves empty (the
+// hybrid's phases in an lbfgs log).
 double MedianIteration(const RunOutput& run, const std::string& column = "seconds_total") {
   std::vector<double> seconds = run.log.at(column);
   if (seconds.size() > 1) seconds.erase(seconds.begin());
-  return Median(seconds);
+  seconds.erase(std::remove_if(seconds.begin(), seconds.end(),
+                               [](double s) { return std::isnan(s); }),
+                seconds.end());
+  return seconds.empty() ? std::numeric_limits<double>::quiet_NaN() : Median(seconds);
 }
 
 std::string Value(int v) { return std::to_string(v); }
@@ -128,7 +109,7 @@ StatusOr<std::vector<BenchCase>> RunScalingSuite(const OptimizerBenchOptions& op
   std::vector<BenchCase> cases;
   {
     // tiny_t's task frames end at 16, the letter T's at 40 (its clearance range ends at 27).
-    const std::string scene = options.quick ? "studies/tiny_t.json" : "letter_t_jump.json";
+    const std::string scene = options.quick ? "studies/tiny_t.json" : "letter_t_jump_ballistic.json";
     const std::vector<int> frames = options.quick ? std::vector<int>{16, 32}
                                                   : std::vector<int>{50, 100, 200, 400};
     StudyAxis axis{"horizon.frames", {}};
@@ -151,7 +132,7 @@ StatusOr<std::vector<BenchCase>> RunScalingSuite(const OptimizerBenchOptions& op
   }
   {
     // Voxel resolutions giving about 1k, 10k and 50k vertices on the letter T (12 gives 376).
-    const std::string scene = options.quick ? "studies/tiny_t.json" : "letter_t_jump.json";
+    const std::string scene = options.quick ? "studies/tiny_t.json" : "letter_t_jump_ballistic.json";
     const std::vector<int> resolutions =
         options.quick ? std::vector<int>{4, 6} : std::vector<int>{17, 37, 63};
     StudyAxis axis{"body.tetrahedralization.resolution", {}};
@@ -180,7 +161,7 @@ StatusOr<std::vector<BenchCase>> RunScalingSuite(const OptimizerBenchOptions& op
 }
 
 StatusOr<std::vector<BenchCase>> RunThreadsSuite(const OptimizerBenchOptions& options) {
-  const std::string scene = options.quick ? "studies/tiny_t.json" : "letter_t_jump.json";
+  const std::string scene = options.quick ? "studies/tiny_t.json" : "letter_t_jump_ballistic.json";
   const int iterations = options.quick ? 2 : 6;
   StatusOr<std::vector<RunOutput>> runs =
       RunCase(options, "threads", scene,
@@ -210,7 +191,7 @@ StatusOr<std::vector<BenchCase>> RunTable41Suite(const OptimizerBenchOptions& op
        {{"planar.normal", {"[0, 1, 0]"}},
         {"solver.outer_iterations", {options.quick ? "3" : "60"}}}}};
   if (!options.quick)
-    problems.push_back({"letter T jump", "letter_t_jump.json", {{"solver.outer_iterations", {"60"}}}});
+    problems.push_back({"letter T jump", "letter_t_jump_ballistic.json", {{"solver.outer_iterations", {"60"}}}});
   std::vector<BenchCase> cases;
   for (const Problem& problem : problems) {
     std::vector<StudyAxis> axes = problem.axes;
