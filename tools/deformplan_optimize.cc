@@ -35,6 +35,7 @@
 #include "core/scene/scene.h"
 #include "core/scene/scene_schema.h"
 #include "solvers/airborne_frames.h"
+#include "solvers/contact_clusters_json.h"
 #include "solvers/contact_forces_csv.h"
 #include "solvers/controller_json.h"
 #include "solvers/controller_replay.h"
@@ -212,6 +213,7 @@ nlohmann::ordered_json SummaryJson(const ScenePlan& scene_plan, const Body& body
     json["slip_travel"] = metrics.slip.slip_travel;
     json["com_path"] = metrics.slip.com_path;
     if (metrics.slip.slip_ratio) json["slip_ratio"] = *metrics.slip.slip_ratio;
+    json["contact_clusters"] = ContactClustersJson(ComputeContactClusters(plan, result.state));
   }
   json["rotation_swept"] = metrics.rotation_swept;
   if (metrics.min_obstacle_clearance)
