@@ -43,7 +43,9 @@ TEST(ControllerReplay, ReproducesAPlanThatIsTheControllersOwnSimulation) {
   // The controller does deform the box (static friction holds its centre of mass).
   EXPECT_GT((frames - tiny.StaticStart()).norm(), 1e-4);
   EXPECT_EQ(replay.value().travel, comparison.plan_travel);
-  if (comparison.plan_travel > 0) EXPECT_DOUBLE_EQ(comparison.travel_ratio, 1.0);
+  if (comparison.plan_travel > 0) {
+    EXPECT_DOUBLE_EQ(comparison.travel_ratio, 1.0);
+  }
 
   // Against a plan that stays put, the gap is the controller's travel.
   const Trajectory still = tiny.StaticStart();
