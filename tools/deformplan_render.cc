@@ -22,6 +22,7 @@
 #include "core/base/binary_io.h"
 #include "core/base/output_folder.h"
 #include "core/base/run_program.h"
+#include "core/base/staged_file_set.h"
 #include "core/export/surface_animation.h"
 #include "core/render/motion_camera.h"
 #include "core/render/png.h"
@@ -86,6 +87,13 @@ std::string FrameName(int frame) {
   char name[32];
   std::snprintf(name, sizeof(name), "frame_%04d.png", frame);
   return name;
+}
+
+// A file of the frame set: frame_NNNN.png.
+bool IsFrameFile(const std::string& name) {
+  const std::string suffix = ".png";
+  return name.rfind("frame_", 0) == 0 && name.size() > suffix.size() &&
+         name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 struct Inputs {
@@ -290,6 +298,10 @@ int Run() {
     std::vector<int> frames;
     for (int i = 0; i < num_frames; i += FLAGS_every) frames.push_back(i);
     if (frames.back() != num_frames - 1) frames.push_back(num_frames - 1);
+    // All frames or none: a failure or kill mid-way leaves an earlier run's frames as they were
+    // (and video.mp4's glob never mixes two runs' frames).
+    StatusOr<StagedFileSet> staged = StagedFileSet::Create(FLAGS_out);
+    if (!staged.ok()) return Fail("--out: " + staged.status().message());
     using Clock = std::chrono::steady_clock;
     double render_seconds = 0, write_seconds = 0;
     for (int i : frames) {
@@ -299,12 +311,13 @@ int Run() {
       const auto rendered = Clock::now();
       StatusOr<std::string> png = EncodePng(image.value());
       if (!png.ok()) return Fail(FrameName(i) + ": " + png.status().message());
-      if (Status written = WriteFilesAtomically({{FLAGS_out + "/" + FrameName(i), png.value()}});
-          !written.ok())
+      if (Status written = staged.value().Write(FrameName(i), png.value()); !written.ok())
         return Fail(written.message());
       render_seconds += std::chrono::duration<double>(rendered - start).count();
       write_seconds += std::chrono::duration<double>(Clock::now() - rendered).count();
     }
+    if (Status committed = staged.value().Commit(IsFrameFile); !committed.ok())
+      return Fail(committed.message());
     std::printf("%s: %zu frames of %d x %d: ray casting %.2f s (%.1f frames/s), PNG encoding "
                 "and writing %.2f s\n",
                 FLAGS_out.c_str(), frames.size(), FLAGS_width, FLAGS_height, render_seconds,
