@@ -4,6 +4,7 @@
 #define DEFORMPLAN_SOLVERS_CONTACT_FORCE_BATCH_H_
 
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "core/base/status.h"
@@ -25,6 +26,13 @@ class ContactForceBatch {
 
   // Frames that started warm in the last Solve.
   int num_warm_started() const { return num_warm_started_; }
+  // The previous solutions by frame (empty before the first Solve), and their replacement by
+  // a checkpoint's (solvers/hybrid_checkpoint.h); a warm start that does not fit its frame's
+  // problem is ignored by Solve, as after a change of the contact set.
+  const std::vector<std::optional<QcqpWarmStart>>& warm_starts() const { return previous_; }
+  void RestoreWarmStarts(std::vector<std::optional<QcqpWarmStart>> warm_starts) {
+    previous_ = std::move(warm_starts);
+  }
   // Forgets all previous solutions (e.g. after the contact sets changed everywhere).
   void Reset() { previous_.clear(); }
 

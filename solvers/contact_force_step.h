@@ -3,6 +3,8 @@
 #ifndef DEFORMPLAN_SOLVERS_CONTACT_FORCE_STEP_H_
 #define DEFORMPLAN_SOLVERS_CONTACT_FORCE_STEP_H_
 
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "solvers/contact_force_batch.h"
@@ -45,6 +47,14 @@ class ContactForceStep {
   ContactForceStepReport Solve(const Trajectory& frames, const Eigen::MatrixXd& dmp_targets,
                                const std::vector<std::vector<int>>& contacts,
                                ContactForces* forces);
+
+  // The per-frame warm starts carried between Solves (ContactForceBatch::warm_starts).
+  const std::vector<std::optional<QcqpWarmStart>>& warm_starts() const {
+    return batch_.warm_starts();
+  }
+  void RestoreWarmStarts(std::vector<std::optional<QcqpWarmStart>> warm_starts) {
+    batch_.RestoreWarmStarts(std::move(warm_starts));
+  }
 
  private:
   ContactForceStep(const PlanProblem& plan, ContactForceBatch batch)

@@ -92,6 +92,43 @@ double ControllerStep::tau() const { return dmp_.periodic() ? dmp_.Tau(parameter
 
 double ControllerStep::dmp_cost() const { return (controls_ - targets_).squaredNorm(); }
 
+ControllerStepState ControllerStep::SaveState() const {
+  ControllerStepState state;
+  if (multistart_) {
+    state.candidates = multistart_->candidates();
+    state.last_iteration = multistart_->last_iteration();
+  } else {
+    state.w = w_;
+  }
+  state.controls = controls_;
+  state.stepped = stepped_;
+  state.fitted = fitted_;
+  return state;
+}
+
+Status ControllerStep::RestoreState(const ControllerStepState& state) {
+  if (state.controls.rows() != controls_.rows() || state.controls.cols() != controls_.cols())
+    return Status::Error("controls of " + std::to_string(state.controls.rows()) + " x " +
+                         std::to_string(state.controls.cols()) + ", expected " +
+                         std::to_string(controls_.rows()) + " x " +
+                         std::to_string(controls_.cols()));
+  if (multistart_) {
+    if (Status s = multistart_->Restore(state.candidates, state.last_iteration); !s.ok())
+      return s;
+  } else {
+    if (!state.candidates.empty() || state.w.size() != w_.size())
+      return Status::Error("a controller of " + std::to_string(state.w.size()) +
+                           " parameters, expected " + std::to_string(w_.size()) +
+                           " (non-periodic)");
+    w_ = state.w;
+  }
+  controls_ = state.controls;
+  stepped_ = state.stepped;
+  fitted_ = state.fitted;
+  UpdateTargets();
+  return Status::Ok();
+}
+
 void ControllerStep::UpdateTargets() {
   targets_.resize(plan_.model->num_modes(), plan_.num_frames);
   for (int i = 0; i < plan_.num_frames; ++i) targets_.col(i) = dmp_.Value(parameters(), times_[i]);

@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -49,6 +50,16 @@ struct ControllerStepOptions {
   bool IsValid(std::string* why) const;
 };
 
+// What a ControllerStep carries from one Step to the next, for checkpoints
+// (solvers/hybrid_checkpoint.h). The targets follow from W and are recomputed.
+struct ControllerStepState {
+  Eigen::VectorXd w;                        // Non-periodic W (empty for a periodic DMP).
+  std::vector<PeriodCandidate> candidates;  // Periodic: the τ multi-start's candidates,
+  int last_iteration = 0;                   // and its last Step's outer iteration.
+  Eigen::MatrixXd controls;                 // r × T: q_i of the last Step.
+  bool stepped = false, fitted = false;
+};
+
 class ControllerStep {
  public:
   ControllerStep(const PlanProblem& plan, const ControllerStepOptions& options);
@@ -69,6 +80,11 @@ class ControllerStep {
   double dmp_cost() const;    // C_DMP = Σ_i |q_i − D(t_i)|² (unweighted).
   int num_candidates() const; // Period candidates alive (1 for non-periodic DMPs).
   double tau() const;         // Current best period τ, s (0 for non-periodic DMPs).
+
+  ControllerStepState SaveState() const;
+  // Continues from a saved state; fails, changing nothing, when its sizes or kind (periodic or
+  // not) do not match this controller.
+  Status RestoreState(const ControllerStepState& state);
 
  private:
   void UpdateTargets();

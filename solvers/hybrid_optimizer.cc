@@ -145,32 +145,92 @@ class HybridLoop {
     entry.seconds_total = SecondsSince(iteration_start);
     result_.log.push_back(entry);
     if (progress) progress(entry);
-    if (options_.stop_requested && options_.stop_requested()) {
-      result_.status = HybridStatus::kStopped;
-      return false;
-    }
-    if (ShouldStop(result_.log, options_)) {
-      result_.status = HybridStatus::kConverged;
-      return false;
-    }
-    result_.status = HybridStatus::kMaxIterations;
     good_parameters_ = controller_.parameters();
     good_tau_ = controller_.tau();
-    return true;
+    const bool stop = options_.stop_requested && options_.stop_requested();
+    const bool due = options_.checkpoint_every > 0 && (k + 1) % options_.checkpoint_every == 0;
+    if (options_.checkpoint && (stop || due)) {
+      if (Status written = options_.checkpoint(Checkpoint()); !written.ok()) {
+        result_.status = HybridStatus::kFailed;
+        result_.message = "checkpoint: " + written.message();
+        return false;
+      }
+    }
+    if (stop) {
+      result_.status = HybridStatus::kInterrupted;
+      return false;
+    }
+    return Continues();
   }
 
-  HybridResult Finish(std::chrono::steady_clock::time_point start) {
+  // The state after the last outer iteration, for HybridOptions::checkpoint.
+  HybridCheckpoint Checkpoint() const {
+    HybridCheckpoint checkpoint;
+    checkpoint.next_iteration = static_cast<int>(result_.log.size());
+    checkpoint.frames = result_.frames;
+    checkpoint.state = result_.state;
+    checkpoint.state.self_contacts.clear();
+    checkpoint.controller = controller_.SaveState();
+    if (force_step_) checkpoint.warm_starts = force_step_->warm_starts();
+    checkpoint.log = result_.log;
+    checkpoint.wall_seconds = prior_seconds_ + SecondsSince(start_);
+    return checkpoint;
+  }
+
+  // Continues from a checkpoint (after Init): the state as Checkpoint() made it, then the
+  // stopping rule as the iteration that wrote it applied it. False, with the status, when the
+  // run had already ended there.
+  StatusOr<bool> Restore(const HybridCheckpoint& checkpoint) {
+    if (checkpoint.frames.rows() != result_.frames.rows() ||
+        checkpoint.frames.cols() != result_.frames.cols())
+      return Status::Error("a trajectory of another size");
+    if (static_cast<int>(checkpoint.log.size()) != checkpoint.next_iteration)
+      return Status::Error("the log does not end at the checkpoint's iteration");
+    if (checkpoint.state.contacts.size() != result_.state.contacts.size() ||
+        checkpoint.state.forces.size() != result_.state.forces.size())
+      return Status::Error("contact sets or forces for another number of frames");
+    for (const Eigen::Matrix3Xd& forces : checkpoint.state.forces)
+      if (forces.cols() != static_cast<int>(plan_.contact_candidates.size()))
+        return Status::Error("contact forces for another number of candidates");
+    if (Status s = controller_.RestoreState(checkpoint.controller); !s.ok())
+      return Status::Error("controller: " + s.message());
+    if (controller_.targets() != checkpoint.state.dmp_targets)
+      return Status::Error("controller targets that do not follow from its W");
+    if (has_contacts_)
+      if (Status s = contact_set_.Restore(checkpoint.state.contacts); !s.ok()) return s;
+    result_.frames = checkpoint.frames;
+    result_.state = checkpoint.state;
+    result_.log = checkpoint.log;
+    if (force_step_) force_step_->RestoreWarmStarts(checkpoint.warm_starts);
+    previous_tau_ = checkpoint.log.empty() ? 0.0 : checkpoint.log.back().tau;
+    good_parameters_ = controller_.parameters();
+    good_tau_ = controller_.tau();
+    prior_seconds_ = checkpoint.wall_seconds;
+    return checkpoint.log.empty() || Continues();
+  }
+
+  HybridResult Finish() {
     // The user's trajectory is continuous in w (core/model/frame_rotations.h).
     UnwrapFrameRotations(plan_.model->layout(), &result_.frames);
     if (result_.status != HybridStatus::kNumericalError) {
       result_.dmp_parameters = controller_.parameters();
       result_.tau = controller_.tau();
     }
-    result_.wall_seconds = SecondsSince(start);
+    result_.wall_seconds = prior_seconds_ + SecondsSince(start_);
     return std::move(result_);
   }
 
  private:
+  // The stopping rule after a logged iteration: false (converged) or on to the next one.
+  bool Continues() {
+    if (ShouldStop(result_.log, options_)) {
+      result_.status = HybridStatus::kConverged;
+      return false;
+    }
+    result_.status = HybridStatus::kMaxIterations;
+    return true;
+  }
+
   // Q and W: the controller's targets D(t_i; W) for the current trajectory and forces.
   std::optional<PhaseFailure> ControllerPhase(int k, OuterIterationLog* entry) {
     const auto phase = std::chrono::steady_clock::now();
@@ -252,6 +312,8 @@ class HybridLoop {
   ControllerStep controller_;
   const std::unique_ptr<SelfContactSet> self_contacts_;
   double previous_tau_ = 0;
+  const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  double prior_seconds_ = 0;  // Wall time before the checkpoint this run continues from.
   // The controller of the last finite state (ControllerStep keeps W and τ inside).
   Eigen::VectorXd good_parameters_;
   double good_tau_ = 0;
@@ -278,12 +340,15 @@ bool HybridOptions::IsValid(std::string* why) const {
   if (continuation_iterations < 0)
     return fail("HybridOptions.continuation_iterations = " +
                 std::to_string(continuation_iterations) + " must be non-negative");
+  if (checkpoint_every < 0)
+    return fail("HybridOptions.checkpoint_every = " + std::to_string(checkpoint_every) +
+                " must be non-negative");
   return lm.IsValid(why) && qcqp.IsValid(why) && controller.IsValid(why);
 }
 
 const char* ToString(HybridStatus status) {
   switch (status) {
-    case HybridStatus::kStopped: return "stopped";
+    case HybridStatus::kInterrupted: return "interrupted";
     case HybridStatus::kConverged: return "converged";
     case HybridStatus::kMaxIterations: return "max_iterations";
     case HybridStatus::kFailed: return "failed";
@@ -298,12 +363,17 @@ StatusOr<HybridResult> RunHybridOptimizer(
     const std::function<void(const OuterIterationLog&)>& progress) {
   if (Status inputs = CheckOptimizerInputs(plan, options, initial); !inputs.ok()) return inputs;
   if (Status finite = CheckStartIsFinite(plan, initial); !finite.ok()) return finite;
-  const auto start = std::chrono::steady_clock::now();
   HybridLoop loop(plan, options, initial);
   if (Status init = loop.Init(); !init.ok()) return init;
-  for (int k = 0; k < options.outer_iterations; ++k)
+  int first = 0;
+  if (options.resume != nullptr) {
+    StatusOr<bool> continues = loop.Restore(*options.resume);
+    if (!continues.ok()) return Status::Error("the checkpoint has " + continues.status().message());
+    first = continues.value() ? options.resume->next_iteration : options.outer_iterations;
+  }
+  for (int k = first; k < options.outer_iterations; ++k)
     if (!loop.Iterate(k, progress)) break;
-  return loop.Finish(start);
+  return loop.Finish();
 }
 
 }  // namespace deformplan

@@ -7,7 +7,9 @@
 #include <functional>
 #include <string>
 
+#include "core/base/status.h"
 #include "solvers/controller_step.h"
+#include "solvers/hybrid_checkpoint.h"
 #include "solvers/levenberg_marquardt.h"
 #include "solvers/plan_objective.h"
 #include "solvers/plan_result.h"
@@ -36,15 +38,25 @@ struct HybridOptions {
   LevenbergMarquardtOptions lm;  // The P-step; max_iterations from solver.lm_iterations.
   QcqpSettings qcqp;
   ControllerStepOptions controller;
-  // If set, asked after every outer iteration; true stops the run with kStopped and the state
-  // so far (deformplan_optimize on SIGTERM, so that a deadline keeps the best state reached).
+  // If set, asked after every outer iteration; true stops the run with kInterrupted and the
+  // state so far (deformplan_optimize on SIGINT or SIGTERM, so that a deadline keeps the best
+  // state reached).
   std::function<bool()> stop_requested;
+  // If set, given the loop's state after every outer iteration k with (k + 1) a multiple of
+  // checkpoint_every (≥ 0; 0: never) and after the iteration at which stop_requested said
+  // yes. An error ends the run with kFailed. Checkpoints never change the iterations.
+  std::function<Status(const HybridCheckpoint&)> checkpoint;
+  int checkpoint_every = 0;
+  // If set, the run continues from this state instead of starting from `initial` (which then
+  // only has to have the right size); the caller checks that it came from the same plan and
+  // options. Not owned; must outlive the run.
+  const HybridCheckpoint* resume = nullptr;
 
   bool IsValid(std::string* why) const;
 };
 
 enum class HybridStatus {
-  kStopped,        // HybridOptions::stop_requested said so after an outer iteration.
+  kInterrupted,    // HybridOptions::stop_requested said so after an outer iteration.
   kConverged,      // Relative decrease below relative_tolerance over `patience` iterations.
   kMaxIterations,  // outer_iterations done without converging.
   kFailed,         // A step failed (message in the result).

@@ -60,6 +60,18 @@ PeriodMultiStart::PeriodMultiStart(const Dmp& dmp, const PeriodMultiStartOptions
   }
 }
 
+Status PeriodMultiStart::Restore(const std::vector<PeriodCandidate>& candidates,
+                                 int last_iteration) {
+  if (candidates.empty()) return Status::Error("no period candidates");
+  for (const PeriodCandidate& candidate : candidates)
+    if (candidate.w.size() != dmp_.num_parameters())
+      return Status::Error("a period candidate has " + std::to_string(candidate.w.size()) +
+                           " DMP parameters, expected " + std::to_string(dmp_.num_parameters()));
+  candidates_ = candidates;
+  last_iteration_ = last_iteration;
+  return Status::Ok();
+}
+
 Status PeriodMultiStart::Step(int outer_iteration, const Eigen::MatrixXd& targets,
                               const Eigen::VectorXd& times) {
   CHECK_GT(outer_iteration, last_iteration_) << "outer iterations must increase";

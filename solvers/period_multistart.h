@@ -76,6 +76,13 @@ class PeriodMultiStart {
   int num_candidates() const { return static_cast<int>(candidates_.size()); }
   // Best first; the others in the cost order of the last restart.
   const std::vector<PeriodCandidate>& candidates() const { return candidates_; }
+  // The outer iteration of the last Step (INT_MIN before the first).
+  int last_iteration() const { return last_iteration_; }
+
+  // Replaces the candidates and the last Step's iteration by a checkpoint's
+  // (solvers/hybrid_checkpoint.h); fails, changing nothing, on an empty list or a W of the
+  // wrong size.
+  Status Restore(const std::vector<PeriodCandidate>& candidates, int last_iteration);
 
  private:
   Status Run(const Eigen::MatrixXd& targets, const Eigen::VectorXd& times, int iterations,

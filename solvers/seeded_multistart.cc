@@ -38,7 +38,12 @@ StatusOr<SeededMultiStartResult> RunSeededMultiStart(
     return out;
   }
 
+  if (options.resume != nullptr)
+    return Status::Error("a seeded multi-start (solver.starts > 1) cannot resume a checkpoint");
+  // Neither the probes nor the continuation write checkpoints: a probe's state is not the
+  // multi-start's, and the continuation's numbering starts after the probes'.
   HybridOptions probe = options;
+  probe.checkpoint = nullptr;
   probe.outer_iterations = std::min(multistart.probe_iterations, options.outer_iterations);
   double probe_seconds = 0;
   for (int k = 0; k < multistart.starts; ++k) {
@@ -71,11 +76,11 @@ StatusOr<SeededMultiStartResult> RunSeededMultiStart(
   const bool stopped = options.stop_requested && options.stop_requested();
   if (remaining <= 0 || stopped || out.result.status == HybridStatus::kConverged) {
     out.result.wall_seconds = probe_seconds;
-    if (stopped) out.result.status = HybridStatus::kStopped;
+    if (stopped) out.result.status = HybridStatus::kInterrupted;
     return out;
   }
 
-  HybridOptions rest = options;
+  HybridOptions rest = probe;
   rest.outer_iterations = remaining;
   rest.controller.init.seed = seed + static_cast<std::uint32_t>(out.kept);
   rest.controller.fit_start = true;

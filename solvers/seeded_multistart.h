@@ -41,6 +41,7 @@ using SeededStart = std::function<StatusOr<Trajectory>(std::uint32_t seed)>;
 // iterations with its controller fitted to its trajectory (fit_start, no λ_EOM ramp: the
 // probe ran it). A failed start fails the run. The log's iterations are numbered on, and the
 // continuation's first entry says which start was kept. wall_seconds counts every start.
+// With K > 1 options.checkpoint is never called, and options.resume is an error.
 StatusOr<SeededMultiStartResult> RunSeededMultiStart(
     const PlanProblem& plan, const HybridOptions& options,
     const SeededMultiStartOptions& multistart, std::uint32_t seed, const SeededStart& make_start,

@@ -24,6 +24,11 @@ add_library(deformplan_scene_flags STATIC scene_flags.cc)
 target_link_libraries(deformplan_scene_flags PUBLIC deformplan_scene_body_flags gflags
                                              PRIVATE deformplan_warnings)
 
+# deformplan_optimize's --checkpoint_every and --resume, and its SIGINT/SIGTERM stop request.
+add_library(deformplan_checkpoint_flags STATIC checkpoint_flags.cc stop_signals.cc)
+target_link_libraries(deformplan_checkpoint_flags PUBLIC deformplan_solvers deformplan_tool_flags
+                                                  gflags PRIVATE deformplan_warnings)
+
 file(GLOB DEFORMPLAN_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/deformplan_*.cc)
 foreach(source ${DEFORMPLAN_TOOL_SOURCES})
   get_filename_component(name ${source} NAME_WE)
@@ -40,3 +45,4 @@ endforeach()
 foreach(tool deformplan_optimize deformplan_simulate)
   target_link_libraries(${tool} PRIVATE deformplan_scene_flags)
 endforeach()
+target_link_libraries(deformplan_optimize PRIVATE deformplan_checkpoint_flags)

@@ -11,8 +11,8 @@
 #include <unistd.h>
 
 #include <cmath>
-#include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <cstdlib>
 #include <iostream>
 #include <map>
@@ -31,6 +31,7 @@
 #include "core/base/atomic_file.h"
 #include "core/base/binary_io.h"
 #include "core/base/output_folder.h"
+#include "core/body/body_file.h"
 #include "core/scene/finite_json.h"
 #include "core/scene/scene.h"
 #include "core/scene/scene_schema.h"
@@ -53,9 +54,11 @@
 #include "solvers/scene_plan.h"
 #include "solvers/task_verdict.h"
 #include "solvers/trajectory_csv.h"
+#include "tools/checkpoint_flags.h"
 #include "tools/memory_flags.h"
 #include "tools/scene_body_flags.h"
 #include "tools/scene_flags.h"
+#include "tools/stop_signals.h"
 #include "tools/tool_flags.h"
 
 DEFINE_string(scene, "", "Scene file (JSON); see --helpscene.");
@@ -107,21 +110,15 @@ std::vector<SceneOverride> FlagOverrides() {
   return overrides;
 }
 
-// Set by SIGTERM (a study's deadline, Slurm's time limit): the hybrid optimizer stops after
-// the outer iteration in flight and the outputs are written with the state so far. The
-// handler restores the default action, so a second SIGTERM kills at once.
-volatile std::sig_atomic_t g_stop_requested = 0;
-void RequestStop(int) {
-  g_stop_requested = 1;
-  std::signal(SIGTERM, SIG_DFL);
-}
-
 // The scene's options plus the tool-level knobs that are not scene keys.
 HybridOptions HybridOptionsFor(const Scene& scene) {
   HybridOptions options = HybridOptionsFromScene(scene);
   options.relative_tolerance = FLAGS_relative_tolerance;
   options.patience = FLAGS_patience;
-  options.stop_requested = [] { return g_stop_requested != 0; };
+  // On SIGINT or SIGTERM (a study's deadline, Slurm's time limit) the hybrid optimizer stops
+  // after the outer iteration in flight, writes its checkpoint, and the outputs are written
+  // with the state so far, status "interrupted".
+  options.stop_requested = StopSignalReceived;
   return options;
 }
 
@@ -137,7 +134,7 @@ struct RunStatus {
   std::string solver;  // "hybrid" or "lbfgs".
   std::string status;
   bool failed = false;
-  bool stopped = false;  // By SIGTERM, before its stopping rule.
+  bool interrupted = false;  // By SIGINT or SIGTERM, before its stopping rule.
   nlohmann::ordered_json details;  // Solver-specific summary entries.
 };
 
@@ -147,7 +144,7 @@ RunStatus StatusOf(const HybridResult& result) {
   run.status = ToString(result.status);
   run.failed = result.status == HybridStatus::kFailed ||
                result.status == HybridStatus::kNumericalError;
-  run.stopped = result.status == HybridStatus::kStopped;
+  run.interrupted = result.status == HybridStatus::kInterrupted;
   return run;
 }
 
@@ -249,7 +246,62 @@ struct RunInputs {
   std::unique_ptr<ScenePlanInputs> loaded;  // The body and the plan.
   const ScenePlan* scene_plan = nullptr;     // loaded->scene_plan.
   Trajectory start;
+  // Hybrid with one start: checkpoints to checkpoint_path (--checkpoint_every, SIGINT/SIGTERM).
+  bool checkpointed = false;
+  std::string checkpoint_path;
+  CheckpointProvenance provenance;
+  std::optional<HybridCheckpoint> resumed;  // --resume: the state the run continues from.
 };
+
+// What must be equal for a resumed run to repeat the iterations of the one that checkpointed:
+// the resolved scene (threads and seed included), the body, the start (the scene's guess or
+// --initial_trajectory) and the flags that change the result but are not scene keys.
+CheckpointProvenance ProvenanceOf(const RunInputs& in) {
+  CheckpointProvenance provenance;
+  provenance.scene = SceneToJson(in.scene);
+  const std::string body = SerializeBody(in.loaded->body);
+  provenance.body_hash = Fnv1a64(body.data(), body.size());
+  const uint64_t start = Fnv1a64(reinterpret_cast<const char*>(in.start.data()),
+                                 sizeof(double) * static_cast<size_t>(in.start.size()));
+  char settings[256];
+  std::snprintf(settings, sizeof settings,
+                "model=%s; relative_tolerance=%.17g; patience=%d; start=%016llx",
+                ModelFlag().c_str(), FLAGS_relative_tolerance, FLAGS_patience,
+                static_cast<unsigned long long>(start));
+  provenance.settings = settings;
+  return provenance;
+}
+
+// --checkpoint_every and --resume for a hybrid run with one start; the others refuse --resume.
+Status SetUpCheckpoints(RunInputs* inputs) {
+  RunInputs& in = *inputs;
+  if (in.lbfgs || in.multistart.starts > 1) {
+    if (ResumeFromFlags())
+      return Status::Error(std::string("--resume: ") +
+                           (in.lbfgs ? "--solver=lbfgs" : "solver.starts > 1") +
+                           " runs are not checkpointed, so they cannot resume");
+    return Status::Ok();
+  }
+  in.checkpointed = true;
+  in.checkpoint_path = CheckpointPath(FLAGS_out);
+  in.provenance = ProvenanceOf(in);
+  if (ResumeFromFlags()) {
+    StatusOr<HybridCheckpoint> checkpoint =
+        ReadCheckpointToResume(in.checkpoint_path, in.provenance);
+    if (!checkpoint.ok()) return checkpoint.status();
+    in.resumed = std::move(checkpoint).value();
+    in.hybrid.resume = &*in.resumed;
+    std::printf("resuming %s after outer iteration %d\n", in.checkpoint_path.c_str(),
+                in.resumed->next_iteration);
+  }
+  in.hybrid.checkpoint_every = CheckpointEveryFromFlags();
+  // The callback captures copies, not `in`: RunInputs lives as long as the run anyway.
+  in.hybrid.checkpoint = [path = in.checkpoint_path,
+                          provenance = in.provenance](const HybridCheckpoint& checkpoint) {
+    return WriteCheckpoint(path, provenance, checkpoint);
+  };
+  return Status::Ok();
+}
 
 // The starting trajectory: --initial_trajectory, or the scene's initial.guess.
 StatusOr<Trajectory> StartTrajectory(const Scene& scene, const PlanProblem& plan) {
@@ -294,6 +346,7 @@ StatusOr<std::unique_ptr<RunInputs>> LoadInputs() {
   StatusOr<Trajectory> start = StartTrajectory(in->scene, plan);
   if (!start.ok()) return start.status();
   in->start = std::move(start).value();
+  if (Status checkpoints = SetUpCheckpoints(in.get()); !checkpoints.ok()) return checkpoints;
   return in;
 }
 
@@ -417,6 +470,7 @@ int Run() {
   }
   if (FLAGS_scene.empty()) return Fail("--scene is required (see --helpscene)");
   if (FLAGS_out.empty()) return Fail("--out is required");
+  if (Status flags = ValidateCheckpointFlags(); !flags.ok()) return Fail(flags.message());
   // Before any work: a run must not end in an output folder it cannot write.
   if (Status folder = CreateOutputFolder(FLAGS_out); !folder.ok())
     return Fail("--out: " + folder.message());
@@ -432,8 +486,8 @@ int Run() {
   RunInputs& in = *inputs.value();
   const PlanProblem& plan = in.scene_plan->plan;
 
-  // Only the hybrid optimizer asks for the stop; the L-BFGS baseline keeps SIGTERM's default.
-  if (!in.lbfgs) std::signal(SIGTERM, RequestStop);
+  // Only the hybrid optimizer asks for the stop; the L-BFGS baseline keeps the signals' default.
+  if (!in.lbfgs) InstallStopSignals();
   StatusOr<std::pair<RunStatus, PlanResult>> optimized = Optimize(&in);
   if (!optimized.ok()) return Fail(optimized.status().message());
   const auto& [run_status, result] = optimized.value();
@@ -465,8 +519,18 @@ int Run() {
               JudgedStatus(run_status.status, AllMet(verdicts)).c_str(),
               run_status.solver.c_str(), result.log.size(), result.wall_seconds,
               summary.c_str());
-  if (run_status.failed) return 2;
-  return run_status.stopped ? 3 : 0;
+  if (run_status.interrupted) {
+    if (in.checkpointed)
+      std::printf("interrupted: the state is in %s; continue with --resume\n",
+                  in.checkpoint_path.c_str());
+    return 3;
+  }
+  // A finished run leaves no checkpoint: one in --out always means an unfinished run.
+  if (in.checkpointed) {
+    std::error_code ignored;
+    std::filesystem::remove(in.checkpoint_path, ignored);
+  }
+  return run_status.failed ? 2 : 0;
 }
 
 }  // namespace

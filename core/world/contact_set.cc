@@ -74,6 +74,21 @@ ContactSetChange ContactSet::Update(const Environment& environment,
   return {added.load(), removed.load()};
 }
 
+Status ContactSet::Restore(const std::vector<std::vector<int>>& env) {
+  if (static_cast<int>(env.size()) != num_frames())
+    return Status::Error("contact sets of " + std::to_string(env.size()) + " frames, expected " +
+                         std::to_string(num_frames()));
+  for (size_t i = 0; i < env.size(); ++i)
+    for (size_t k = 0; k < env[i].size(); ++k)
+      if (env[i][k] < 0 || env[i][k] >= num_vertices_ || (k > 0 && env[i][k] <= env[i][k - 1]))
+        return Status::Error("the contact set of frame " + std::to_string(i) +
+                             " is not increasing vertex indices below " +
+                             std::to_string(num_vertices_));
+  env_ = env;
+  shuffle_ = env;
+  return Status::Ok();
+}
+
 const std::vector<int>& ContactSet::env_members(int frame) const {
   CHECK(frame >= 0 && frame < num_frames()) << "frame " << frame;
   return env_[frame];

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "core/base/status.h"
 #include "core/base/unset.h"
 #include "core/world/environment.h"
 
@@ -44,6 +45,11 @@ class ContactSet {
   ContactSetChange Update(const Environment& environment,
                           const std::vector<Eigen::Matrix3Xd>& positions,
                           const std::vector<Eigen::Matrix3Xd>& forces);
+
+  // Sets C_ENV (and C_SHUFFLE, equal to it) of every frame to `env`, e.g. the sets of a
+  // checkpoint (solvers/hybrid_checkpoint.h); fails, changing nothing, unless `env` has one
+  // strictly increasing list of vertex indices < num_vertices() per frame.
+  Status Restore(const std::vector<std::vector<int>>& env);
 
   // Sorted vertex indices of C_ENV / C_SHUFFLE at frame i.
   const std::vector<int>& env_members(int frame) const;

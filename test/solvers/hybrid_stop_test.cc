@@ -18,8 +18,8 @@ TEST(HybridStop, StopsAfterTheIterationInWhichItIsAskedWithTheStateSoFar) {
   options.stop_requested = [&] { return ++asked == 3; };
   const StatusOr<HybridResult> result = RunHybridOptimizer(scene.plan, options, scene.StaticStart());
   ASSERT_TRUE(result.ok()) << result.status().message();
-  EXPECT_EQ(result.value().status, HybridStatus::kStopped);
-  EXPECT_STREQ(ToString(result.value().status), "stopped");
+  EXPECT_EQ(result.value().status, HybridStatus::kInterrupted);
+  EXPECT_STREQ(ToString(result.value().status), "interrupted");
   EXPECT_EQ(result.value().log.size(), 3u);
   EXPECT_EQ(result.value().frames.cols(), scene.StaticStart().cols());
   EXPECT_LT(result.value().log.back().total_cost, result.value().log.front().total_cost * (1 + 1e-9));

@@ -1,5 +1,6 @@
 // deformplan_optimize on SIGTERM (a study's deadline, Slurm's time limit): it stops after the
-// outer iteration in flight and writes its outputs with the state so far, then exits 3.
+// outer iteration in flight, writes its checkpoint and its outputs with the state so far
+// (status "interrupted"), then exits 3.
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -48,8 +49,9 @@ TEST(OptimizeStop, SigtermWritesTheStateSoFarAndExits3) {
   ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
   EXPECT_EQ(WEXITSTATUS(status), 3) << testing_util::ReadFile(log);
   const std::string summary = testing_util::ReadFile(dir / "out" / "summary.json");
-  EXPECT_THAT(summary, testing::HasSubstr("\"status\": \"stopped\""));
+  EXPECT_THAT(summary, testing::HasSubstr("\"status\": \"interrupted\""));
   EXPECT_TRUE(fs::exists(dir / "out" / "trajectory.csv"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "checkpoint.bin"));
   fs::remove_all(dir);
 }
 
