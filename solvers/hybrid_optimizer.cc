@@ -193,11 +193,12 @@ class HybridLoop {
       if (forces.cols() != static_cast<int>(plan_.contact_candidates.size()))
         return Status::Error("contact forces for another number of candidates");
     if (Status s = controller_.RestoreState(checkpoint.controller); !s.ok())
-      return Status::Error("controller: " + s.message());
+      return Status::Error("a controller that does not fit this plan (" + s.message() + ")");
     if (controller_.targets() != checkpoint.state.dmp_targets)
       return Status::Error("controller targets that do not follow from its W");
     if (has_contacts_)
-      if (Status s = contact_set_.Restore(checkpoint.state.contacts); !s.ok()) return s;
+      if (Status s = contact_set_.Restore(checkpoint.state.contacts); !s.ok())
+        return Status::Error("contact sets that do not fit this plan (" + s.message() + ")");
     result_.frames = checkpoint.frames;
     result_.state = checkpoint.state;
     result_.log = checkpoint.log;
