@@ -2,7 +2,9 @@
 // precomputes its body (or loads --body), runs the hybrid optimizer (or, with --solver=lbfgs,
 // the L-BFGS baseline over all variables jointly) with progress on the terminal, and writes
 // the trajectory, the controller, the per-iteration log, a summary and two plots (every cost
-// term per iteration, the control force over time) into --out.
+// term per iteration, the control force over time) into --out. The hybrid run with one start
+// checkpoints into --out every --checkpoint_every iterations and on SIGINT/SIGTERM, and
+// --resume continues from there (tools/checkpoint_flags.h).
 //
 // log.csv's columns: solvers/optimization_log_csv.h. For lbfgs, seconds_total is the
 // iteration's time inside L-BFGS, and contacts_added / contacts_removed are set on the first
@@ -12,8 +14,8 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
