@@ -111,7 +111,7 @@ bool EomResidual::Evaluate(double const* const* parameters, double* residuals,
   }
   if (want_jacobians && !vertices_.empty()) {
     Eigen::MatrixXd curvature;
-    model_.ContractVertexHessians(next, vertices_, curvature_weights, &curvature);
+    model_.ContractVertexHessians(next, vertices_, curvature_weights, &curvature, &eval[0]);
     d[0] += curvature;
   }
 

@@ -120,7 +120,7 @@ void StepPotential::Gradient(const Eigen::VectorXd& p, const HeldForces& held,
   }
   if (hessian != nullptr && !vertices.empty()) {
     Eigen::MatrixXd curvature;
-    model_.ContractVertexHessians(p, vertices, curvature_weights, &curvature);
+    model_.ContractVertexHessians(p, vertices, curvature_weights, &curvature, &eval);
     *hessian += curvature;
   }
 

@@ -8,8 +8,8 @@ namespace deformplan {
 
 void ReducedModel::ContractVertexHessians(const Eigen::VectorXd& p,
                                           const std::vector<int>& vertices,
-                                          const Eigen::Matrix3Xd& weights,
-                                          Eigen::MatrixXd* out) const {
+                                          const Eigen::Matrix3Xd& weights, Eigen::MatrixXd* out,
+                                          const VertexEvaluation* evaluated) const {
   CHECK_EQ(p.size(), dof());
   CHECK_EQ(weights.cols(), static_cast<Eigen::Index>(vertices.size()));
   const FrameLayout layout = this->layout();
@@ -17,8 +17,11 @@ void ReducedModel::ContractVertexHessians(const Eigen::VectorXd& p,
   RotationJet rotation;
   EvaluateRotation(p.segment<3>(layout.w()), 2, &rotation);
   const Eigen::Matrix3d rt = rotation.rotation.transpose();
-  VertexEvaluation eval;
-  EvaluateVertices(p, vertices, Derivatives::kFirst, &eval);
+  VertexEvaluation own;
+  if (evaluated == nullptr) EvaluateVertices(p, vertices, Derivatives::kFirst, &own);
+  const VertexEvaluation& eval = evaluated != nullptr ? *evaluated : own;
+  CHECK_EQ(eval.jacobians.size(), vertices.size()) << "ContractVertexHessians: `evaluated` "
+                                                      "lacks first derivatives";
   out->setZero(dof(), dof());
   out->topLeftCorner(r, r) = ContractShapeHessians(p, vertices, rt * weights);
   // uw: Σ_k W_kᵀ ∂R/∂w_l ∂x̂_k/∂u with ∂x̂_k/∂u = Rᵀ ∂v_k/∂u; ww through M = Σ_k W_k x̂_kᵀ,

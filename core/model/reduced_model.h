@@ -59,8 +59,12 @@ class ReducedModel {
   // need only first derivatives (EvaluateVertices, which a cache answers): ∂²v/∂u∂w_l =
   // ∂R/∂w_l ∂x̂/∂u and ∂²v/∂w_l∂w_m = ∂²R/∂w_l∂w_m x̂; the uu block is
   // ContractShapeHessians with the weights in the body frame (Rᵀ W). `out` is resized.
+  // `evaluated`, if non-null, is EvaluateVertices(p, vertices, kFirst or more): a caller that
+  // has the Jacobians already (every Newton iteration of a replay step does) saves the
+  // second evaluation, a third of the contraction's cost.
   void ContractVertexHessians(const Eigen::VectorXd& p, const std::vector<int>& vertices,
-                              const Eigen::Matrix3Xd& weights, Eigen::MatrixXd* out) const;
+                              const Eigen::Matrix3Xd& weights, Eigen::MatrixXd* out,
+                              const VertexEvaluation* evaluated = nullptr) const;
 
   // Σ_k Σ_a body_weights(a, k) ∂²(x̂_{vertices[k]})_a/∂u² (r × r) at p's u. The default reads
   // the uu blocks of EvaluateVertices' Hessians at p's u with w = 0, c = 0.

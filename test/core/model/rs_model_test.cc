@@ -153,8 +153,16 @@ TEST_F(RsModelTest, FastPathDerivativesMatchCentralDifferences) {
     for (size_t k = 0; k < vertices.size(); ++k) g += eval.jacobians[k].transpose() * weights.col(k);
     return g;
   };
-  Eigen::MatrixXd contracted;
+  Eigen::MatrixXd contracted, from_evaluated;
   model.ContractVertexHessians(p, vertices, weights, &contracted);
+  // The caller's own first derivatives give the same contraction, bit for bit.
+  VertexEvaluation evaluated;
+  model.EvaluateVertices(p, vertices, Derivatives::kFirst, &evaluated);
+  model.ContractVertexHessians(p, vertices, weights, &from_evaluated, &evaluated);
+  if (from_evaluated != contracted)
+    return ::testing::AssertionFailure()
+           << "ContractVertexHessians with `evaluated` differs by "
+           << (from_evaluated - contracted).lpNorm<Eigen::Infinity>();
   return testing::CheckJacobian(gradient, contracted, p, testing::DerivativeCheckOptions(),
                                 "contracted vertex Hessians");
 }
