@@ -154,40 +154,49 @@ void FluidDrag::Evaluate(const Eigen::VectorXd& p_next, const Eigen::VectorXd& p
   model_->EvaluateVertices(p_next, vertices_, Derivatives::kFirst, &next);
   model_->EvaluateVertices(p_now, vertices_,
                            d_now != nullptr ? Derivatives::kFirst : Derivatives::kNone, &now);
-  if (d_next != nullptr) d_next->setZero(n, n);
-  if (d_now != nullptr) d_now->setZero(n, n);
-  // The weighted drag of each patch, a third on each corner: Q = Σ_j (∂v_j/∂p)ᵀ F_j.
-  Eigen::Matrix3Xd vertex_forces = Eigen::Matrix3Xd::Zero(3, vertices_.size());
-  Eigen::MatrixXd centroid_jacobian(3, n), d_force(3, n);
+  // The weighted drag of each patch, a third on each corner: Q = Σ_j (∂v_j/∂p)ᵀ F_j. The
+  // Gauss–Newton-like part of its Jacobians, Σ_k w_k J̄_kᵀ (∂f_k/∂x) J with J̄_k = Σ_c J_c / 3
+  // over the corners c, is gathered per corner vertex into 3 rows of `next_rows` / `now_rows`
+  // (3 |vertices| × n) and ends as one product Jᵀ rows: one per patch cost a small matrix
+  // product each, most of the drag's time in a replay step.
+  const int num_vertices = static_cast<int>(vertices_.size());
+  Eigen::Matrix3Xd vertex_forces = Eigen::Matrix3Xd::Zero(3, num_vertices);
+  Eigen::MatrixXd next_rows, now_rows;
+  if (d_next != nullptr) next_rows.setZero(3 * num_vertices, n);
+  if (d_now != nullptr) now_rows.setZero(3 * num_vertices, n);
+  Eigen::Matrix3Xd d_force(3, n);
+  // rows of patch k's corners += weight ∂f_k/∂p, from ∂f_k/∂(corners) and the corners' J.
+  const auto gather = [&](int k, const Eigen::Matrix<double, 3, 9>& d_corners,
+                          const VertexEvaluation& at, double weight, Eigen::MatrixXd* rows) {
+    d_force.setZero();
+    for (int a = 0; a < 3; ++a)
+      d_force.noalias() += d_corners.middleCols<3>(3 * a) * at.jacobians[slots_(a, k)];
+    for (int c = 0; c < 3; ++c) rows->middleRows<3>(3 * slots_(c, k)) += weight * d_force;
+  };
   for (int k = 0; k < num_patches(); ++k) {
     if (weights_[k] == 0.0) continue;
     const PatchDrag drag = EvaluatePatchDrag(Corners(next.positions, k), Corners(now.positions, k),
                                              time_step_, options_);
     for (int a = 0; a < 3; ++a) vertex_forces.col(slots_(a, k)) += weights_[k] / 3.0 * drag.force;
-    if (d_next == nullptr && d_now == nullptr) continue;
-    centroid_jacobian.setZero();
-    for (int a = 0; a < 3; ++a) centroid_jacobian += next.jacobians[slots_(a, k)] / 3.0;
-    // The Gauss–Newton-like part J̄ᵀ (∂f/∂x) J of each block.
-    if (d_next != nullptr) {
-      d_force.setZero();
-      for (int a = 0; a < 3; ++a)
-        d_force.noalias() += drag.d_next.middleCols<3>(3 * a) * next.jacobians[slots_(a, k)];
-      d_next->noalias() += weights_[k] * centroid_jacobian.transpose() * d_force;
-    }
-    if (d_now != nullptr) {
-      d_force.setZero();
-      for (int a = 0; a < 3; ++a)
-        d_force.noalias() += drag.d_now.middleCols<3>(3 * a) * now.jacobians[slots_(a, k)];
-      d_now->noalias() += weights_[k] * centroid_jacobian.transpose() * d_force;
-    }
+    if (d_next != nullptr) gather(k, drag.d_next, next, weights_[k] / 3.0, &next_rows);
+    if (d_now != nullptr) gather(k, drag.d_now, now, weights_[k] / 3.0, &now_rows);
   }
   force->setZero(n);
-  for (size_t j = 0; j < vertices_.size(); ++j)
+  if (num_vertices > 0 && (d_next != nullptr || d_now != nullptr)) {
+    Eigen::MatrixXd jacobian(3 * num_vertices, n);  // J of every vertex, stacked
+    for (int j = 0; j < num_vertices; ++j) jacobian.middleRows<3>(3 * j) = next.jacobians[j];
+    if (d_next != nullptr) d_next->noalias() = jacobian.transpose() * next_rows;
+    if (d_now != nullptr) d_now->noalias() = jacobian.transpose() * now_rows;
+  } else {
+    if (d_next != nullptr) d_next->setZero(n, n);
+    if (d_now != nullptr) d_now->setZero(n, n);
+  }
+  for (int j = 0; j < num_vertices; ++j)
     force->noalias() += next.jacobians[j].transpose() * vertex_forces.col(j);
   if (d_next == nullptr || vertices_.empty()) return;
   // The curvature part Σ_j Σ_axis F_j,axis ∂²v_j,axis/∂p², one contraction.
   Eigen::MatrixXd curvature;
-  model_->ContractVertexHessians(p_next, vertices_, vertex_forces, &curvature);
+  model_->ContractVertexHessians(p_next, vertices_, vertex_forces, &curvature, &next);
   *d_next += curvature;
 }
 
