@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <limits>
 #include <numeric>
 #include <sstream>
@@ -252,6 +253,7 @@ StatusOr<ForwardSimulationResult> ForwardSimulator::Run(const Eigen::VectorXd& p
   const double gravity = gradient.segment<3>(model_->layout().c()).norm() / model_->total_mass();
 
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   ForwardSimulationResult result;
   std::vector<Eigen::VectorXd> frames = {p_0};
   Motion motion{p_0, p_previous};
@@ -272,6 +274,7 @@ StatusOr<ForwardSimulationResult> ForwardSimulator::Run(const Eigen::VectorXd& p
   result.trajectory.resize(n, static_cast<Eigen::Index>(frames.size()));
   for (size_t k = 0; k < frames.size(); ++k) result.trajectory.col(k) = frames[k];
   result.seconds = SecondsSince(start);
+  result.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   return result;
 }
 
@@ -332,11 +335,23 @@ ForwardSimulator::Attempt ForwardSimulator::Solve(const Motion& motion,
   attempt.contacts.held.forces.resize(3, 0);
   Eigen::VectorXd g, force_change, q_0;  // q_0: Q at the iterate.
   Eigen::MatrixXd hessian;
+  // The line search's full step, linearized (see there); its g, H and Q are this iteration's
+  // when it was taken and the contact set has not grown since.
+  Eigen::VectorXd trial_g, trial_q;
+  Eigen::MatrixXd trial_hessian;
+  bool linearized = false;
   for (; attempt.iterations < options_.max_newton_iterations; ++attempt.iterations) {
     const size_t contacts_before = attempt.contacts.held.vertices.size();
     if (has_world) GrowContacts(contact_model_, p, &attempt.contacts);
     const bool same_set = attempt.contacts.held.vertices.size() == contacts_before;
-    potential.Gradient(p, attempt.contacts.held, &g, &hessian, &q_0);
+    if (linearized && same_set) {
+      g.swap(trial_g);
+      hessian.swap(trial_hessian);
+      q_0.swap(trial_q);
+    } else {
+      potential.Gradient(p, attempt.contacts.held, &g, &hessian, &q_0);
+    }
+    linearized = false;
     if (!g.allFinite() || !hessian.allFinite()) {
       attempt.finite = false;
       return attempt;
@@ -383,11 +398,19 @@ ForwardSimulator::Attempt ForwardSimulator::Solve(const Motion& motion,
     for (; -slope > slack; alpha *= 0.5) {
       if (alpha < kShortestStep) return attempt;  // A stall: the caller halves the step.
       const Eigen::VectorXd trial = p + alpha * d;
-      const double work = 0.5 * alpha * (q_0 + potential.ExternalForce(trial)).dot(d);
+      // The full step is taken in most iterations, and the next one linearizes at it with
+      // the same held forces: its g, H and Q are computed here once (Q is needed for the
+      // work anyway, and on a swimmer it costs as much as the rest of the linearization).
+      linearized = alpha == 1.0;
+      if (linearized) potential.Gradient(trial, attempt.contacts.held, &trial_g, &trial_hessian,
+                                         &trial_q);
+      const Eigen::VectorXd q_trial = linearized ? trial_q : potential.ExternalForce(trial);
+      const double work = 0.5 * alpha * (q_0 + q_trial).dot(d);
       const double merit = potential.Energy(trial, attempt.contacts.held, nullptr) - work;
       if (std::isfinite(merit) &&
           merit <= e_0 + kArmijo * alpha * slope + slack)
         break;
+      linearized = false;
     }
     p += alpha * d;
   }

@@ -105,6 +105,10 @@ struct ForwardSimulationResult {
   Eigen::MatrixXd trajectory;         // n × (S + 1): p_0 … p_S, S the steps completed.
   std::vector<SimulationStep> steps;  // S entries, plus a last kDiverged one if it stopped.
   double seconds = 0;                 // Total wall time.
+  // Process CPU time over the run: on a shared machine the wall time is inflated, this is
+  // not (the simulator is single-threaded, so it is the run's own unless other threads of
+  // the process work meanwhile).
+  double cpu_seconds = 0;
 
   // Every step kConverged or kConvergedWithSubsteps.
   bool AllConverged() const;

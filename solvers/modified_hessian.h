@@ -36,6 +36,12 @@ class ModifiedHessian {
   typename Rhs::PlainObject Solve(const Eigen::MatrixBase<Rhs>& b) const {
     return llt_.solve(b);
   }
+  // L⁻¹ b for the Cholesky factor H̃ = L Lᵀ: a Schur complement B H̃⁻¹ Bᵀ is then U Uᵀ with
+  // U = (L⁻¹ Bᵀ)ᵀ, symmetric by construction (the contact solve's Delassus matrix).
+  template <typename Rhs>
+  typename Rhs::PlainObject HalfSolve(const Eigen::MatrixBase<Rhs>& b) const {
+    return llt_.matrixL().solve(b);
+  }
   // False when H̃ = S (S was positive definite).
   bool modified() const { return modified_; }
 

@@ -27,6 +27,7 @@ nlohmann::ordered_json ReplaySummary(const ControllerReplay& replay, double time
   json["contact_solves_per_step"] = solves * per_step;
   json["max_halvings"] = halvings;
   json["wall_seconds"] = simulation.seconds;
+  json["cpu_seconds"] = simulation.cpu_seconds;
   const double seconds = std::max(simulation.seconds, 1e-9);
   json["frames_per_second"] = steps / seconds;
   json["real_time_factor"] = steps * time_step / seconds;

@@ -1,6 +1,7 @@
 #include "solvers/step_contacts.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <utility>
 
@@ -61,14 +62,26 @@ QcqpStatus SolveStepContacts(const ContactModel& world, const Eigen::VectorXd& p
         Tangential(x - at_current.positions.col(j), point->normal) +
         point->normal * point->signed_distance;
   }
-  const Eigen::MatrixXd h_inv_bt = hessian.Solve(b.transpose());  // |free| × 3K.
-  Eigen::MatrixXd delassus = b * h_inv_bt;
-  delassus = 0.5 * (delassus + delassus.transpose()).eval();
-  const double mean_diagonal = delassus.diagonal().mean();
+  // A = B H̃⁻¹ Bᵀ = U Uᵀ with U = (L⁻¹ Bᵀ)ᵀ (3K × |free|, H̃ = L Lᵀ), plus the compliance:
+  // symmetric by construction, and A f costs O(K |free|) through U. The QCQP still gets A
+  // dense: its low-rank KKT path (Woodbury on the cone blocks, solvers/qcqp_kkt.h) was tried
+  // here and loses digits, since with the tiny compliance the blocks of active contacts are
+  // near singular; the letter T's replay then left one step NotConverged.
+  const Eigen::MatrixXd u = hessian.HalfSolve(b.transpose()).transpose();
+  const double mean_diagonal = u.squaredNorm() / (3 * k);  // of A without the compliance
   CHECK_GT(mean_diagonal, 0.0);
-  delassus.diagonal().array() += world.regularization * mean_diagonal;
+  const double compliance = world.regularization * mean_diagonal;
+  const auto delassus_times = [&](const Eigen::VectorXd& f) -> Eigen::VectorXd {
+    return u * (u.transpose() * f) + compliance * f;
+  };
+  // A ~ h²/M is tiny in SI units, while the QCQP's tolerances are relative to max(1, ·):
+  // dividing the objective by A's mean diagonal (same minimizer) makes them bite on y.
+  Eigen::MatrixXd scaled_delassus = u * u.transpose() / mean_diagonal;
+  scaled_delassus.diagonal().array() += world.regularization;
   const Eigen::Map<const Eigen::VectorXd> f_bar(state->held.forces.data(), 3 * k);
-  const Eigen::VectorXd offset = y_bar - delassus * f_bar - b * hessian.Solve(gradient);
+  // B H̃⁻¹ g = U L⁻¹ g.
+  const Eigen::VectorXd offset =
+      y_bar - delassus_times(f_bar) - u * hessian.HalfSolve(gradient);
 
   // The De Saxcé shift σ_j = μ |y_t,j| on this linearization, a fixed point σ = G(σ) of
   // "solve the QCQP with shift σ, measure the slip": the plain iteration contracts only by a
@@ -84,10 +97,8 @@ QcqpStatus SolveStepContacts(const ContactModel& world, const Eigen::VectorXd& p
   for (int iteration = 0; iteration < world.max_shift_iterations; ++iteration) {
     Eigen::VectorXd shifted = offset;
     for (int j = 0; j < k; ++j) shifted.segment<3>(3 * j) += shift[j] * normals.col(j);
-    // A ~ h²/M is tiny in SI units, while the QCQP's tolerances are relative to max(1, ·):
-    // dividing the objective by A's mean diagonal (same minimizer) makes them bite on y.
     StatusOr<QcqpProblem> problem =
-        QcqpProblem::Create(QcqpHessian::Dense(delassus / mean_diagonal), shifted / mean_diagonal,
+        QcqpProblem::Create(QcqpHessian::Dense(scaled_delassus), shifted / mean_diagonal,
                             normals, Eigen::VectorXd::Constant(k, world.friction));
     CHECK(problem.ok()) << problem.status().message();
     StatusOr<QcqpResult> solved = SolveQcqp(
@@ -104,7 +115,7 @@ QcqpStatus SolveStepContacts(const ContactModel& world, const Eigen::VectorXd& p
     state->warm_start = QcqpWarmStart::FromResult(solved.value());
     last = std::move(solved).value();
     if (moved <= force_tolerance) break;
-    const Eigen::VectorXd y = delassus * last->forces + offset;
+    const Eigen::VectorXd y = delassus_times(last->forces) + offset;
     for (int j = 0; j < k; ++j)
       next_shift[j] = world.friction * Tangential(y.segment<3>(3 * j), normals.col(j)).norm();
     shift = anderson.Next(shift, next_shift).cwiseMax(0.0);  // A shift is a length, ≥ 0.
@@ -112,7 +123,7 @@ QcqpStatus SolveStepContacts(const ContactModel& world, const Eigen::VectorXd& p
 
   const Eigen::VectorXd& f = last->forces;
   *force_change = b.transpose() * (f - f_bar);
-  const Eigen::VectorXd y = delassus * f + offset;
+  const Eigen::VectorXd y = delassus_times(f) + offset;
   for (int j = 0; j < k; ++j) state->slip[j] = Tangential(y.segment<3>(3 * j), normals.col(j));
   state->held.forces = Eigen::Map<const Eigen::Matrix3Xd>(f.data(), 3, k);
   return QcqpStatus::kSolved;

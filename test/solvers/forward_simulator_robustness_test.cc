@@ -48,6 +48,15 @@ TEST(ModifiedHessian, KeepsAPositiveDefiniteMatrixAndModifiesAnIndefiniteOne) {
     // −H̃⁻¹ g is a descent direction for any g: gᵀ H̃⁻¹ g > 0.
     for (const Eigen::Vector3d& g : {Eigen::Vector3d(1, 1, 1), uphill, Eigen::Vector3d(0, 0, -1)})
       EXPECT_GT(g.dot(modified.Solve(g)), 0.0);
+    // HalfSolve is L⁻¹ of H̃ = L Lᵀ: (L⁻¹ B)ᵀ (L⁻¹ B) = Bᵀ H̃⁻¹ B, the contact solve's
+    // low-rank Delassus matrix, for B of more columns than rows.
+    Eigen::Matrix<double, 3, 5> b_wide;
+    b_wide << 1, 0, 2, -1, 0.5, 0, 1, 1, 3, -2, 0.25, 0, -1, 1, 1;
+    for (const ModifiedHessian* h : {&kept, &modified}) {
+      const Eigen::Matrix<double, 3, 5> half = h->HalfSolve(b_wide);
+      const Eigen::Matrix<double, 5, 5> schur = b_wide.transpose() * h->Solve(b_wide);
+      EXPECT_LT((half.transpose() * half - schur).norm(), 1e-9 * schur.norm());
+    }
   }
   // The flip keeps the stiff, positive coordinate's exact Newton step, which the shift λ D
   // shortens by 1 / (1 + λ).
