@@ -50,7 +50,7 @@ TEST(BenchTool, QuickRunOfEverySuiteReportsEveryCase) {
       }
     }
   }
-  EXPECT_EQ(suites, (std::set<std::string>{"qcqp", "threads", "scaling", "table41"}));
+  EXPECT_EQ(suites, (std::set<std::string>{"qcqp", "replay", "threads", "scaling", "table41"}));
   // The table on stdout names every case's goals as met or not.
   EXPECT_NE(run.out.find("goal >= 1.70"), std::string::npos) << run.out;
 }
@@ -66,6 +66,14 @@ TEST(BenchTool, RefusesAnUnknownSuiteAndAnExistingWorkFolder) {
                 dir);
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find("exists"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(dir / "b.json"));
+  // A controllers folder without any scene's controller.json.
+  fs::create_directories(dir / "no_controllers");
+  run = RunTool(kTool, "--suite=replay --quick --controllers=" + (dir / "no_controllers").string() +
+                           " --out=" + (dir / "b.json").string(),
+                dir);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("controller.json"), std::string::npos) << run.err;
   EXPECT_FALSE(fs::exists(dir / "b.json"));
 }
 

@@ -28,7 +28,7 @@ struct BenchRatio {
 };
 
 struct BenchCase {
-  std::string suite;  // table41, qcqp, scaling, threads
+  std::string suite;  // table41, qcqp, scaling, threads, replay
   std::string name;
   std::string setup;  // What ran, in words: sizes, iterations, threads.
   std::vector<BenchVariant> variants;
