@@ -26,7 +26,7 @@ std::vector<ToolFlags> Tools() {
           {"deformplan_export", {"scene", "trajectory", "out", "format"}},
           {"deformplan_render", {"scene", "trajectory", "out", "width", "strip", "ffmpeg"}},
           {"deformplan_sweep", {"out", "jobs", "time_per_run", "engine", "sbatch_arg", "dry_run"}},
-          {"deformplan_bench", {"suite", "out", "work", "quick"}},
+          {"deformplan_bench", {"suite", "out", "work", "quick", "controllers"}},
           {"deformplan_simulate", {"scene", "controller", "out", "duration", "plan", "body",
                                    "model", "drag"}}};
 }
