@@ -135,8 +135,11 @@ PlanMetrics ComputePlanMetrics(const PlanProblem& plan, const Trajectory& frames
 
   if (plan.environment != nullptr && !state.forces.empty()) {
     const double loaded = LoadedForceThreshold(plan);
+    metrics.loaded_contact_distance_by_frame.assign(plan.num_frames,
+                                                    std::numeric_limits<double>::quiet_NaN());
     for (int i = 0; i < plan.num_frames; ++i) {
       if (state.contacts[i].empty()) continue;
+      double& frame_distance = metrics.loaded_contact_distance_by_frame[i];
       std::vector<int> vertices;
       for (int c : state.contacts[i]) vertices.push_back(plan.contact_candidates[c]);
       VertexEvaluation eval;
@@ -152,6 +155,9 @@ PlanMetrics ComputePlanMetrics(const PlanProblem& plan, const Trajectory& frames
             std::max({metrics.max_cone_violation, -normal, tangential - plan.friction * normal});
         if (f.norm() > loaded) {
           has_loaded_contact = true;
+          frame_distance = std::isnan(frame_distance)
+                               ? nearest->signed_distance
+                               : std::max(frame_distance, nearest->signed_distance);
           metrics.max_loaded_contact_distance =
               std::max(metrics.max_loaded_contact_distance, nearest->signed_distance);
         }

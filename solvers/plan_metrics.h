@@ -35,6 +35,10 @@ struct PlanMetrics {
   // contact candidate of p_{i+1} is within kTouchingDistance of the world.
   double max_loaded_contact_distance = 0;
   int hover_frames = 0;
+  // Per frame i = 0..T−1, the largest distance of its loaded contacts (where the figure above
+  // comes from: take-off or landing frames), NaN in frames without one; empty without an
+  // environment or forces.
+  std::vector<double> loaded_contact_distance_by_frame;
   std::map<std::string, TaskError> task_errors;  // One per task term present.
   // Largest rise of the centre of mass above its start along "up" (−gravity, or +z), m.
   double com_rise = 0;

@@ -210,6 +210,11 @@ nlohmann::ordered_json SummaryJson(const ScenePlan& scene_plan, const Body& body
     json["airborne_frames"] = LongestAirborneRun(metrics.clearance);
     json["max_loaded_contact_distance"] = metrics.max_loaded_contact_distance;
     json["hover_frames"] = metrics.hover_frames;
+    // Where the distance above comes from (null: the frame has no loaded contact).
+    nlohmann::ordered_json by_frame = nlohmann::ordered_json::array();
+    for (double d : metrics.loaded_contact_distance_by_frame)
+      by_frame.push_back(std::isnan(d) ? nlohmann::ordered_json() : nlohmann::ordered_json(d));
+    json["loaded_contact_distance_by_frame"] = by_frame;
     json["slip_travel"] = metrics.slip.slip_travel;
     json["com_path"] = metrics.slip.com_path;
     if (metrics.slip.slip_ratio) json["slip_ratio"] = *metrics.slip.slip_ratio;
