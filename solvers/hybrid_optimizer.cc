@@ -30,10 +30,10 @@ double ContinuationFactor(const HybridOptions& options, int k) {
 }
 
 // Convergence: the cost fell by less than the tolerance over the patience window, all of
-// whose iterations ran with the full λ_EOM.
+// whose iterations ran with the full λ_EOM and the final touch distance.
 bool ShouldStop(const std::vector<OuterIterationLog>& log, const HybridOptions& options) {
-  if (static_cast<int>(log.size()) <= options.patience + options.continuation_iterations)
-    return false;
+  const int ramps = std::max(options.continuation_iterations, options.touch.iterations);
+  if (static_cast<int>(log.size()) <= options.patience + ramps) return false;
   const double before = log[log.size() - 1 - options.patience].total_cost;
   const double now = log.back().total_cost;
   return before - now <= options.relative_tolerance * before;
@@ -106,6 +106,9 @@ class HybridLoop {
     if (k < options_.continuation_iterations)
       entry.event += "continuation: lambda_EOM x " +
                      std::to_string(ContinuationFactor(options_, k)) + "; ";
+    staged_.touch_distance = options_.touch.DistanceAt(plan_.touch_distance, k);
+    if (has_contacts_ && k < options_.touch.iterations)
+      entry.event += "touch distance " + std::to_string(staged_.touch_distance) + " m; ";
     // Outside the P-step's solve only: frames rolled near a full turn (initial guess or last
     // P-step) get back a well-conditioned w (core/model/frame_rotations.h).
     ReanchorFrameRotations(plan_.model->layout(), 1, &result_.frames);
@@ -160,6 +163,9 @@ class HybridLoop {
   }
 
   HybridResult Finish(std::chrono::steady_clock::time_point start) {
+    if (result_.status != HybridStatus::kFailed &&
+        result_.status != HybridStatus::kNumericalError)
+      CloseForces();
     // The user's trajectory is continuous in w (core/model/frame_rotations.h).
     UnwrapFrameRotations(plan_.model->layout(), &result_.frames);
     if (result_.status != HybridStatus::kNumericalError) {
@@ -233,6 +239,34 @@ class HybridLoop {
     return std::nullopt;
   }
 
+  // The closing f_E-step (solvers/touch_continuation.h): the last P-step moved the frames under
+  // forces solved for the frames before it, so the forces are solved once more, at the final
+  // touch distance, for the frames returned; the last log entry's costs are re-evaluated so
+  // that they describe the state returned. A failure keeps the state as it is.
+  void CloseForces() {
+    if (!has_contacts_ || result_.log.empty()) return;
+    PlanState& state = result_.state;
+    const PlanState before = state;
+    staged_.touch_distance =
+        options_.touch.DistanceAt(plan_.touch_distance, options_.touch.iterations);
+    OuterIterationLog closing;  // Its timings are not logged.
+    std::map<PlanTerm, double> terms;
+    if (!ForcePhase(&closing)) {
+      Trajectory frames = result_.frames;
+      PlanObjective objective(staged_, state, &frames);
+      terms = objective.TermCosts();
+    }
+    if (terms.empty() || !NonFiniteIn(state, &terms).empty()) {
+      state = before;
+      return;
+    }
+    OuterIterationLog& last = result_.log.back();
+    last.terms = std::move(terms);
+    last.total_cost = 0;
+    for (const auto& [term, cost] : last.terms) last.total_cost += cost;
+    last.event += "closing f_E-step; ";
+  }
+
   ContactSetChange UpdateContacts() {
     PlanState& state = result_.state;
     const ContactSetChange change = contact_set_.Update(
@@ -278,7 +312,7 @@ bool HybridOptions::IsValid(std::string* why) const {
   if (continuation_iterations < 0)
     return fail("HybridOptions.continuation_iterations = " +
                 std::to_string(continuation_iterations) + " must be non-negative");
-  return lm.IsValid(why) && qcqp.IsValid(why) && controller.IsValid(why);
+  return touch.IsValid(why) && lm.IsValid(why) && qcqp.IsValid(why) && controller.IsValid(why);
 }
 
 const char* ToString(HybridStatus status) {

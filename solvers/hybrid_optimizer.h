@@ -12,6 +12,7 @@
 #include "solvers/plan_objective.h"
 #include "solvers/plan_result.h"
 #include "solvers/qcqp_settings.h"
+#include "solvers/touch_continuation.h"
 
 namespace deformplan {
 
@@ -33,6 +34,10 @@ struct HybridOptions {
   // iterations ≥ 0 (0: off).
   double continuation_factor = 1.0;
   int continuation_iterations = 0;
+  // The f_E-step's touch distance narrows over the outer iterations and a closing f_E-step
+  // follows the last one (solvers/touch_continuation.h; contact.final_touch_distance,
+  // contact.touch_iterations).
+  TouchContinuation touch;
   LevenbergMarquardtOptions lm;  // The P-step; max_iterations from solver.lm_iterations.
   QcqpSettings qcqp;
   ControllerStepOptions controller;

@@ -41,6 +41,8 @@ HybridOptions HybridOptionsFromScene(const Scene& scene) {
   options.lm.num_threads = ResolveThreads(solver.threads);
   options.continuation_factor = solver.continuation_factor;
   options.continuation_iterations = solver.continuation_iterations;
+  options.touch.final_distance = scene.contact.final_touch_distance;
+  options.touch.iterations = scene.contact.touch_iterations;
   options.controller.multistart.min_frequency = controller.min_frequency;
   options.controller.multistart.frequency_step = controller.frequency_step;
   options.controller.multistart.num_candidates = controller.period_candidates;

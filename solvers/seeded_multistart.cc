@@ -81,6 +81,10 @@ StatusOr<SeededMultiStartResult> RunSeededMultiStart(
   rest.controller.fit_start = true;
   rest.continuation_iterations = 0;
   const int offset = static_cast<int>(out.result.log.size());
+  // The touch-distance ramp goes on where the probe left it.
+  PlanProblem rest_plan = plan;
+  rest_plan.touch_distance = options.touch.DistanceAt(plan.touch_distance, offset);
+  rest.touch.iterations = std::max(0, options.touch.iterations - offset);
   const std::string kept_event = "multi-start: kept start " + std::to_string(out.kept) + " of " +
                                  std::to_string(multistart.starts) + "; ";
   bool first = true;
@@ -91,7 +95,7 @@ StatusOr<SeededMultiStartResult> RunSeededMultiStart(
     first = false;
     if (progress) progress(shifted);
   };
-  StatusOr<HybridResult> run = RunHybridOptimizer(plan, rest, out.result.frames, numbered);
+  StatusOr<HybridResult> run = RunHybridOptimizer(rest_plan, rest, out.result.frames, numbered);
   if (!run.ok()) return run.status();
   std::vector<OuterIterationLog> log = std::move(out.result.log);
   for (OuterIterationLog entry : run.value().log) {

@@ -102,6 +102,8 @@ class SceneBuilder {
     s.contact.contact_set.force_ratio = c["force_ratio"].get<double>();
     s.contact.collision_margin = c["collision_margin"].get<double>();
     s.contact.touch_distance = c["touch_distance"].get<double>();
+    s.contact.final_touch_distance = c["final_touch_distance"].get<double>();
+    s.contact.touch_iterations = c["touch_iterations"].get<int>();
     if (doc_.contains("planar")) {
       const Eigen::Vector3d n = Vec3(doc_["planar"]["normal"]);
       const double g = s.gravity.norm();
@@ -504,7 +506,9 @@ std::string SceneToJson(const Scene& s) {
   doc["contact"] = {{"distance_threshold", s.contact.contact_set.distance_threshold},
                     {"force_ratio", s.contact.contact_set.force_ratio},
                     {"collision_margin", s.contact.collision_margin},
-                    {"touch_distance", s.contact.touch_distance}};
+                    {"touch_distance", s.contact.touch_distance},
+                    {"final_touch_distance", s.contact.final_touch_distance},
+                    {"touch_iterations", s.contact.touch_iterations}};
   if (s.planar_normal) doc["planar"] = {{"normal", ToJson(*s.planar_normal)}};
   return doc.dump(2) + "\n";
 }

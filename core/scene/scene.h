@@ -220,6 +220,10 @@ struct ContactSettings {
   ContactSetOptions contact_set;   // ε1 (m), ε2.
   double collision_margin;  // δ, m.
   double touch_distance;    // m: contacts farther away carry no force (docs/method.md §5.3).
+  // The touch distance's ramp down to final_touch_distance (m) over touch_iterations outer
+  // iterations, then a closing f_E-step at it (solvers/touch_continuation.h).
+  double final_touch_distance;
+  int touch_iterations;
 };
 
 struct Scene {
