@@ -30,10 +30,11 @@ double ContinuationFactor(const HybridOptions& options, int k) {
 }
 
 // Convergence: the cost fell by less than the tolerance over the patience window, all of
-// whose iterations ran with the full λ_EOM and the final touch distance.
+// whose iterations ran with the full λ_EOM. (The touch distance's ramp does not hold it back:
+// a run that converges inside it gets the final distance from the closing f_E-step.)
 bool ShouldStop(const std::vector<OuterIterationLog>& log, const HybridOptions& options) {
-  const int ramps = std::max(options.continuation_iterations, options.touch.iterations);
-  if (static_cast<int>(log.size()) <= options.patience + ramps) return false;
+  if (static_cast<int>(log.size()) <= options.patience + options.continuation_iterations)
+    return false;
   const double before = log[log.size() - 1 - options.patience].total_cost;
   const double now = log.back().total_cost;
   return before - now <= options.relative_tolerance * before;
