@@ -30,11 +30,12 @@ double ContinuationFactor(const HybridOptions& options, int k) {
 }
 
 // Convergence: the cost fell by less than the tolerance over the patience window, all of
-// whose iterations ran with the full λ_EOM. (The touch distance's ramp does not hold it back:
-// a run that converges inside it gets the final distance from the closing f_E-step.)
-bool ShouldStop(const std::vector<OuterIterationLog>& log, const HybridOptions& options) {
-  if (static_cast<int>(log.size()) <= options.patience + options.continuation_iterations)
-    return false;
+// whose iterations ran with the full λ_EOM and, with contacts, the final touch distance.
+bool ShouldStop(const std::vector<OuterIterationLog>& log, const HybridOptions& options,
+                bool has_contacts) {
+  const int ramps = std::max(options.continuation_iterations,
+                             has_contacts ? options.touch.iterations : 0);
+  if (static_cast<int>(log.size()) <= options.patience + ramps) return false;
   const double before = log[log.size() - 1 - options.patience].total_cost;
   const double now = log.back().total_cost;
   return before - now <= options.relative_tolerance * before;
@@ -153,7 +154,7 @@ class HybridLoop {
       result_.status = HybridStatus::kStopped;
       return false;
     }
-    if (ShouldStop(result_.log, options_)) {
+    if (ShouldStop(result_.log, options_, has_contacts_)) {
       result_.status = HybridStatus::kConverged;
       return false;
     }

@@ -1,5 +1,7 @@
 #include "solvers/plan_objective.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -191,7 +193,11 @@ void PlanObjective::AddCollisionTerms() {
   // The hinge is zero away from the world, and LM may move any vertex into it during the step;
   // candidates farther than margin + slack from every obstacle in the current frame are left
   // out of this P-step (the next one re-decides).
-  const double reach = plan_.collision_margin + plan_.collision_slack;
+  // The hinge's margin is at most the touch distance (solvers/touch_continuation.h): a vertex
+  // within the margin is pushed away and one beyond the touch distance carries no force, so a
+  // wider margin would leave a supporting vertex no height at which it is loaded and unpushed.
+  const double margin = std::min(plan_.collision_margin, plan_.touch_distance);
+  const double reach = margin + plan_.collision_slack;
   for (int i = 1; i <= plan_.num_frames; ++i) {
     VertexEvaluation now;
     plan_.model->EvaluateVertices(frames_->col(i), plan_.contact_candidates, Derivatives::kNone,
@@ -201,8 +207,7 @@ void PlanObjective::AddCollisionTerms() {
       const int vertex = plan_.contact_candidates[k];
       requests_[i].Need(vertex, Derivatives::kFirst);
       Add(PlanTerm::kCollision,
-          std::make_unique<ObstacleCollisionResidual>(model(), *plan_.environment, vertex,
-                                                      plan_.collision_margin,
+          std::make_unique<ObstacleCollisionResidual>(model(), *plan_.environment, vertex, margin,
                                                       plan_.weights.collision),
           {i});
     }
