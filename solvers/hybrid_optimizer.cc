@@ -30,11 +30,11 @@ double ContinuationFactor(const HybridOptions& options, int k) {
 }
 
 // Convergence: the cost fell by less than the tolerance over the patience window, all of
-// whose iterations ran with the full λ_EOM and, with contacts, the final touch distance.
+// whose iterations ran with the full λ_EOM and, if it narrows, the final touch distance.
 bool ShouldStop(const std::vector<OuterIterationLog>& log, const HybridOptions& options,
-                bool has_contacts) {
+                bool narrows) {
   const int ramps = std::max(options.continuation_iterations,
-                             has_contacts ? options.touch.iterations : 0);
+                             narrows ? options.touch.iterations : 0);
   if (static_cast<int>(log.size()) <= options.patience + ramps) return false;
   const double before = log[log.size() - 1 - options.patience].total_cost;
   const double now = log.back().total_cost;
@@ -109,7 +109,7 @@ class HybridLoop {
       entry.event += "continuation: lambda_EOM x " +
                      std::to_string(ContinuationFactor(options_, k)) + "; ";
     staged_.touch_distance = options_.touch.DistanceAt(plan_.touch_distance, k);
-    if (has_contacts_ && k < options_.touch.iterations)
+    if (Narrows() && k < options_.touch.iterations)
       entry.event += "touch distance " + std::to_string(staged_.touch_distance) + " m; ";
     // Outside the P-step's solve only: frames rolled near a full turn (initial guess or last
     // P-step) get back a well-conditioned w (core/model/frame_rotations.h).
@@ -154,7 +154,7 @@ class HybridLoop {
       result_.status = HybridStatus::kStopped;
       return false;
     }
-    if (ShouldStop(result_.log, options_, has_contacts_)) {
+    if (ShouldStop(result_.log, options_, Narrows())) {
       result_.status = HybridStatus::kConverged;
       return false;
     }
@@ -246,7 +246,7 @@ class HybridLoop {
   // touch distance, for the frames returned; the last log entry's costs are re-evaluated so
   // that they describe the state returned. A failure keeps the state as it is.
   void CloseForces() {
-    if (!has_contacts_ || result_.log.empty()) return;
+    if (!Narrows() || result_.log.empty()) return;
     PlanState& state = result_.state;
     const PlanState before = state;
     staged_.touch_distance =
@@ -268,6 +268,9 @@ class HybridLoop {
     for (const auto& [term, cost] : last.terms) last.total_cost += cost;
     last.event += "closing f_E-step; ";
   }
+
+  // The touch continuation is on (contacts, and a final distance below the start).
+  bool Narrows() const { return has_contacts_ && options_.touch.Narrows(plan_.touch_distance); }
 
   ContactSetChange UpdateContacts() {
     PlanState& state = result_.state;

@@ -281,11 +281,12 @@ const std::vector<SchemaEntry>& Table() {
        "(measured where its force acts). At 0.002 it left the tiny hovering-start test "
        "unsupported (rigid residual ratio 0.87), so it is where the touch distance starts: "
        "it narrows to contact.final_touch_distance."},
-      {"contact.final_touch_distance", T::kNumber, "0.0015", OpenClosed(0, 1e3), nullptr, "m",
-       "The touch distance narrows geometrically from contact.touch_distance to this over "
+      {"contact.final_touch_distance", T::kNumber, "0.01", OpenClosed(0, 1e3), nullptr, "m",
+       "Below contact.touch_distance, the touch distance narrows geometrically to this over "
        "contact.touch_iterations outer iterations, and a closing f_E-step at it solves the "
-       "forces of the final trajectory, so loaded contacts end within it of the environment "
-       "(at or above contact.touch_distance: no narrowing)."},
+       "forces of the final trajectory, so loaded contacts end within it of the environment. "
+       "At or above contact.touch_distance (the default): no narrowing. The letter T scenes "
+       "use 0.0015; on the round ball it lost the ground's support."},
       {"contact.touch_iterations", T::kInteger, "20", Closed(0, 1000000), nullptr, "",
        "Outer iterations of the touch distance's narrowing (0: the final distance at once)."},
 

@@ -26,8 +26,7 @@ std::string ReadFile(const fs::path& path) {
   return bytes.str();
 }
 
-// The letter T, coarse and short, on the ground, asked to move 0.1 m along x. No touch-distance
-// ramp (contact.touch_iterations 0), which would hold convergence back for 20 iterations.
+// The letter T, coarse and short, on the ground, asked to move 0.1 m along x.
 std::string TinyScene(const std::string& guess) {
   return R"({
   "body": {
@@ -40,7 +39,6 @@ std::string TinyScene(const std::string& guess) {
   "horizon": {"frames": 8, "time_step": 0.04},
   "initial": {"translation": [0, 0, 0.4], "rotation": [0, 0, 0], "guess": ")" + guess + R"("},
   "task": {"com_target": {"point": [0.1, 0, 0.4], "frame": -1, "weight": 1}},
-  "contact": {"touch_iterations": 0},
   "solver": {"outer_iterations": 1, "lm_iterations": 2, "threads": 1}
 })";
 }
