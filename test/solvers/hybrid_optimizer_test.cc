@@ -1,6 +1,5 @@
 #include "solvers/hybrid_optimizer.h"
 
-#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -65,44 +64,6 @@ TEST(HybridOptimizer, AHoveringStartEndsWithForcesOnlyAtContact) {
   EXPECT_LE(metrics.max_loaded_contact_distance, kTouchingDistance);
   EXPECT_EQ(metrics.hover_frames, 0);
   EXPECT_LT(metrics.rigid_residual_ratio, 0.05);
-}
-
-// The touch continuation (solvers/touch_continuation.h): the tiny box asked to hop (its centre
-// of mass 6 cm up at mid-horizon, back down at the end) pushes off and lands. Loading contacts
-// up to the 1 cm touch distance throughout, with no narrowing, leaves loaded contacts more
-// than 2 mm from the ground at take-off or landing; narrowing to 1.5 mm (the letter T scenes'
-// contact.final_touch_distance) over the default 20 iterations, with the closing f_E-step,
-// brings them within 2 mm with no frame held up from a distance, and the plan leans on no
-// larger hand of god.
-TEST(HybridOptimizer, TheTouchContinuationKeepsAHopsLoadedContactsAtContact) {
-  TinyContactPlan scene;
-  PlanProblem& plan = scene.plan;
-  const Eigen::Vector3d rest = plan.initial.segment<3>(scene.model->layout().c());
-  plan.task.com_target->point = rest;
-  plan.task.height = HeightTerm{rest.z() + 0.06, plan.num_frames / 2, 100.0};
-  HybridOptions options;
-  options.outer_iterations = 30;
-  options.lm.max_iterations = 10;
-  options.relative_tolerance = 0;
-  HybridOptions wide = options;  // The default: no narrowing, the touch distance stays 1 cm.
-  options.touch.final_distance = 0.0015;
-  PlanMetrics metrics[2];
-  const HybridOptions* runs[2] = {&wide, &options};
-  for (int k = 0; k < 2; ++k) {
-    const StatusOr<HybridResult> result = RunHybridOptimizer(plan, *runs[k], scene.StaticStart());
-    ASSERT_TRUE(result.ok()) << result.status().message();
-    ASSERT_NE(result.value().status, HybridStatus::kFailed) << result.value().message;
-    metrics[k] = ComputePlanMetrics(plan, result.value().frames, result.value().state);
-    std::cout << (k == 0 ? "wide" : "narrowed") << ": max_loaded_contact_distance "
-              << metrics[k].max_loaded_contact_distance << " m, hover_frames "
-              << metrics[k].hover_frames << ", rigid_residual_ratio "
-              << metrics[k].rigid_residual_ratio << ", com_rise " << metrics[k].com_rise << " m\n";
-  }
-  EXPECT_GT(metrics[0].max_loaded_contact_distance, kTouchingDistance);
-  EXPECT_LE(metrics[1].max_loaded_contact_distance, kTouchingDistance);
-  EXPECT_EQ(metrics[1].hover_frames, 0);
-  EXPECT_LE(metrics[1].rigid_residual_ratio, std::max(metrics[0].rigid_residual_ratio, 0.02));
-  EXPECT_GT(metrics[1].com_rise, 0.03);  // It still hops.
 }
 
 // Issue 10: in vacuum (no gravity, ground, fluid) only a hand of god can move the centre of

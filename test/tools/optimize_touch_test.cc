@@ -1,0 +1,94 @@
+// The touch continuation (solvers/touch_continuation.h, issue 10) at small size: the tiny letter
+// T (174 tets, r = 4, 16 frames of 40 ms, 40 outer iterations; about 3 s a run) jumps from the
+// ballistic start, asked for its centre of mass at 0.5 m at frame 8 and back at the end, with
+// the letter T scenes' physics weights. At the default 1 cm touch distance the f_E-step loads a
+// contact several mm above the ground after the landing (4.5 mm measured, equations of frame
+// 14); with contact.final_touch_distance 1.5 mm
+// the loaded contacts end within 2 mm, with no hover frame, no larger hand of god, and the jump
+// kept.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "test/testing/tool_runner.h"
+
+namespace deformplan {
+namespace {
+
+namespace fs = std::filesystem;
+using testing_util::ReadFile;
+using testing_util::RunTool;
+
+const char kOptimize[] = DEFORMPLAN_BINARY_DIR "/tools/deformplan_optimize";
+
+std::string TinyJumpScene(const std::string& final_touch_distance) {
+  return R"({
+  "body": {
+    "mesh": ")" DEFORMPLAN_SOURCE_DIR R"(/scenes/meshes/letter_t.obj",
+    "tetrahedralization": {"method": "voxel", "resolution": 6},
+    "num_modes": 4,
+    "modal_derivatives": false
+  },
+  "environment": {"ground": {"enabled": true, "height": 0, "normal": [0, 0, 1]}},
+  "horizon": {"frames": 16, "time_step": 0.04},
+  "initial": {"translation": [0, 0, 0.325], "rotation": [0, 0, 0], "guess": "ballistic"},
+  "task": {
+    "height": {"value": 0.5, "frame": 8, "weight": 30},
+    "com_target": {"point": [0, 0, 0.325], "frame": -1, "weight": 10}
+  },
+  "weights": {"eom": 3, "dmp": 0.1, "env": 2500, "shuffle": 2500, "collision": 10, "self_collision": 0},
+  "contact": {"collision_margin": 0, "final_touch_distance": )" + final_touch_distance + R"(},
+  "planar": {"normal": [0, 1, 0]},
+  "solver": {"outer_iterations": 40, "lm_iterations": 10, "threads": 1}
+})";
+}
+
+class OptimizeTouch : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(fs::exists(kOptimize)) << "build the target deformplan_optimize";
+    dir_ = fs::path(::testing::TempDir()) /
+           ("deformplan_optimize_touch_" + std::to_string(getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Runs the tiny jump with contact.final_touch_distance = `distance`; returns its summary.
+  nlohmann::json Run(const std::string& distance) {
+    const fs::path scene = dir_ / ("jump_" + distance + ".json");
+    std::ofstream(scene) << TinyJumpScene(distance);
+    const fs::path out = dir_ / ("out_" + distance);
+    const testing_util::ToolRun run = RunTool(
+        kOptimize, "--scene=" + scene.string() + " --out=" + out.string() + " --replay=false",
+        dir_);
+    EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
+    return nlohmann::json::parse(ReadFile(out / "summary.json"));
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(OptimizeTouch, NarrowingTheTouchDistanceKeepsAJumpsLoadedContactsAtContact) {
+  const nlohmann::json wide = Run("0.01");  // The default: no narrowing.
+  const nlohmann::json narrowed = Run("0.0015");
+  SCOPED_TRACE("wide: " + wide.dump(2) + "\nnarrowed: " + narrowed.dump(2));
+  // Without the narrowing the goal is missed: the test can fail.
+  EXPECT_GT(wide["max_loaded_contact_distance"].get<double>(), 0.002);
+  EXPECT_LE(narrowed["max_loaded_contact_distance"].get<double>(), 0.002);
+  EXPECT_EQ(narrowed["hover_frames"].get<int>(), 0);
+  EXPECT_LE(narrowed["max_cone_violation"].get<double>(), 1e-6);
+  // Not bought with a hand of god, and the jump is kept.
+  EXPECT_LE(narrowed["rigid_residual_ratio"].get<double>(),
+            wide["rigid_residual_ratio"].get<double>() * 1.05);
+  EXPECT_GE(narrowed["airborne_frames"].get<int>(), 5);
+  EXPECT_GE(narrowed["com_rise"].get<double>(), 0.2);
+}
+
+}  // namespace
+}  // namespace deformplan
