@@ -3,9 +3,8 @@
 // ballistic start, asked for its centre of mass at 0.5 m at frame 8 and back at the end, with
 // the letter T scenes' physics weights. At the default 1 cm touch distance the f_E-step loads a
 // contact several mm above the ground after the landing (4.5 mm measured, equations of frame
-// 14); with contact.final_touch_distance 1.5 mm
-// the loaded contacts end within 2 mm, with no hover frame, no larger hand of god, and the jump
-// kept.
+// 14); with contact.final_touch_distance 1.5 mm the loaded contacts end within 2 mm, with no
+// hover frame, no larger hand of god, and the jump kept.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
