@@ -279,8 +279,8 @@ const std::vector<SchemaEntry>& Table() {
       {"contact.touch_distance", T::kNumber, "0.01", OpenClosed(0, 1e3), nullptr, "m",
        "The f_E-step gives zero force to a contact farther than this from the environment "
        "(measured where its force acts). At 0.002 it left the tiny hovering-start test "
-       "unsupported (rigid residual ratio 0.87), so it is where the touch distance starts: "
-       "it narrows to contact.final_touch_distance."},
+       "unsupported (rigid residual ratio 0.87), so it is where the touch distance starts; "
+       "contact.final_touch_distance below it narrows it over the run."},
       {"contact.final_touch_distance", T::kNumber, "0.01", OpenClosed(0, 1e3), nullptr, "m",
        "Below contact.touch_distance, the touch distance narrows geometrically to this over "
        "contact.touch_iterations outer iterations, and a closing f_E-step at it solves the "
