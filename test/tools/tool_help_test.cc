@@ -28,7 +28,9 @@ std::vector<ToolFlags> Tools() {
           {"deformplan_sweep", {"out", "jobs", "time_per_run", "engine", "sbatch_arg", "dry_run"}},
           {"deformplan_bench", {"suite", "out", "work", "quick"}},
           {"deformplan_simulate", {"scene", "controller", "out", "duration", "plan", "body",
-                                   "model", "drag"}}};
+                                   "model", "drag"}},
+          {"deformplan_stroke", {"scene", "out", "period", "power_fraction", "amplitude",
+                                 "phase_step", "modes", "signs", "inertial", "body", "drag"}}};
 }
 
 TEST(ToolHelp, ListsTheToolsOwnFlagsAndNotGlogs) {
