@@ -25,6 +25,8 @@ bool PeriodMultiStartOptions::IsValid(std::string* why) const {
     s << "PeriodMultiStartOptions.prune_window = " << prune_window << " must be >= 1";
   } else if (!(merge_tolerance >= 0.0) || !std::isfinite(merge_tolerance)) {
     s << "PeriodMultiStartOptions.merge_tolerance = " << merge_tolerance << " must be finite, >= 0";
+  } else if (!(initial_position >= 0.0 && initial_position <= 1.0)) {
+    s << "PeriodMultiStartOptions.initial_position = " << initial_position << " must be in [0, 1]";
   } else if (first_step_iterations < 1) {
     s << "PeriodMultiStartOptions.first_step_iterations = " << first_step_iterations
       << " must be >= 1";
@@ -58,6 +60,9 @@ PeriodMultiStart::PeriodMultiStart(const Dmp& dmp, const PeriodMultiStartOptions
     candidates_[k].w = initial_w;
     dmp_.SetTau(2.0 * M_PI / frequency, &candidates_[k].w);
   }
+  const int first =
+      static_cast<int>(std::lround(options_.initial_position * (options_.num_candidates - 1)));
+  std::rotate(candidates_.begin(), candidates_.begin() + first, candidates_.begin() + first + 1);
 }
 
 Status PeriodMultiStart::Step(int outer_iteration, const Eigen::MatrixXd& targets,

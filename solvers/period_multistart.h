@@ -33,6 +33,12 @@ struct PeriodMultiStartOptions {
   // step fits the starting trajectory's controls from the arbitrary initial W, so a few
   // iterations would leave the first P-step fighting a controller that fits nothing; ≥ 1.
   int first_step_iterations = 100;
+  // Which grid candidate is best() before the first Step, i.e. whose τ drives the first P-step
+  // of a start without fit_start: the one nearest initial_position · (num_candidates − 1), in
+  // [0, 1]. 0 is the first (the longest period). Without it every static start bends the body
+  // at that one period, and the W-steps, which choose the candidate that best fits the controls,
+  // find that period again (README, "Discovering gaits": τ stuck at the grid's first candidate).
+  double initial_position = 0.0;
 
   // False, with the offending field and value in *why, if a field is out of range.
   bool IsValid(std::string* why) const;
@@ -58,7 +64,8 @@ bool ShouldPrune(const PeriodCandidate& candidate, int outer_iteration, int prun
 // The W-step with the period multi-start, driven by the caller's outer iteration counter.
 class PeriodMultiStart {
  public:
-  // One candidate per grid frequency, each a copy of initial_w (α, μ, β) with its own τ.
+  // One candidate per grid frequency, each a copy of initial_w (α, μ, β) with its own τ; the
+  // candidate at initial_position first.
   // CHECKs that the DMP is periodic, the options are valid and initial_w has the DMP's size.
   PeriodMultiStart(const Dmp& dmp, const PeriodMultiStartOptions& options,
                    const Eigen::VectorXd& initial_w);

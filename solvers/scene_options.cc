@@ -47,6 +47,7 @@ HybridOptions HybridOptionsFromScene(const Scene& scene) {
   options.controller.automatic_grid = controller.automatic_grid;
   options.controller.excitation = controller.excitation;
   options.controller.fit_start = controller.fit_start;
+  options.controller.multistart.initial_position = controller.initial_period;
   options.controller.init.seed = scene.initial.seed;
   return options;
 }
@@ -55,6 +56,7 @@ SeededMultiStartOptions SeededMultiStartOptionsFromScene(const Scene& scene) {
   SeededMultiStartOptions options;
   options.starts = scene.solver.starts;
   options.probe_iterations = scene.solver.start_iterations;
+  options.spread_periods = scene.solver.spread_periods;
   return options;
 }
 

@@ -43,6 +43,8 @@ StatusOr<SeededMultiStartResult> RunSeededMultiStart(
   double probe_seconds = 0;
   for (int k = 0; k < multistart.starts; ++k) {
     probe.controller.init.seed = seed + static_cast<std::uint32_t>(k);
+    if (multistart.spread_periods)
+      probe.controller.multistart.initial_position = double(k) / (multistart.starts - 1);
     StatusOr<Trajectory> start = make_start(probe.controller.init.seed);
     if (!start.ok()) return start.status();
     StatusOr<HybridResult> run = RunHybridOptimizer(plan, probe, start.value(), nullptr);

@@ -21,6 +21,9 @@ namespace deformplan {
 struct SeededMultiStartOptions {
   int starts = 1;            // K ≥ 1; 1 runs the hybrid optimizer once, as without this.
   int probe_iterations = 5;  // ≥ 1 outer iterations per start before the choice.
+  // Periodic DMP: start k also begins at the period grid's position k / (K − 1)
+  // (PeriodMultiStartOptions::initial_position), so that the starts try K first periods.
+  bool spread_periods = false;
 
   bool IsValid(std::string* why) const;
 };

@@ -90,6 +90,7 @@ class SceneBuilder {
     s.controller.automatic_grid = doc_["controller"]["frequency_grid"].get<std::string>() == "auto";
     s.controller.excitation = doc_["controller"]["excitation"].get<double>();
     s.controller.fit_start = doc_["controller"]["fit_start"].get<bool>();
+    s.controller.initial_period = doc_["controller"]["initial_period"].get<double>();
     ReadSolver(&s.solver);
     const Json& w = doc_["weights"];
     s.weights = {w["eom"].get<double>(),     w["dmp"].get<double>(),
@@ -280,6 +281,7 @@ class SceneBuilder {
     solver->continuation_iterations = s["continuation_iterations"].get<int>();
     solver->starts = s["starts"].get<int>();
     solver->start_iterations = s["start_iterations"].get<int>();
+    solver->spread_periods = s["spread_periods"].get<bool>();
   }
 
   const Json& doc_;
@@ -482,7 +484,8 @@ std::string SceneToJson(const Scene& s) {
                        {"period_candidates", s.controller.period_candidates},
                        {"frequency_grid", s.controller.automatic_grid ? "auto" : "fixed"},
                        {"excitation", s.controller.excitation},
-                       {"fit_start", s.controller.fit_start}};
+                       {"fit_start", s.controller.fit_start},
+                       {"initial_period", s.controller.initial_period}};
   doc["solver"] = {{"method", MethodName(s.solver.method)},
                    {"outer_iterations", s.solver.outer_iterations},
                    {"lm_iterations", s.solver.lm_iterations},
@@ -492,7 +495,8 @@ std::string SceneToJson(const Scene& s) {
                    {"continuation_factor", s.solver.continuation_factor},
                    {"continuation_iterations", s.solver.continuation_iterations},
                    {"starts", s.solver.starts},
-                   {"start_iterations", s.solver.start_iterations}};
+                   {"start_iterations", s.solver.start_iterations},
+                   {"spread_periods", s.solver.spread_periods}};
   doc["weights"] = {{"eom", s.weights.eom},
                     {"dmp", s.weights.dmp},
                     {"env", s.weights.env},

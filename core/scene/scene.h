@@ -176,6 +176,9 @@ struct ControllerSettings {
   // Fit W to the starting trajectory's controls in the first W-step (false: the initial W
   // drives the first P-step, the seed's order).
   bool fit_start;
+  // Periodic: the period grid's position, in [0, 1], of the candidate that drives the first
+  // P-step (solvers/period_multistart.h, initial_position).
+  double initial_period;
 };
 
 enum class SolverMethod {
@@ -198,6 +201,8 @@ struct SolverSettings {
   // iterations with seeds initial.seed + k; the lowest cost is continued (starts 1: off).
   int starts;
   int start_iterations;
+  // Start k of K also begins at the period grid's position k / (K − 1).
+  bool spread_periods;
 };
 
 struct PhysicsWeights {

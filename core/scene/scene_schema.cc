@@ -211,6 +211,10 @@ const std::vector<SchemaEntry>& Table() {
        "(RMS vertex displacement, fraction of the body size) one neuron's draw causes; 0 "
        "keeps the seed's very small random beta. With fit_start = false it is the force that "
        "deforms a static start in the first P-step."},
+      {"controller.initial_period", T::kNumber, "0", Closed(0, 1), nullptr, "",
+       "Periodic DMP: which candidate of the period grid drives the first P-step of a start "
+       "without fit_start, as a position in the grid (0: its first, the longest period; 1: its "
+       "last). solver.spread_periods sets it per start."},
       {"controller.fit_start", T::kBool, "false", Any(), nullptr, "",
        "Fit the controller to the starting trajectory's controls in the first W-step (a wave "
        "start's stroke); false: the initial controller (phases 2 pi n / N, random alpha and "
@@ -241,6 +245,10 @@ const std::vector<SchemaEntry>& Table() {
        "Hybrid: seeded multi-start. K runs with seeds initial.seed + k (the DMP's initial "
        "alpha, beta and the random start) each run solver.start_iterations outer iterations; "
        "the lowest total cost is continued for the rest (1: one run)."},
+      {"solver.spread_periods", T::kBool, "false", Any(), nullptr, "",
+       "Hybrid, periodic DMP, solver.starts > 1: start k of K also starts its controller at "
+       "the period grid's position k / (K - 1) (controller.initial_period), so the starts "
+       "differ in their first period as well as in their seed."},
       {"solver.start_iterations", T::kInteger, "5", Closed(1, 1000), nullptr, "",
        "Hybrid: outer iterations of each start of solver.starts before the best is kept."},
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -50,6 +52,26 @@ TEST(PeriodMultiStart, StartsFromTheFrequencyGrid) {
   ASSERT_EQ(multistart.num_candidates(), 25);
   for (int k = 0; k < 25; ++k) {
     EXPECT_NEAR(2 * M_PI / dmp.Tau(multistart.candidates()[k].w), 0.2 * (k + 1), 1e-12);
+  }
+}
+
+// initial_position picks the candidate whose τ drives the first P-step (best() before any Step):
+// 0 the first, 1 the last, 0.5 the middle of the grid; the others keep their grid order.
+TEST(PeriodMultiStart, InitialPositionPicksTheFirstBest) {
+  const Dmp dmp = SmallDmp();
+  PeriodMultiStartOptions options;
+  for (const auto& [position, frequency] :
+       std::vector<std::pair<double, double>>{{0.0, 0.2}, {1.0, 5.0}, {0.5, 2.6}}) {
+    options.initial_position = position;
+    const PeriodMultiStart multistart(dmp, options, dmp.InitialParameters({}));
+    ASSERT_EQ(multistart.num_candidates(), 25);
+    EXPECT_NEAR(2 * M_PI / dmp.Tau(multistart.best()), frequency, 1e-12) << position;
+    double previous = 0;
+    for (int k = 1; k < 25; ++k) {
+      const double next = 2 * M_PI / dmp.Tau(multistart.candidates()[k].w);
+      EXPECT_GT(next, previous) << position << " " << k;
+      previous = next;
+    }
   }
 }
 
@@ -182,6 +204,14 @@ TEST(PeriodMultiStartOptions, RejectsZeroFirstStepIterations) {
   PeriodMultiStartOptions options;
   options.first_step_iterations = 0;
   ExpectRejected(options, "first_step_iterations");
+}
+
+TEST(PeriodMultiStartOptions, RejectsInitialPositionOutsideTheGrid) {
+  PeriodMultiStartOptions options;
+  options.initial_position = 1.5;
+  ExpectRejected(options, "initial_position");
+  options.initial_position = -0.1;
+  ExpectRejected(options, "initial_position");
 }
 
 TEST(PeriodMultiStartOptions, RejectsInvalidLbfgsOptions) {

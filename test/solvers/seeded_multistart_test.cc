@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include "solvers/initial_guess.h"
 #include "solvers/random_guess.h"
+#include "test/testing/box_swimmer_plan.h"
 #include "test/testing/tiny_contact_plan.h"
 
 namespace deformplan {
@@ -74,6 +76,40 @@ TEST(SeededMultiStart, OneStartIsOneRunOfTheHybridOptimizer) {
   ASSERT_TRUE(direct.ok());
   EXPECT_EQ(run.value().result.frames, direct.value().frames);
   EXPECT_TRUE(run.value().probe_costs.empty());
+}
+
+// With spread_periods, start k of K begins at the period grid's position k / (K − 1): after one
+// outer iteration (the first Step keeps the initial controller) the kept start's τ is its own
+// grid period, 2π/0.2, 2π/2.6 or 2π/5 s on the seed's grid; without it every start has 2π/0.2.
+TEST(SeededMultiStart, SpreadPeriodsStartsEachAtItsOwnGridPeriod) {
+  testing_util::SwimmerPlan s(-1.0);
+  s.plan.planar_normal = Eigen::Vector3d::UnitZ();
+  HybridOptions options = TinyOptions();
+  options.outer_iterations = 1;
+  options.controller.fit_start = false;
+  options.controller.excitation = 0.05;
+  SeededMultiStartOptions multistart;
+  multistart.starts = 3;
+  multistart.probe_iterations = 1;
+  const SeededStart rest = [&s](std::uint32_t) -> StatusOr<Trajectory> {
+    return StaticGuess(s.plan);
+  };
+  const StatusOr<SeededMultiStartResult> same =
+      RunSeededMultiStart(s.plan, options, multistart, 1, rest);
+  ASSERT_TRUE(same.ok()) << same.status().message();
+  EXPECT_NEAR(same.value().result.tau, 2 * M_PI / 0.2, 1e-9);
+
+  multistart.spread_periods = true;
+  const StatusOr<SeededMultiStartResult> spread =
+      RunSeededMultiStart(s.plan, options, multistart, 1, rest);
+  ASSERT_TRUE(spread.ok()) << spread.status().message();
+  const SeededMultiStartResult& r = spread.value();
+  const double frequencies[] = {0.2, 2.6, 5.0};
+  EXPECT_NEAR(r.result.tau, 2 * M_PI / frequencies[r.kept], 1e-9) << r.kept;
+  // Same seeds, other periods: the probes' costs differ from the unspread run's but the first.
+  EXPECT_EQ(r.probe_costs[0], same.value().probe_costs[0]);
+  EXPECT_NE(r.probe_costs[1], same.value().probe_costs[1]);
+  EXPECT_NE(r.probe_costs[2], same.value().probe_costs[2]);
 }
 
 TEST(SeededMultiStart, RejectsBadOptionsByName) {
