@@ -221,9 +221,10 @@ TEST(SceneOptions, OptionsCarryTheSceneValues) {
   doc["solver"] = {{"outer_iterations", 7}, {"lm_iterations", 3}, {"threads", 1},
                    {"function_tolerance", 1e-5}, {"gradient_tolerance", 1e-7},
                    {"continuation_factor", 0.02}, {"continuation_iterations", 9},
-                   {"starts", 3}, {"start_iterations", 4}};
+                   {"starts", 3}, {"start_iterations", 4}, {"spread_periods", true}};
   doc["controller"] = {{"min_frequency", 1.5}, {"frequency_step", 0.5}, {"period_candidates", 4},
-                       {"frequency_grid", "fixed"}, {"excitation", 0.3}, {"fit_start", true}};
+                       {"frequency_grid", "fixed"}, {"excitation", 0.3}, {"fit_start", true},
+                       {"initial_period", 0.25}};
   doc["initial"] = {{"seed", 11}};
   doc["body"]["num_modes"] = 5;
   doc["body"]["material"] = {{"youngs_modulus", 2e5}};
@@ -243,10 +244,12 @@ TEST(SceneOptions, OptionsCarryTheSceneValues) {
   EXPECT_FALSE(hybrid.controller.automatic_grid);
   EXPECT_EQ(hybrid.controller.excitation, 0.3);
   EXPECT_TRUE(hybrid.controller.fit_start);
+  EXPECT_EQ(hybrid.controller.multistart.initial_position, 0.25);
   EXPECT_EQ(hybrid.controller.init.seed, 11u);
   const SeededMultiStartOptions multistart = SeededMultiStartOptionsFromScene(scene.value());
   EXPECT_EQ(multistart.starts, 3);
   EXPECT_EQ(multistart.probe_iterations, 4);
+  EXPECT_TRUE(multistart.spread_periods);
   const LbfgsBaselineOptions lbfgs = LbfgsOptionsFromScene(scene.value());
   EXPECT_EQ(lbfgs.num_threads, 1);
   EXPECT_EQ(lbfgs.lbfgs.function_tolerance, 1e-5);

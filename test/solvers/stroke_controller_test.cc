@@ -1,7 +1,9 @@
 #include "solvers/stroke_controller.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <string>
 
 #include <gtest/gtest.h>
 

@@ -78,6 +78,8 @@ TEST(Scene, MinimalSceneTakesTheSchemaDefaults) {
   EXPECT_TRUE(s.controller.automatic_grid);
   EXPECT_EQ(s.controller.excitation, 0.05);
   EXPECT_FALSE(s.controller.fit_start);
+  EXPECT_EQ(s.controller.initial_period, 0.0);  // The grid's first candidate, as the seed.
+  EXPECT_FALSE(s.solver.spread_periods);
   EXPECT_FALSE(s.initial.on_ground);
   EXPECT_EQ(s.initial.ground_gap, 0.001);
   EXPECT_EQ(s.body.tetrahedralization.method, TetrahedralizationMethod::kVoxel);
