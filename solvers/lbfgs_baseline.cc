@@ -64,7 +64,6 @@ ContactVariables FollowContactSet(const PlanProblem& plan, const ContactSet& set
   return next;
 }
 
-// Stop after an L-BFGS run when it converged or stalled and the contact sets stayed.
 // The contact set of the starting frames (no forces yet) and its variables; empty without
 // contacts.
 ContactVariables StartingContacts(const PlanProblem& plan, const LbfgsBaselineOptions& options,
@@ -94,6 +93,42 @@ OuterIterationLog LogEntry(const JointPlanFunction& function, const Dmp& dmp,
   return entry;
 }
 
+int CountContacts(const JointContacts& contacts) {
+  int count = 0;
+  for (const std::vector<int>& members : contacts.members) count += static_cast<int>(members.size());
+  return count;
+}
+
+// The observer of one L-BFGS run between contact-set updates: logs each iteration, numbered
+// after all runs before (`iterations`), and tags the first row of a restarted run with the
+// contact-set change that restarted it.
+LbfgsObserver RunObserver(const JointPlanFunction& function, const Dmp& dmp,
+                          const JointContacts& contacts, const ContactSetChange& change,
+                          const std::function<void(const OuterIterationLog&)>& progress,
+                          int* iterations, LbfgsBaselineResult* result) {
+  const int num_contacts = CountContacts(contacts);
+  return [&function, &dmp, change, &progress, iterations, result, num_contacts,
+          first_of_run = true](const LbfgsIteration& step, const Eigen::VectorXd& at) mutable {
+    if (step.iteration == 0) {
+      if (result->restarts == 0) result->initial_cost = step.cost;
+      return;
+    }
+    OuterIterationLog entry = LogEntry(function, dmp, step, at, num_contacts);
+    entry.iteration = (*iterations)++;
+    if (first_of_run && result->restarts > 0) {
+      entry.contacts_added = change.added;
+      entry.contacts_removed = change.removed;
+      entry.event = change.added + change.removed > 0 ? "contacts changed; L-BFGS restarted; "
+                                                      : "L-BFGS restarted; ";
+    }
+    first_of_run = false;
+    result->gradient_max_norm = step.gradient_max_norm;
+    result->log.push_back(entry);
+    if (progress) progress(entry);
+  };
+}
+
+// Stop after an L-BFGS run when it converged or stalled and the contact sets stayed.
 bool ShouldStop(MinimizerStatus run, bool contacts_changed) {
   return !contacts_changed && (IsConverged(run) || run == MinimizerStatus::kLineSearchFailure);
 }
@@ -156,30 +191,10 @@ StatusOr<LbfgsBaselineResult> RunLbfgsBaseline(
   while (iterations < options.max_iterations) {
     const JointPlanFunction function(plan, variables.contacts, options.num_threads);
     Eigen::VectorXd x = function.Pack(result.frames, variables.theta, w);
-    int contacts = 0;
-    for (const std::vector<int>& members : variables.contacts.members)
-      contacts += static_cast<int>(members.size());
     LbfgsOptions run = options.lbfgs;
     run.max_iterations = std::min(run.max_iterations, options.max_iterations - iterations);
-    bool first_of_run = true;
-    const LbfgsObserver observer = [&](const LbfgsIteration& step, const Eigen::VectorXd& at) {
-      if (step.iteration == 0) {
-        if (result.restarts == 0) result.initial_cost = step.cost;
-        return;
-      }
-      OuterIterationLog entry = LogEntry(function, dmp, step, at, contacts);
-      entry.iteration = iterations++;
-      if (first_of_run && result.restarts > 0) {
-        entry.contacts_added = change.added;
-        entry.contacts_removed = change.removed;
-        entry.event = change.added + change.removed > 0 ? "contacts changed; L-BFGS restarted; "
-                                                        : "L-BFGS restarted; ";
-      }
-      first_of_run = false;
-      result.gradient_max_norm = step.gradient_max_norm;
-      result.log.push_back(entry);
-      if (progress) progress(entry);
-    };
+    const LbfgsObserver observer =
+        RunObserver(function, dmp, variables.contacts, change, progress, &iterations, &result);
     StatusOr<MinimizerSummary> summary = MinimizeLbfgs(function, run, &x, observer);
     result.evaluations += function.num_evaluations();
     if (!summary.ok()) return summary.status();

@@ -69,10 +69,10 @@ StatusOr<Grid> MakeGrid(const SurfaceMesh& surface, const VoxelTetrahedralizerOp
   return grid;
 }
 
-// Marks the cells whose closed box meets a triangle; returns how many.
-int MarkSurfaceCells(const SurfaceMesh& surface, const Grid& grid, std::vector<uint8_t>* state) {
-  const Eigen::Vector3d half(0.5 * grid.h, 0.5 * grid.h, 0.5 * grid.h);
-  int count = 0;
+// Calls visit(f, triangle, cell) for every cell of the grid that triangle f's bounding box
+// touches (the candidates for the triangle's exact box test and for closest-point queries).
+template <typename Visit>
+void ForEachCellNearTriangle(const SurfaceMesh& surface, const Grid& grid, Visit visit) {
   for (int f = 0; f < surface.num_triangles(); ++f) {
     Eigen::Matrix3d triangle;
     for (int c = 0; c < 3; ++c) triangle.col(c) = surface.vertices.col(surface.triangles(c, f));
@@ -80,15 +80,21 @@ int MarkSurfaceCells(const SurfaceMesh& surface, const Grid& grid, std::vector<u
     const Eigen::Vector3i hi = grid.CellOf(triangle.rowwise().maxCoeff());
     for (int k = lo.z(); k <= hi.z(); ++k)
       for (int j = lo.y(); j <= hi.y(); ++j)
-        for (int i = lo.x(); i <= hi.x(); ++i) {
-          const int cell = grid.Index(i, j, k);
-          if ((*state)[cell] == kSurface) continue;
-          if (TriangleOverlapsBox(triangle, grid.Center(cell), half)) {
-            (*state)[cell] = kSurface;
-            ++count;
-          }
-        }
+        for (int i = lo.x(); i <= hi.x(); ++i) visit(f, triangle, grid.Index(i, j, k));
   }
+}
+
+// Marks the cells whose closed box meets a triangle; returns how many.
+int MarkSurfaceCells(const SurfaceMesh& surface, const Grid& grid, std::vector<uint8_t>* state) {
+  const Eigen::Vector3d half(0.5 * grid.h, 0.5 * grid.h, 0.5 * grid.h);
+  int count = 0;
+  ForEachCellNearTriangle(surface, grid, [&](int, const Eigen::Matrix3d& triangle, int cell) {
+    if ((*state)[cell] == kSurface) return;
+    if (TriangleOverlapsBox(triangle, grid.Center(cell), half)) {
+      (*state)[cell] = kSurface;
+      ++count;
+    }
+  });
   return count;
 }
 
@@ -263,15 +269,9 @@ TetMesh BuildTets(const Grid& grid, const std::vector<uint8_t>& state) {
 // The triangles whose bounding box meets each cell (clamped into the grid).
 std::vector<std::vector<int>> BucketTriangles(const SurfaceMesh& surface, const Grid& grid) {
   std::vector<std::vector<int>> buckets(grid.size());
-  for (int f = 0; f < surface.num_triangles(); ++f) {
-    Eigen::Matrix3d triangle;
-    for (int c = 0; c < 3; ++c) triangle.col(c) = surface.vertices.col(surface.triangles(c, f));
-    const Eigen::Vector3i lo = grid.CellOf(triangle.rowwise().minCoeff());
-    const Eigen::Vector3i hi = grid.CellOf(triangle.rowwise().maxCoeff());
-    for (int k = lo.z(); k <= hi.z(); ++k)
-      for (int j = lo.y(); j <= hi.y(); ++j)
-        for (int i = lo.x(); i <= hi.x(); ++i) buckets[grid.Index(i, j, k)].push_back(f);
-  }
+  ForEachCellNearTriangle(surface, grid, [&](int f, const Eigen::Matrix3d&, int cell) {
+    buckets[cell].push_back(f);
+  });
   return buckets;
 }
 

@@ -42,7 +42,9 @@ TEST(RandomGuess, FrameZeroIsTheStartAndEveryOtherFrameItsOwnPose) {
     EXPECT_GT(offset.head(layout.r).norm(), 0.0) << i;
     EXPECT_LE(offset.segment<3>(layout.c()).cwiseAbs().maxCoeff(), 0.01) << i;
     EXPECT_EQ(offset.segment<3>(layout.w()).norm(), 0.0) << i;  // rotation 0: no offset.
-    if (i > 1) EXPECT_GT((frames.col(i) - frames.col(i - 1)).head(layout.r).norm(), 0.0) << i;
+    if (i > 1) {
+      EXPECT_GT((frames.col(i) - frames.col(i - 1)).head(layout.r).norm(), 0.0) << i;
+    }
   }
 }
 

@@ -1,46 +1,31 @@
 // deformplan_optimize's account of a run (issue 11): the task verdicts, the travel of the
 // plan and of its start, "stalled", and --seed's reproducible random start.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
+
+#include "test/testing/tiny_letter_t_scene.h"
+#include "test/testing/tool_runner.h"
 
 namespace deformplan {
 namespace {
 
 namespace fs = std::filesystem;
+using testing_util::ReadFile;
 
 const char kOptimize[] = DEFORMPLAN_BINARY_DIR "/tools/deformplan_optimize";
 
-std::string ReadFile(const fs::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  std::ostringstream bytes;
-  bytes << file.rdbuf();
-  return bytes.str();
-}
-
-// The letter T, coarse and short, on the ground, asked to move 0.1 m along x.
+// The tool tests' tiny letter T with the given start and only its target task (0.1 m along x).
 std::string TinyScene(const std::string& guess) {
-  return R"({
-  "body": {
-    "mesh": ")" DEFORMPLAN_SOURCE_DIR R"(/scenes/meshes/letter_t.obj",
-    "tetrahedralization": {"method": "voxel", "resolution": 6},
-    "num_modes": 4,
-    "modal_derivatives": false
-  },
-  "environment": {"ground": {"enabled": true, "height": 0, "normal": [0, 0, 1]}},
-  "horizon": {"frames": 8, "time_step": 0.04},
-  "initial": {"translation": [0, 0, 0.4], "rotation": [0, 0, 0], "guess": ")" + guess + R"("},
-  "task": {"com_target": {"point": [0.1, 0, 0.4], "frame": -1, "weight": 1}},
-  "solver": {"outer_iterations": 1, "lm_iterations": 2, "threads": 1}
-})";
+  nlohmann::json scene = nlohmann::json::parse(testing_util::TinyLetterTScene());
+  scene["initial"]["guess"] = guess;
+  scene["task"].erase("height");
+  return scene.dump(2);
 }
 
 class OptimizeVerdict : public ::testing::Test {
@@ -55,15 +40,16 @@ class OptimizeVerdict : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  // Runs the tool on TinyScene(guess) with `flags` into dir_/out; returns the exit code.
+  // Runs the tool on TinyScene(guess) with `flags` into dir_/out; returns the exit code and
+  // keeps the tool's output in dir_/out.log.
   int Run(const std::string& guess, const std::string& out, const std::string& flags) {
-    std::ofstream(dir_ / (guess + ".json")) << TinyScene(guess);
-    const std::string command = std::string(kOptimize) + " --scene=" +
-                                (dir_ / (guess + ".json")).string() + " --out=" +
-                                (dir_ / out).string() + " " + flags + " >" +
-                                (dir_ / (out + ".log")).string() + " 2>&1";
-    const int status = std::system(command.c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    const fs::path scene = dir_ / (guess + ".json");
+    std::ofstream(scene) << TinyScene(guess);
+    const testing_util::ToolRun run = testing_util::RunTool(
+        kOptimize, "--scene=" + scene.string() + " --out=" + (dir_ / out).string() + " " + flags,
+        dir_);
+    std::ofstream(dir_ / (out + ".log")) << run.out << run.err;
+    return run.exit_code;
   }
   nlohmann::json Summary(const std::string& out) {
     return nlohmann::json::parse(ReadFile(dir_ / out / "summary.json"));
