@@ -9,6 +9,7 @@
 #include "core/model/linear_modal_model.h"
 #include "core/model/rs_model.h"
 #include "core/mesh/surface_patches.h"
+#include "core/mesh/vertex_thinning.h"
 #include "core/world/ground_placement.h"
 
 namespace deformplan {
@@ -172,11 +173,14 @@ StatusOr<std::unique_ptr<ScenePlan>> BuildScenePlan(const Scene& scene, const Bo
   plan.body_size = extent.norm();
   plan.initial = StartConfiguration(scene, m);
 
-  // Contact candidates (the boundary vertices) and the surface for self-collision.
+  // Contact candidates (the boundary vertices, thinned by contact.candidate_spacing) and the
+  // surface for self-collision.
   if (plan.environment != nullptr || scene.weights.self_collision > 0) {
     StatusOr<SurfacePatches> patches = ExtractSurfacePatches(body.mesh);
     if (!patches.ok()) return patches.status();
-    if (plan.environment != nullptr) plan.contact_candidates = BoundaryVertices(patches.value());
+    if (plan.environment != nullptr)
+      plan.contact_candidates = ThinVertices(body.mesh.rest, BoundaryVertices(patches.value()),
+                                             scene.contact.candidate_spacing);
     plan.surface_triangles = patches.value().triangles;
   }
   if (const std::string warning = StartPenetrationWarning(scene, plan); !warning.empty())

@@ -32,6 +32,7 @@ void BinaryWriter::WriteIntMatrix(const Eigen::MatrixXi& m) {
 Status BinaryReader::ReadRaw(const char* field, void* data, size_t size) {
   if (size > remaining())
     return Status::Error(std::string("truncated data while reading '") + field + "'");
+  if (size == 0) return Status::Ok();  // An empty matrix's data() may be null: no memcpy.
   std::memcpy(data, bytes_.data() + offset_, size);
   offset_ += size;
   return Status::Ok();

@@ -55,6 +55,7 @@ TriangleSoup Deserialize(const std::string& bytes) {
   size_t at = 0;
   auto take = [&](void* dst, size_t size) {
     CHECK_LE(at + size, bytes.size()) << "truncated mesh reply from the importer process";
+    if (size == 0) return;  // An empty vector's data() may be null, which memcpy must not see.
     std::memcpy(dst, bytes.data() + at, size);
     at += size;
   };

@@ -101,6 +101,7 @@ class SceneBuilder {
     s.contact.contact_set.distance_threshold = c["distance_threshold"].get<double>();
     s.contact.contact_set.force_ratio = c["force_ratio"].get<double>();
     s.contact.collision_margin = c["collision_margin"].get<double>();
+    s.contact.candidate_spacing = c["candidate_spacing"].get<double>();
     s.contact.touch_distance = c["touch_distance"].get<double>();
     if (doc_.contains("planar")) {
       const Eigen::Vector3d n = Vec3(doc_["planar"]["normal"]);
@@ -504,6 +505,7 @@ std::string SceneToJson(const Scene& s) {
   doc["contact"] = {{"distance_threshold", s.contact.contact_set.distance_threshold},
                     {"force_ratio", s.contact.contact_set.force_ratio},
                     {"collision_margin", s.contact.collision_margin},
+                    {"candidate_spacing", s.contact.candidate_spacing},
                     {"touch_distance", s.contact.touch_distance}};
   if (s.planar_normal) doc["planar"] = {{"normal", ToJson(*s.planar_normal)}};
   return doc.dump(2) + "\n";

@@ -219,6 +219,7 @@ struct RegularizerWeights {
 struct ContactSettings {
   ContactSetOptions contact_set;   // ε1 (m), ε2.
   double collision_margin;  // δ, m.
+  double candidate_spacing;  // m: contact candidates thinned to one per cube; 0 = all.
   double touch_distance;    // m: contacts farther away carry no force (docs/method.md §5.3).
 };
 

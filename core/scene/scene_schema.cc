@@ -276,6 +276,10 @@ const std::vector<SchemaEntry>& Table() {
        "epsilon2: a far contact leaves when |f| < epsilon2 * max |f|."},
       {"contact.collision_margin", T::kNumber, "0.01", Closed(0, 1e3), nullptr, "m",
        "delta: collision penalties start at this distance."},
+      {"contact.candidate_spacing", T::kNumber, "0", Closed(0, 1e3), nullptr, "m",
+       "Contact candidates: at most one boundary vertex per cube of this side (the one nearest "
+       "the cube's centre), so the contact and collision terms cost the same however finely "
+       "the body is meshed; 0 makes every boundary vertex a candidate."},
       {"contact.touch_distance", T::kNumber, "0.01", OpenClosed(0, 1e3), nullptr, "m",
        "The f_E-step gives zero force to a contact farther than this from the environment "
        "(measured where its force acts). At 0.002 it left the tiny hovering-start test "

@@ -275,6 +275,25 @@ TEST(SceneOptions, PlanTakesTheScenesContactAndFrictionValues) {
   EXPECT_EQ(plan.value()->plan.contact_set.distance_threshold, 0.004);
 }
 
+// contact.candidate_spacing thins the candidates (every boundary vertex by default) to one
+// per cube of that side; a spacing larger than the body leaves one.
+TEST(SceneOptions, CandidateSpacingThinsTheContactCandidates) {
+  std::vector<size_t> counts;
+  for (const double spacing : {0.0, 0.05, 10.0}) {
+    Json doc = SceneWith("contact");
+    doc["contact"] = {{"candidate_spacing", spacing}};
+    StatusOr<Scene> scene = ParseScene(doc.dump(), DEFORMPLAN_SOURCE_DIR, "contact");
+    ASSERT_TRUE(scene.ok()) << scene.status().message();
+    StatusOr<std::unique_ptr<ScenePlan>> plan =
+        BuildScenePlan(scene.value(), TinyBody(), ModelKind::kRotationStrain, ImportObstacleMesh);
+    ASSERT_TRUE(plan.ok()) << plan.status().message();
+    counts.push_back(plan.value()->plan.contact_candidates.size());
+  }
+  EXPECT_GT(counts[0], counts[1]);
+  EXPECT_GT(counts[1], 1u);
+  EXPECT_EQ(counts[2], 1u);
+}
+
 TEST(SceneOptions, ABodyStartingInsideTheGroundIsNamedWithItsDepth) {
   Json doc = SceneWith("initial");
   // TinyBody is about 0.2 m high around its centre of mass: clear at z = 0.2, 0.2 m deep at -0.1.

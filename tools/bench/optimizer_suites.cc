@@ -102,6 +102,44 @@ BenchVariant IterationVariant(const std::string& name, const RunOutput& run) {
   return v;
 }
 
+// contact.candidate_spacing of the thinned vertex-scaling case: about the voxel size of the
+// letter T (0.5 m tall) at resolution 17, so every body keeps the coarsest body's contacts.
+constexpr double kThinnedCandidateSpacing = 0.03;
+
+// Time per outer iteration of one scene meshed at voxel resolutions giving about 1k, 5k and
+// 20k vertices on the letter T (the modes and cubatures keep r and their sizes), with every
+// boundary vertex a contact candidate (spacing 0) or thinned to one per `spacing` cube.
+StatusOr<BenchCase> VertexScalingCase(const OptimizerBenchOptions& options, int iterations,
+                                      double spacing) {
+  const std::string scene = options.quick ? "studies/tiny_t.json" : "letter_t_jump_ballistic.json";
+  const std::vector<int> resolutions =
+      options.quick ? std::vector<int>{4, 6} : std::vector<int>{17, 37, 63};
+  StudyAxis axis{"body.tetrahedralization.resolution", {}};
+  for (int r : resolutions) axis.values.push_back(Value(r));
+  const std::string spacing_text = nlohmann::json(spacing).dump();
+  StatusOr<std::vector<RunOutput>> runs =
+      RunCase(options, spacing > 0 ? "scaling_vertices_thinned" : "scaling_vertices", scene,
+              {axis, {"solver.outer_iterations", {Value(iterations)}},
+               {"solver.threads", {"1"}}, {"contact.candidate_spacing", {spacing_text}}});
+  if (!runs.ok()) return runs.status();
+  BenchCase c{"scaling", spacing > 0 ? "vertices, thinned contact candidates" : "vertices",
+              scene + " at voxel resolutions, same r, " + Value(iterations) +
+                  " outer iterations, 1 thread, contact.candidate_spacing " + spacing_text +
+                  (spacing > 0 ? " m" : " (every boundary vertex)"),
+              {}, {}};
+  for (size_t i = 0; i < resolutions.size(); ++i) {
+    const RunOutput& run = runs.value()[i];
+    c.variants.push_back(IterationVariant(
+        Value(run.summary.value("vertices", 0)) + " vertices (resolution " +
+            Value(resolutions[i]) + ")",
+        run));
+  }
+  c.ratios.push_back({"largest/smallest body",
+                      c.variants.back().median_seconds / c.variants.front().median_seconds, 1.5,
+                      true});
+  return c;
+}
+
 }  // namespace
 
 StatusOr<std::vector<BenchCase>> RunScalingSuite(const OptimizerBenchOptions& options) {
@@ -130,32 +168,10 @@ StatusOr<std::vector<BenchCase>> RunScalingSuite(const OptimizerBenchOptions& op
                         2.2, true});
     cases.push_back(std::move(c));
   }
-  {
-    // Voxel resolutions giving about 1k, 10k and 50k vertices on the letter T (12 gives 376).
-    const std::string scene = options.quick ? "studies/tiny_t.json" : "letter_t_jump_ballistic.json";
-    const std::vector<int> resolutions =
-        options.quick ? std::vector<int>{4, 6} : std::vector<int>{17, 37, 63};
-    StudyAxis axis{"body.tetrahedralization.resolution", {}};
-    for (int r : resolutions) axis.values.push_back(Value(r));
-    StatusOr<std::vector<RunOutput>> runs =
-        RunCase(options, "scaling_vertices", scene,
-                {axis, {"solver.outer_iterations", {Value(iterations)}},
-                 {"solver.threads", {"1"}}});
-    if (!runs.ok()) return runs.status();
-    BenchCase c{"scaling", "vertices", scene + " at voxel resolutions, same r, " +
-                                           Value(iterations) + " outer iterations, 1 thread",
-                {}, {}};
-    for (size_t i = 0; i < resolutions.size(); ++i) {
-      const RunOutput& run = runs.value()[i];
-      c.variants.push_back(IterationVariant(
-          Value(run.summary.value("vertices", 0)) + " vertices (resolution " +
-              Value(resolutions[i]) + ")",
-          run));
-    }
-    c.ratios.push_back({"largest/smallest body",
-                        c.variants.back().median_seconds / c.variants.front().median_seconds, 1.5,
-                        true});
-    cases.push_back(std::move(c));
+  for (const double spacing : {0.0, kThinnedCandidateSpacing}) {
+    StatusOr<BenchCase> c = VertexScalingCase(options, iterations, spacing);
+    if (!c.ok()) return c.status();
+    cases.push_back(std::move(c).value());
   }
   return cases;
 }
