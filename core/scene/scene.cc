@@ -102,6 +102,7 @@ class SceneBuilder {
     s.contact.contact_set.distance_threshold = c["distance_threshold"].get<double>();
     s.contact.contact_set.force_ratio = c["force_ratio"].get<double>();
     s.contact.collision_margin = c["collision_margin"].get<double>();
+    s.contact.candidate_spacing = c["candidate_spacing"].get<double>();
     s.contact.touch_distance = c["touch_distance"].get<double>();
     s.contact.final_touch_distance = c["final_touch_distance"].get<double>();
     s.contact.touch_iterations = c["touch_iterations"].get<int>();
@@ -510,6 +511,7 @@ std::string SceneToJson(const Scene& s) {
   doc["contact"] = {{"distance_threshold", s.contact.contact_set.distance_threshold},
                     {"force_ratio", s.contact.contact_set.force_ratio},
                     {"collision_margin", s.contact.collision_margin},
+                    {"candidate_spacing", s.contact.candidate_spacing},
                     {"touch_distance", s.contact.touch_distance},
                     {"final_touch_distance", s.contact.final_touch_distance},
                     {"touch_iterations", s.contact.touch_iterations}};
