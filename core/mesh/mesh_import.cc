@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <system_error>
 #include <vector>
 
@@ -144,6 +145,23 @@ Status CheckReadableFile(const std::string& path) {
   return Status::Ok();
 }
 
+// Coordinates beyond this magnitude (in file units) are refused: the bounding box's diagonal,
+// the welding grid's cell indices and every later length must stay finite.
+constexpr double kMaxCoordinate = 1e100;
+
+Status CheckCoordinates(const std::string& path, const Eigen::Matrix3Xd& vertices) {
+  for (int v = 0; v < vertices.cols(); ++v) {
+    const Eigen::Vector3d x = vertices.col(v);
+    if (x.allFinite() && x.cwiseAbs().maxCoeff() <= kMaxCoordinate) continue;
+    std::ostringstream message;
+    message << path << ": vertex " << v + 1 << " is at (" << x.x() << ", " << x.y() << ", "
+            << x.z() << "); every coordinate must be finite and at most " << kMaxCoordinate
+            << " in magnitude";
+    return Status::Error(message.str());
+  }
+  return Status::Ok();
+}
+
 }  // namespace
 
 bool MeshImportOptions::IsValid(std::string* why) const {
@@ -172,6 +190,7 @@ StatusOr<ImportedMesh> ImportSurfaceMesh(const std::string& path,
   report.num_raw_vertices = mesh.num_vertices();
   report.num_raw_triangles = mesh.num_triangles();
   if (report.num_raw_triangles == 0) return Status::Error(path + ": contains no triangles");
+  if (Status finite = CheckCoordinates(path, mesh.vertices); !finite.ok()) return finite;
 
   std::vector<int> source_triangles;
   report.weld = WeldVertices(options.weld, &mesh, &source_triangles);

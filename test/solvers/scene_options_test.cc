@@ -282,7 +282,7 @@ TEST(SceneOptions, PlanTakesTheScenesContactAndFrictionValues) {
 // per cube of that side; a spacing larger than the body leaves one.
 TEST(SceneOptions, CandidateSpacingThinsTheContactCandidates) {
   std::vector<size_t> counts;
-  for (const double spacing : {0.0, 0.05, 10.0}) {
+  for (const double spacing : {0.0, 0.25, 10.0}) {  // TinyBody: 0.1 m voxels.
     Json doc = SceneWith("contact");
     doc["contact"] = {{"candidate_spacing", spacing}};
     StatusOr<Scene> scene = ParseScene(doc.dump(), DEFORMPLAN_SOURCE_DIR, "contact");

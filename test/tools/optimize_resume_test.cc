@@ -36,14 +36,15 @@ const char kOptimize[] = DEFORMPLAN_BINARY_DIR "/tools/deformplan_optimize";
 // (and a kill after the first checkpoint lands well before the end).
 const char kRun[] = "--outer_iterations=20 --patience=100";
 
-// summary.json without the figures that measure wall time: the run's and the replay's
-// wall_seconds, and the replay's frames_per_second and real_time_factor.
+// summary.json without the figures that measure time: the run's and the replay's
+// wall_seconds, and the replay's cpu_seconds, frames_per_second and real_time_factor.
 std::string Figures(const fs::path& summary) {
   std::istringstream in(ReadFile(summary));
   std::string kept, line;
   while (std::getline(in, line)) {
     bool timed = false;
-    for (const char* key : {"\"wall_seconds\"", "\"frames_per_second\"", "\"real_time_factor\""})
+    for (const char* key : {"\"wall_seconds\"", "\"cpu_seconds\"", "\"frames_per_second\"",
+                            "\"real_time_factor\""})
       timed = timed || line.find(key) != std::string::npos;
     if (!timed) kept += line + "\n";
   }

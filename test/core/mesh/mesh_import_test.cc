@@ -185,6 +185,20 @@ TEST(MeshImport, BadContentsFailNamingTheFile) {
   ExpectFailureNaming(dir.Write("point.obj", "v 1 1 1\nv 1 1 1\nv 1 1 1\nf 1 2 3\n"));
 }
 
+// Non-finite or astronomically large coordinates (found by the mesh fuzzer: a NaN reached the
+// welding grid's integer cell index) are refused naming the file and the vertex.
+TEST(MeshImport, NonFiniteOrHugeCoordinatesFailNamingTheVertex) {
+  const ScratchDir dir;
+  ExpectFailureNaming(dir.Write("nan.obj", "v 0 0 0\nv 1 0 0\nv 0 nan 0\nf 1 2 3\n"),
+                      "vertex 3");
+  ExpectFailureNaming(dir.Write("huge.obj", "v 0 0 0\nv 1e300 0 0\nv 0 1 0\nf 1 2 3\n"),
+                      "vertex 2");
+  // Debian's assimp reads single-precision floats (1e300 becomes inf): 1e30 is about as large
+  // as a file can say, and it is accepted.
+  EXPECT_TRUE(
+      ImportSurfaceMesh(dir.Write("big.obj", "v 0 0 0\nv 1e30 0 0\nv 0 1e30 0\nf 1 2 3\n")).ok());
+}
+
 TEST(MeshImport, WeldsSubMeshesAndDropsDegenerateTriangles) {
   const ScratchDir dir;
   // A tetrahedron split into two OBJ groups that each repeat the shared vertices, plus one
