@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "test/testing/tiny_letter_t_scene.h"
 #include "test/testing/tool_runner.h"
 
 namespace deformplan {
@@ -25,26 +26,22 @@ using testing_util::RunTool;
 
 const char kOptimize[] = DEFORMPLAN_BINARY_DIR "/tools/deformplan_optimize";
 
+// The tool tests' tiny letter T, 16 frames from the ballistic start at rest height, with the
+// jump's task and the letter-T scenes' physics weights.
 std::string TinyJumpScene(const std::string& final_touch_distance) {
-  return R"({
-  "body": {
-    "mesh": ")" DEFORMPLAN_SOURCE_DIR R"(/scenes/meshes/letter_t.obj",
-    "tetrahedralization": {"method": "voxel", "resolution": 6},
-    "num_modes": 4,
-    "modal_derivatives": false
-  },
-  "environment": {"ground": {"enabled": true, "height": 0, "normal": [0, 0, 1]}},
-  "horizon": {"frames": 16, "time_step": 0.04},
-  "initial": {"translation": [0, 0, 0.325], "rotation": [0, 0, 0], "guess": "ballistic"},
-  "task": {
-    "height": {"value": 0.5, "frame": 8, "weight": 30},
-    "com_target": {"point": [0, 0, 0.325], "frame": -1, "weight": 10}
-  },
-  "weights": {"eom": 3, "dmp": 0.1, "env": 2500, "shuffle": 2500, "collision": 10, "self_collision": 0},
-  "contact": {"collision_margin": 0, "final_touch_distance": )" + final_touch_distance + R"(},
-  "planar": {"normal": [0, 1, 0]},
-  "solver": {"outer_iterations": 40, "lm_iterations": 10, "threads": 1}
-})";
+  using Json = nlohmann::json;
+  Json scene = Json::parse(testing_util::TinyLetterTScene());
+  scene["horizon"]["frames"] = 16;
+  scene["initial"]["translation"] = {0, 0, 0.325};
+  scene["task"] = {{"height", {{"value", 0.5}, {"frame", 8}, {"weight", 30}}},
+                   {"com_target", {{"point", {0, 0, 0.325}}, {"frame", -1}, {"weight", 10}}}};
+  scene["weights"] = {{"eom", 3},   {"dmp", 0.1},       {"env", 2500},
+                      {"shuffle", 2500}, {"collision", 10}, {"self_collision", 0}};
+  scene["contact"] = {{"collision_margin", 0},
+                      {"final_touch_distance", Json::parse(final_touch_distance)}};
+  scene["planar"] = {{"normal", {0, 1, 0}}};
+  scene["solver"] = {{"outer_iterations", 40}, {"lm_iterations", 10}, {"threads", 1}};
+  return scene.dump(2);
 }
 
 class OptimizeTouch : public ::testing::Test {
