@@ -12,9 +12,7 @@
 namespace deformplan {
 namespace {
 
-constexpr char kMagic[16] = "DEFORMPLAN-CKPT";
-constexpr uint32_t kVersion = 1;
-constexpr size_t kHeaderSize = sizeof kMagic + sizeof(uint32_t) + 2 * sizeof(uint64_t);
+constexpr BinaryFileFormat kFormat{"DEFORMPLAN-CKPT", 1, "checkpoint"};
 // Far above any plan (frames, candidates, log rows), far below what a corrupt count could ask.
 constexpr uint32_t kMaxCount = 1u << 24;
 
@@ -265,38 +263,15 @@ std::string FirstDifference(const nlohmann::json& stored, const nlohmann::json& 
 
 std::string SerializeHybridCheckpoint(const CheckpointProvenance& provenance,
                                       const HybridCheckpoint& checkpoint) {
-  const std::string payload = SerializePayload(provenance, checkpoint);
-  BinaryWriter header;
-  header.WriteU32(kVersion);
-  header.WriteU64(payload.size());
-  header.WriteU64(Fnv1a64(payload.data(), payload.size()));
-  return std::string(kMagic, sizeof kMagic) + header.bytes() + payload;
+  return FrameBinaryFile(kFormat, SerializePayload(provenance, checkpoint));
 }
 
 StatusOr<CheckpointFile> DeserializeHybridCheckpoint(const std::string& bytes,
                                                      const std::string& name) {
-  if (bytes.size() < kHeaderSize || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
-    return Status::Error(name + ": not a deformplan checkpoint (bad magic)");
-  const std::string header_bytes = bytes.substr(sizeof kMagic, kHeaderSize - sizeof kMagic);
-  BinaryReader header(header_bytes);
-  uint32_t version = 0;
-  uint64_t payload_size = 0, checksum = 0;
-  // The header is all there (size checked above), so these reads cannot fail.
-  (void)header.ReadU32("version", &version);
-  (void)header.ReadU64("payload_size", &payload_size);
-  (void)header.ReadU64("checksum", &checksum);
-  if (version != kVersion)
-    return Status::Error(name + ": checkpoint format version " + std::to_string(version) +
-                         ", this build reads version " + std::to_string(kVersion));
-  if (bytes.size() - kHeaderSize != payload_size)
-    return Status::Error(name + ": truncated checkpoint (" +
-                         std::to_string(bytes.size() - kHeaderSize) + " of " +
-                         std::to_string(payload_size) + " payload bytes)");
-  const std::string payload = bytes.substr(kHeaderSize);
-  if (Fnv1a64(payload.data(), payload.size()) != checksum)
-    return Status::Error(name + ": checksum mismatch: the checkpoint is corrupt");
+  StatusOr<std::string> payload = UnframeBinaryFile(kFormat, bytes, name);
+  if (!payload.ok()) return payload.status();
   CheckpointFile file;
-  if (Status s = ParsePayload(payload, &file); !s.ok())
+  if (Status s = ParsePayload(payload.value(), &file); !s.ok())
     return Status::Error(name + ": " + s.message());
   return file;
 }

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <glog/logging.h>
+
 namespace deformplan {
 
 void BinaryWriter::WriteRaw(const void* data, size_t size) {
@@ -76,6 +78,46 @@ Status BinaryReader::ReadIntMatrix(const char* field, Eigen::MatrixXi* m) {
   if (Status s = ReadShape(field, sizeof(int), &rows, &cols); !s.ok()) return s;
   m->resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
   return ReadRaw(field, m->data(), sizeof(int) * rows * cols);
+}
+
+namespace {
+constexpr size_t kMagicSize = 16;
+constexpr size_t kFrameHeaderSize = kMagicSize + sizeof(uint32_t) + 2 * sizeof(uint64_t);
+}  // namespace
+
+std::string FrameBinaryFile(const BinaryFileFormat& format, const std::string& payload) {
+  BinaryWriter header;
+  header.WriteU32(format.version);
+  header.WriteU64(payload.size());
+  header.WriteU64(Fnv1a64(payload.data(), payload.size()));
+  return std::string(format.magic, kMagicSize) + header.bytes() + payload;
+}
+
+StatusOr<std::string> UnframeBinaryFile(const BinaryFileFormat& format, const std::string& bytes,
+                                        const std::string& name) {
+  const std::string kind = format.kind;
+  if (bytes.size() < kFrameHeaderSize || std::memcmp(bytes.data(), format.magic, kMagicSize) != 0)
+    return Status::Error(name + ": not a deformplan " + kind + " (bad magic)");
+  const std::string header_bytes = bytes.substr(kMagicSize, kFrameHeaderSize - kMagicSize);
+  BinaryReader header(header_bytes);
+  uint32_t version = 0;
+  uint64_t payload_size = 0, checksum = 0;
+  // The header is all there (size checked above), so these reads cannot fail.
+  CHECK(header.ReadU32("version", &version).ok());
+  CHECK(header.ReadU64("payload_size", &payload_size).ok());
+  CHECK(header.ReadU64("checksum", &checksum).ok());
+  if (version != format.version)
+    return Status::Error(name + ": " + kind + " format version " + std::to_string(version) +
+                         ", this build reads version " + std::to_string(format.version) +
+                         format.stale_hint);
+  if (bytes.size() - kFrameHeaderSize != payload_size)
+    return Status::Error(name + ": truncated " + kind + " (" +
+                         std::to_string(bytes.size() - kFrameHeaderSize) + " of " +
+                         std::to_string(payload_size) + " payload bytes)");
+  std::string payload = bytes.substr(kFrameHeaderSize);
+  if (Fnv1a64(payload.data(), payload.size()) != checksum)
+    return Status::Error(name + ": checksum mismatch: the " + kind + " is corrupt");
+  return payload;
 }
 
 uint64_t Fnv1a64(const char* data, size_t size) {

@@ -1,4 +1,5 @@
-// Little-endian binary serialization with bounds-checked reads, for the body file.
+// Little-endian binary serialization with bounds-checked reads, and the framed file format of
+// the body file and the optimizer checkpoint.
 #ifndef DEFORMPLAN_CORE_BASE_BINARY_IO_H_
 #define DEFORMPLAN_CORE_BASE_BINARY_IO_H_
 
@@ -55,6 +56,20 @@ class BinaryReader {
 
 // FNV-1a 64-bit hash: detects corruption and truncation of a file's payload.
 uint64_t Fnv1a64(const char* data, size_t size);
+
+// The frame of deformplan's binary files (body files, checkpoints): a 16-byte magic string,
+// the u32 format version, the u64 payload size and the payload's Fnv1a64, then the payload.
+struct BinaryFileFormat {
+  const char* magic;             // 15 characters and the terminating NUL: "DEFORMPLAN-BODY".
+  uint32_t version;              // The one this build writes and reads.
+  const char* kind;              // For messages: "body file", "checkpoint".
+  const char* stale_hint = "";   // Appended to a version mismatch: "; re-run ...".
+};
+std::string FrameBinaryFile(const BinaryFileFormat& format, const std::string& payload);
+// The payload of a framed file's `bytes`, or an error naming `name` and what is wrong: the
+// magic, the version, the size (truncated or extended) or the checksum (corrupt).
+StatusOr<std::string> UnframeBinaryFile(const BinaryFileFormat& format, const std::string& bytes,
+                                        const std::string& name);
 
 // Reads a whole regular file of at most `max_bytes`; the error names the file and says why
 // (missing, a directory or device such as /dev/zero, too large). The size is checked before

@@ -9,8 +9,9 @@
 namespace deformplan {
 namespace {
 
-constexpr char kMagic[16] = "DEFORMPLAN-BODY";
-constexpr size_t kHeaderSize = sizeof kMagic + sizeof(uint32_t) + 2 * sizeof(uint64_t);
+BinaryFileFormat BodyFileFormat() {
+  return {"DEFORMPLAN-BODY", kBodyFileVersion, "body file", "; re-run deformplan_precompute"};
+}
 
 void WriteCubature(const StoredCubature& set, BinaryWriter* out) {
   out->WriteString(set.name);
@@ -185,38 +186,14 @@ Status ParsePayload(const std::string& payload, Body* body) {
 }  // namespace
 
 std::string SerializeBody(const Body& body) {
-  const std::string payload = SerializePayload(body);
-  BinaryWriter header;
-  std::string bytes(kMagic, sizeof kMagic);
-  header.WriteU32(kBodyFileVersion);
-  header.WriteU64(payload.size());
-  header.WriteU64(Fnv1a64(payload.data(), payload.size()));
-  return bytes + header.bytes() + payload;
+  return FrameBinaryFile(BodyFileFormat(), SerializePayload(body));
 }
 
 StatusOr<Body> DeserializeBody(const std::string& bytes, const std::string& name) {
-  if (bytes.size() < kHeaderSize || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
-    return Status::Error(name + ": not a deformplan body file (bad magic)");
-  const std::string header_bytes = bytes.substr(sizeof kMagic, kHeaderSize - sizeof kMagic);
-  BinaryReader header(header_bytes);
-  uint32_t version = 0;
-  uint64_t payload_size = 0, checksum = 0;
-  CHECK(header.ReadU32("version", &version).ok());
-  CHECK(header.ReadU64("payload_size", &payload_size).ok());
-  CHECK(header.ReadU64("checksum", &checksum).ok());
-  if (version != kBodyFileVersion)
-    return Status::Error(name + ": body file format version " + std::to_string(version) +
-                         ", this build reads version " + std::to_string(kBodyFileVersion) +
-                         "; re-run deformplan_precompute");
-  if (bytes.size() - kHeaderSize != payload_size)
-    return Status::Error(name + ": truncated body file (" +
-                         std::to_string(bytes.size() - kHeaderSize) + " of " +
-                         std::to_string(payload_size) + " payload bytes)");
-  const char* payload = bytes.data() + kHeaderSize;
-  if (Fnv1a64(payload, payload_size) != checksum)
-    return Status::Error(name + ": checksum mismatch: the body file is corrupt");
+  StatusOr<std::string> payload = UnframeBinaryFile(BodyFileFormat(), bytes, name);
+  if (!payload.ok()) return payload.status();
   Body body;
-  if (Status s = ParsePayload(std::string(payload, payload_size), &body); !s.ok())
+  if (Status s = ParsePayload(payload.value(), &body); !s.ok())
     return Status::Error(name + ": " + s.message());
   return body;
 }
