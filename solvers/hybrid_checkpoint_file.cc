@@ -9,10 +9,12 @@
 
 #include "core/base/binary_io.h"
 
-namespace deformplan {
-namespace {
 
-constexpr BinaryFileFormat kFormat{"DEFORMPLAN-CKPT", 1, "checkpoint"};
+namespace deformplan {
+
+BinaryFileFormat HybridCheckpointFileFormat() { return {"DEFORMPLAN-CKPT", 1, "checkpoint"}; }
+
+namespace {
 // Far above any plan (frames, candidates, log rows), far below what a corrupt count could ask.
 constexpr uint32_t kMaxCount = 1u << 24;
 
@@ -263,12 +265,12 @@ std::string FirstDifference(const nlohmann::json& stored, const nlohmann::json& 
 
 std::string SerializeHybridCheckpoint(const CheckpointProvenance& provenance,
                                       const HybridCheckpoint& checkpoint) {
-  return FrameBinaryFile(kFormat, SerializePayload(provenance, checkpoint));
+  return FrameBinaryFile(HybridCheckpointFileFormat(), SerializePayload(provenance, checkpoint));
 }
 
 StatusOr<CheckpointFile> DeserializeHybridCheckpoint(const std::string& bytes,
                                                      const std::string& name) {
-  StatusOr<std::string> payload = UnframeBinaryFile(kFormat, bytes, name);
+  StatusOr<std::string> payload = UnframeBinaryFile(HybridCheckpointFileFormat(), bytes, name);
   if (!payload.ok()) return payload.status();
   CheckpointFile file;
   if (Status s = ParsePayload(payload.value(), &file); !s.ok())

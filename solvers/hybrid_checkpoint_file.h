@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <string>
 
+#include "core/base/binary_io.h"
 #include "core/base/status.h"
 #include "solvers/hybrid_checkpoint.h"
 
@@ -20,6 +21,9 @@ struct CheckpointProvenance {
   // The result-changing settings that are not scene keys, as "name=value" lines.
   std::string settings;
 };
+
+// The file's frame (magic, version, kind); the fuzz target frames arbitrary payloads with it.
+BinaryFileFormat HybridCheckpointFileFormat();
 
 std::string SerializeHybridCheckpoint(const CheckpointProvenance& provenance,
                                       const HybridCheckpoint& checkpoint);

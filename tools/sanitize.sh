@@ -26,7 +26,7 @@ cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILE
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 export GLOG_logtostderr=1 OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1
-FUZZERS=(scene body controller trajectory mesh)
+FUZZERS=(scene body controller trajectory checkpoint mesh)
 
 case "$MODE" in
   test)

@@ -7,11 +7,12 @@
 #include "core/base/binary_io.h"
 
 namespace deformplan {
-namespace {
 
 BinaryFileFormat BodyFileFormat() {
   return {"DEFORMPLAN-BODY", kBodyFileVersion, "body file", "; re-run deformplan_precompute"};
 }
+
+namespace {
 
 void WriteCubature(const StoredCubature& set, BinaryWriter* out) {
   out->WriteString(set.name);

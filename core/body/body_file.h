@@ -8,6 +8,7 @@
 
 #include <string>
 
+#include "core/base/binary_io.h"
 #include "core/body/body.h"
 #include "core/base/status.h"
 
@@ -15,6 +16,9 @@ namespace deformplan {
 
 // 2: the source mesh's checksum after its path.
 inline constexpr uint32_t kBodyFileVersion = 2;
+
+// The file's frame (magic, version, kind); the fuzz target frames arbitrary payloads with it.
+BinaryFileFormat BodyFileFormat();
 
 // Writes atomically: on failure nothing is left at `path`.
 Status SaveBody(const Body& body, const std::string& path);

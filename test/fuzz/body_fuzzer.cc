@@ -1,12 +1,13 @@
 // Fuzzes the body-file reader (core/body/body_file.h: DeserializeBody: magic, checksum, sizes,
-// matrix consistency) on arbitrary bytes: it must return a Status, never crash.
+// matrix consistency) on arbitrary bytes, framed or not (framed_input.h): it must return a
+// Status, never crash.
 #include <cstdint>
-#include <string>
 
 #include "core/body/body_file.h"
+#include "test/fuzz/framed_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  const std::string bytes(reinterpret_cast<const char*>(data), size);
-  (void)deformplan::DeserializeBody(bytes, "fuzz.body");
+  (void)deformplan::DeserializeBody(
+      deformplan::FramedFuzzInput(deformplan::BodyFileFormat(), data, size), "fuzz.body");
   return 0;
 }
