@@ -85,5 +85,24 @@ TEST_F(StudyManifestTest, AnEditedManifestIsAnErrorNamingTheField) {
               HasSubstr("study manifest"));
 }
 
+// Every study shipped in scenes/studies/ plans: its base scene loads and the schema accepts
+// every variant (the README's worked examples run from these files).
+TEST_F(StudyManifestTest, EveryShippedStudyPlans) {
+  const fs::path studies = fs::path(DEFORMPLAN_SOURCE_DIR) / "scenes" / "studies";
+  int planned = 0;
+  for (const fs::directory_entry& entry : fs::directory_iterator(studies)) {
+    // The folder also holds base scenes (tiny_t.json); a study names its base scene.
+    if (Read(entry.path()).find("\"base_scene\"") == std::string::npos) continue;
+    StatusOr<StudySpec> spec = LoadStudySpec(entry.path().string());
+    ASSERT_TRUE(spec.ok()) << entry.path() << ": " << spec.status().message();
+    StatusOr<StudyManifest> manifest =
+        PlanStudy(spec.value(), (dir_ / entry.path().stem()).string());
+    ASSERT_TRUE(manifest.ok()) << entry.path() << ": " << manifest.status().message();
+    EXPECT_FALSE(manifest.value().runs.empty()) << entry.path();
+    ++planned;
+  }
+  EXPECT_GE(planned, 2);
+}
+
 }  // namespace
 }  // namespace deformplan
