@@ -1,0 +1,18 @@
+// The optional restriction of the motion to a vertical plane.
+#include "core/scene/scene_schema_sections.h"
+
+#include "core/scene/scene_schema_ranges.h"
+
+namespace deformplan {
+
+std::vector<SchemaEntry> PlanarSchema() {
+  using T = SchemaType;
+  return {
+    {"planar", T::kOptionalObject, nullptr, Any(), nullptr, "",
+     "Restrict the motion to a vertical plane (2D problems)."},
+    {"planar.normal", T::kVector3, nullptr, Rate(), nullptr, "",
+     "Normal of the plane of motion; perpendicular to gravity."},
+  };
+}
+
+}  // namespace deformplan
