@@ -14,6 +14,7 @@
 #include "core/world/contact_set.h"
 #include "core/model/frame_rotations.h"
 #include "solvers/contact_force_step.h"
+#include "solvers/hybrid_convergence.h"
 
 namespace deformplan {
 namespace {
@@ -27,18 +28,6 @@ double ContinuationFactor(const HybridOptions& options, int k) {
   if (k >= options.continuation_iterations) return 1.0;
   return std::pow(options.continuation_factor,
                   1.0 - static_cast<double>(k) / options.continuation_iterations);
-}
-
-// Convergence: the cost fell by less than the tolerance over the patience window, all of
-// whose iterations ran with the full λ_EOM and, if it narrows, the final touch distance.
-bool ShouldStop(const std::vector<OuterIterationLog>& log, const HybridOptions& options,
-                bool narrows) {
-  const int ramps = std::max(options.continuation_iterations,
-                             narrows ? options.touch.iterations : 0);
-  if (static_cast<int>(log.size()) <= options.patience + ramps) return false;
-  const double before = log[log.size() - 1 - options.patience].total_cost;
-  const double now = log.back().total_cost;
-  return before - now <= options.relative_tolerance * before;
 }
 
 // Why the state after a phase is unusable: "" when the controller targets and forces are finite
@@ -232,7 +221,7 @@ class HybridLoop {
  private:
   // The stopping rule after a logged iteration: false (converged) or on to the next one.
   bool Continues() {
-    if (ShouldStop(result_.log, options_, Narrows())) {
+    if (HybridCostConverged(result_.log, options_, Narrows())) {
       result_.status = HybridStatus::kConverged;
       return false;
     }

@@ -22,8 +22,8 @@ namespace deformplan {
 // HybridOptionsFromScene sets them; outer_iterations has no default, so IsValid fails if unset.
 struct HybridOptions {
   int outer_iterations = 0;  // ≥ 1: stop with kMaxIterations after this many.
-  // Stop with kConverged when the total cost decreased by less than this fraction over the
-  // last `patience` outer iterations; ≥ 0.
+  // Stop with kConverged when the total cost decreased, by less than this fraction, over the
+  // last `patience` outer iterations (a rise does not count; solvers/hybrid_convergence.h); ≥ 0.
   double relative_tolerance = 1e-4;
   int patience = 5;  // ≥ 1.
   // Continuation on λ_EOM [deformplan]: outer iteration k < continuation_iterations runs with
@@ -62,7 +62,7 @@ struct HybridOptions {
 
 enum class HybridStatus {
   kInterrupted,    // HybridOptions::stop_requested said so after an outer iteration.
-  kConverged,      // Relative decrease below relative_tolerance over `patience` iterations.
+  kConverged,      // A decrease, below relative_tolerance, over `patience` iterations.
   kMaxIterations,  // outer_iterations done without converging.
   kFailed,         // A step failed (message in the result).
   // A phase produced a NaN or Inf (message names the phase and the term or variable): the
