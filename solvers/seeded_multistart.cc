@@ -87,29 +87,28 @@ StatusOr<SeededMultiStartResult> RunSeededMultiStart(
   rest.controller.init.seed = seed + static_cast<std::uint32_t>(out.kept);
   rest.controller.fit_start = true;
   rest.continuation_iterations = 0;
-  const int offset = static_cast<int>(out.result.log.size());
+  std::vector<OuterIterationLog> log = std::move(out.result.log);
+  const int offset = static_cast<int>(log.size());
   // The touch-distance ramp goes on where the probe left it.
   PlanProblem rest_plan = plan;
   rest_plan.touch_distance = options.touch.DistanceAt(plan.touch_distance, offset);
   rest.touch.iterations = std::max(0, options.touch.iterations - offset);
   const std::string kept_event = "multi-start: kept start " + std::to_string(out.kept) + " of " +
                                  std::to_string(multistart.starts) + "; ";
-  bool first = true;
+  // The one place the continuation's entries are numbered on after the probe's: each is
+  // renumbered as it is reported and kept as reported, so the progress lines and the result's
+  // log (log.csv) are the same rows.
   const auto numbered = [&](const OuterIterationLog& entry) {
-    OuterIterationLog shifted = entry;
+    log.push_back(entry);
+    OuterIterationLog& shifted = log.back();
     shifted.iteration += offset;
-    if (first) shifted.event = kept_event + shifted.event;
-    first = false;
+    if (shifted.iteration == offset) shifted.event = kept_event + shifted.event;
     if (progress) progress(shifted);
   };
   StatusOr<HybridResult> run = RunHybridOptimizer(rest_plan, rest, out.result.frames, numbered);
   if (!run.ok()) return run.status();
-  std::vector<OuterIterationLog> log = std::move(out.result.log);
-  for (OuterIterationLog entry : run.value().log) {
-    entry.iteration += offset;
-    if (entry.iteration == offset) entry.event = kept_event + entry.event;
-    log.push_back(std::move(entry));
-  }
+  // The hybrid optimizer reports every entry it logs, once, as it logs it.
+  CHECK_EQ(log.size(), offset + run.value().log.size());
   out.result = std::move(run).value();
   out.result.log = std::move(log);
   out.result.wall_seconds += probe_seconds;

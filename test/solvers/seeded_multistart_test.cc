@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <set>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -34,16 +36,19 @@ SeededStart RandomStarts(const PlanProblem& plan, std::set<std::uint32_t>* seeds
 }
 
 // Three seeded starts, two outer iterations each; the lowest cost is kept and continued, and
-// the result is that start's probe followed by the rest of the run, numbered on.
+// the result is that start's probe followed by the rest of the run, numbered on, once: the
+// progress lines (the console) and the result's log (log.csv) are the same rows, 0, 1, ...,
+// each reported once, in order, the kept start named on the continuation's first row only.
 TEST(SeededMultiStart, KeepsTheLowestCostStartAndContinuesIt) {
   TinyContactPlan scene;
   SeededMultiStartOptions multistart;
   multistart.starts = 3;
   multistart.probe_iterations = 2;
   std::set<std::uint32_t> seeds;
-  const StatusOr<SeededMultiStartResult> run =
-      RunSeededMultiStart(scene.plan, TinyOptions(), multistart, 7,
-                          RandomStarts(scene.plan, &seeds));
+  std::vector<OuterIterationLog> reported;
+  const StatusOr<SeededMultiStartResult> run = RunSeededMultiStart(
+      scene.plan, TinyOptions(), multistart, 7, RandomStarts(scene.plan, &seeds),
+      [&](const OuterIterationLog& entry) { reported.push_back(entry); });
   ASSERT_TRUE(run.ok()) << run.status().message();
   const SeededMultiStartResult& r = run.value();
   EXPECT_EQ(seeds, (std::set<std::uint32_t>{7, 8, 9}));
@@ -52,10 +57,17 @@ TEST(SeededMultiStart, KeepsTheLowestCostStartAndContinuesIt) {
                         r.probe_costs.begin());
   EXPECT_NE(r.probe_costs[0], r.probe_costs[1]);
   ASSERT_EQ(r.result.log.size(), 4u);
-  for (int k = 0; k < 4; ++k) EXPECT_EQ(r.result.log[k].iteration, k);
+  ASSERT_EQ(reported.size(), r.result.log.size());
+  for (int k = 0; k < 4; ++k) {
+    const OuterIterationLog& entry = r.result.log[k];
+    EXPECT_EQ(entry.iteration, k);
+    EXPECT_EQ(reported[k].iteration, k);
+    EXPECT_EQ(reported[k].total_cost, entry.total_cost);
+    EXPECT_EQ(reported[k].event, entry.event);
+    EXPECT_EQ(entry.event.find("multi-start: kept start") != std::string::npos, k == 2)
+        << k << ": " << entry.event;
+  }
   EXPECT_EQ(r.result.log[1].total_cost, r.probe_costs[r.kept]);
-  EXPECT_NE(r.result.log[2].event.find("multi-start: kept start"), std::string::npos)
-      << r.result.log[2].event;
   // The kept start is the trajectory drawn with the kept seed.
   RandomGuessOptions kept;
   kept.seed = 7 + r.kept;
