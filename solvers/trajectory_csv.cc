@@ -3,6 +3,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <glog/logging.h>
 
@@ -57,8 +60,12 @@ std::string TrajectoryToCsv(const PlanProblem& plan, const Trajectory& frames,
   return csv.str();
 }
 
-StatusOr<Trajectory> TrajectoryFromCsv(const PlanProblem& plan, const std::string& text,
-                                       const std::string& source) {
+namespace {
+
+// The rows of a trajectory file, as many as it has (none is not an error here); a file with
+// more than `max_rows` (if ≥ 0) fails at the first row too many.
+StatusOr<Trajectory> ReadRows(const PlanProblem& plan, const std::string& text,
+                              const std::string& source, int max_rows) {
   const int n = plan.dof();
   std::stringstream lines(text);
   std::string line;
@@ -74,38 +81,51 @@ StatusOr<Trajectory> TrajectoryFromCsv(const PlanProblem& plan, const std::strin
                          std::to_string(plan.model->num_modes()) + " modes): expected '" + wanted +
                          "'");
   }
-  Trajectory frames(n, plan.num_frames + 1);
-  int row = 0;
+  std::vector<Eigen::VectorXd> rows;
   for (int line_number = 2; std::getline(lines, line); ++line_number) {
     if (line.empty()) continue;
     const std::string where = source + ":" + std::to_string(line_number);
-    if (row > plan.num_frames) {
-      return Status::Error(where + ": more rows than the scene's " +
-                           std::to_string(plan.num_frames + 1) + " frames");
+    if (max_rows >= 0 && static_cast<int>(rows.size()) >= max_rows) {
+      return Status::Error(where + ": more rows than the scene's " + std::to_string(max_rows) +
+                           " frames");
     }
     const std::vector<std::string> fields = SplitFields(line);
     if (fields.size() != expected.size() + (clearance ? 1 : 0)) {
       return Status::Error(where + ": " + std::to_string(fields.size()) + " fields, expected " +
                            std::to_string(expected.size() + (clearance ? 1 : 0)));
     }
+    const int row = static_cast<int>(rows.size());
     double frame = 0;
     if (!ParseNumber(fields[0], &frame) || frame != row) {
       return Status::Error(where + ": frame = '" + fields[0] + "', expected " + std::to_string(row));
     }
+    Eigen::VectorXd p(n);
     for (int k = 0; k < n; ++k) {
-      if (!ParseNumber(fields[2 + k], &frames(k, row))) {
+      if (!ParseNumber(fields[2 + k], &p[k])) {
         return Status::Error(where + ": " + expected[2 + k] + " = '" + fields[2 + k] +
                              "' is not a finite number");
       }
-      if (std::abs(frames(k, row)) > kMaxMagnitude) {
+      if (std::abs(p[k]) > kMaxMagnitude) {
         return Status::Error(where + ": " + expected[2 + k] + " = " + fields[2 + k] +
                              " is outside [-1e6, 1e6]");
       }
     }
-    ++row;
+    rows.push_back(std::move(p));
   }
-  if (row != plan.num_frames + 1) {
-    return Status::Error(source + ": " + std::to_string(row) + " frames, the scene has " +
+  Trajectory frames(n, static_cast<Eigen::Index>(rows.size()));
+  for (size_t i = 0; i < rows.size(); ++i) frames.col(static_cast<Eigen::Index>(i)) = rows[i];
+  return frames;
+}
+
+}  // namespace
+
+StatusOr<Trajectory> TrajectoryFromCsv(const PlanProblem& plan, const std::string& text,
+                                       const std::string& source) {
+  StatusOr<Trajectory> read = ReadRows(plan, text, source, plan.num_frames + 1);
+  if (!read.ok()) return read.status();
+  const Trajectory& frames = read.value();
+  if (frames.cols() != plan.num_frames + 1) {
+    return Status::Error(source + ": " + std::to_string(frames.cols()) + " frames, the scene has " +
                          std::to_string(plan.num_frames + 1) + " (horizon.frames + 1)");
   }
   const double mismatch = (frames.col(0) - plan.initial).cwiseAbs().maxCoeff();
@@ -116,6 +136,14 @@ StatusOr<Trajectory> TrajectoryFromCsv(const PlanProblem& plan, const std::strin
     return Status::Error(message.str());
   }
   return frames;
+}
+
+StatusOr<Trajectory> TrajectoryOfAnyLengthFromCsv(const PlanProblem& plan,
+                                                  const std::string& text,
+                                                  const std::string& source) {
+  StatusOr<Trajectory> read = ReadRows(plan, text, source, /*max_rows=*/-1);
+  if (read.ok() && read.value().cols() == 0) return Status::Error(source + ": 0 frames");
+  return read;
 }
 
 }  // namespace deformplan

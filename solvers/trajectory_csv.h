@@ -24,6 +24,13 @@ std::string TrajectoryToCsv(const PlanProblem& plan, const Trajectory& frames,
 StatusOr<Trajectory> TrajectoryFromCsv(const PlanProblem& plan, const std::string& text,
                                        const std::string& source);
 
+// The same format with any number (≥ 1) of rows numbered 0, 1, ... and any first frame: what
+// only looks at a motion reads (deformplan_render), e.g. a deformplan_simulate --duration
+// replay longer than the horizon.
+StatusOr<Trajectory> TrajectoryOfAnyLengthFromCsv(const PlanProblem& plan,
+                                                  const std::string& text,
+                                                  const std::string& source);
+
 }  // namespace deformplan
 
 #endif  // DEFORMPLAN_SOLVERS_TRAJECTORY_CSV_H_

@@ -36,7 +36,8 @@
 #include "tools/tool_flags.h"
 
 DEFINE_string(scene, "", "Scene file (JSON) the trajectory was planned for.");
-DEFINE_string(trajectory, "", "trajectory.csv of a deformplan_optimize run (or start.csv).");
+DEFINE_string(trajectory, "", "trajectory.csv of a deformplan_optimize or deformplan_simulate "
+                              "run (or start.csv), of any length.");
 DEFINE_string(out, "", "Output folder (created if missing): frame_NNNN.png, strip.png, video.mp4.");
 DEFINE_int32(width, 640, "Frame width, pixels.");
 DEFINE_int32(height, 480, "Frame height, pixels.");
@@ -119,7 +120,9 @@ StatusOr<Inputs> LoadInputs(ModelKind model_kind) {
   in.plan = std::move(plan).value();
   StatusOr<std::string> text = ReadWholeFile(FLAGS_trajectory);
   if (!text.ok()) return Status::Error("--trajectory: " + text.status().message());
-  StatusOr<Trajectory> frames = TrajectoryFromCsv(in.plan->plan, text.value(), FLAGS_trajectory);
+  // Any length and any start: a deformplan_simulate --duration replay is rendered whole.
+  StatusOr<Trajectory> frames =
+      TrajectoryOfAnyLengthFromCsv(in.plan->plan, text.value(), FLAGS_trajectory);
   if (!frames.ok()) return Status::Error("--trajectory: " + frames.status().message());
   StatusOr<SurfaceAnimation> animation =
       AnimateSurface(body.value(), *in.plan->model, frames.value());

@@ -64,5 +64,31 @@ TEST(TrajectoryCsv, BadFilesNameTheFileLineAndValue) {
   }
 }
 
+// What deformplan_render reads: a replay twice the horizon long from another start, bit for
+// bit; a file with no rows still fails, and so does a gap in the frame numbers.
+TEST(TrajectoryCsv, AnyLengthReadsMoreFramesThanTheHorizonFromAnyStart) {
+  testing_util::TinyContactPlan scene;
+  const PlanProblem& plan = scene.plan;
+  Trajectory twice(plan.dof(), 2 * plan.num_frames + 1);
+  twice << RandomTrajectory(plan), RandomTrajectory(plan).rightCols(plan.num_frames);
+  twice(0, 0) += 0.1;  // Not the scene's initial pose.
+  const std::string text = TrajectoryToCsv(plan, twice, {});
+  EXPECT_FALSE(TrajectoryFromCsv(plan, text, "t.csv").ok());
+  const StatusOr<Trajectory> read = TrajectoryOfAnyLengthFromCsv(plan, text, "t.csv");
+  ASSERT_TRUE(read.ok()) << read.status().message();
+  EXPECT_EQ(read.value(), twice);
+
+  const std::string header = text.substr(0, text.find('\n') + 1);
+  const StatusOr<Trajectory> empty = TrajectoryOfAnyLengthFromCsv(plan, header, "t.csv");
+  ASSERT_FALSE(empty.ok());
+  EXPECT_EQ(empty.status().message(), "t.csv: 0 frames");
+  std::string gap = text;
+  gap.replace(gap.find("\n20,"), 4, "\n21,");
+  const StatusOr<Trajectory> skipped = TrajectoryOfAnyLengthFromCsv(plan, gap, "t.csv");
+  ASSERT_FALSE(skipped.ok());
+  EXPECT_NE(skipped.status().message().find("frame = '21', expected 20"), std::string::npos)
+      << skipped.status().message();
+}
+
 }  // namespace
 }  // namespace deformplan

@@ -1,6 +1,8 @@
 // Runs deformplan_optimize (one outer iteration) and deformplan_render on a tiny scene as a
 // user would: the plots, initial.on_ground, the frames, the strip and the video.
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -46,19 +48,12 @@ std::vector<std::string> Split(const std::string& line) {
 
 class RenderTool : public ::testing::Test {
  protected:
-  void SetUp() override {
-    // One folder per test: ctest runs the tests in parallel processes.
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::path(::testing::TempDir()) / (std::string("render_tool_") + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    std::ofstream(dir_ / "scene.json") << TinyScene();
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  void SetUp() override { std::ofstream(dir_ / "scene.json") << TinyScene(); }
 
   // Plans the tiny scene (once per test) and returns start.csv with c_x moved by `step` per
-  // frame, written to moved.csv: a motion along +x whose direction the test knows.
-  std::string PlanAndMove(double step) {
+  // frame, written to moved.csv: a motion along +x whose direction the test knows. With
+  // `frames` beyond the horizon's 7 the last start pose goes on moving (a longer replay).
+  std::string PlanAndMove(double step, int frames = 7) {
     const ToolRun plan = RunTool(kBin + "deformplan_optimize",
                                  "--scene=" + (dir_ / "scene.json").string() +
                                      " --out=" + (dir_ / "run").string(),
@@ -74,16 +69,19 @@ class RenderTool : public ::testing::Test {
     std::ostringstream moved;
     moved.precision(17);
     moved << header << "\n";
-    int frame = 0;
-    for (std::string line; std::getline(start, line); ++frame) {
-      std::vector<std::string> f = Split(line);
+    std::vector<std::vector<std::string>> rows;
+    for (std::string line; std::getline(start, line);) rows.push_back(Split(line));
+    EXPECT_EQ(rows.size(), 7u);
+    for (int frame = 0; frame < frames; ++frame) {
+      std::vector<std::string> f = rows[std::min<size_t>(frame, rows.size() - 1)];
       // initial.on_ground lifted the body off translation z = 0.
       EXPECT_GT(std::stod(f[cz]), 0.02) << "frame " << frame;
+      f[0] = std::to_string(frame);
+      f[1] = std::to_string(0.05 * frame);
       f[cx] = std::to_string(std::stod(f[cx]) + step * frame);
       for (size_t k = 0; k < f.size(); ++k) moved << (k ? "," : "") << f[k];
       moved << "\n";
     }
-    EXPECT_EQ(frame, 7);
     const fs::path path = dir_ / "moved.csv";
     std::ofstream(path) << moved.str();
     return path.string();
@@ -95,7 +93,8 @@ class RenderTool : public ::testing::Test {
     return image.ok() ? image.value() : RgbImage();
   }
 
-  fs::path dir_;
+  const testing_util::ScratchDir scratch_{"render_tool"};
+  const fs::path dir_ = scratch_.path();
 };
 
 TEST_F(RenderTool, OptimizerWritesOnePolylinePerCostTermAndTheControlPlot) {
@@ -140,6 +139,31 @@ TEST_F(RenderTool, FramesShowTheBodyMovingAsItsCentreOfMassDoes) {
   const RgbImage strip = Png(out / "strip.png");
   EXPECT_EQ(strip.height, 60);
   EXPECT_EQ(strip.width, 3 * 80 + 2 * 2);  // three 80 x 60 frames, 2-pixel gaps
+}
+
+// A trajectory three times the horizon long (a deformplan_simulate --duration replay) is
+// rendered whole, every frame, with the camera framing the whole path: the body is in view at
+// the first and the last frame, and farther right at the last than at the horizon's end.
+TEST_F(RenderTool, RendersATrajectoryLongerThanTheHorizonWhole) {
+  const std::string trajectory = PlanAndMove(0.04, 21);
+  const fs::path out = dir_ / "long";
+  const ToolRun run = RunTool(kBin + "deformplan_render",
+                              "--scene=" + (dir_ / "scene.json").string() +
+                                  " --trajectory=" + trajectory + " --out=" + out.string() +
+                                  " --width=160 --height=120 --mp4=false --strip=3 "
+                                  "--strip_height=60",
+                              dir_);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.out, testing::HasSubstr("21 frames of 160 x 120"));
+  EXPECT_THAT(run.out, testing::HasSubstr("strip.png: frames 0 10 20"));
+  EXPECT_FALSE(fs::exists(out / "frame_0021.png"));
+  const testing_util::BodyPixels first = testing_util::FindBody(Png(out / "frame_0000.png"));
+  const testing_util::BodyPixels horizon = testing_util::FindBody(Png(out / "frame_0006.png"));
+  const testing_util::BodyPixels last = testing_util::FindBody(Png(out / "frame_0020.png"));
+  ASSERT_GT(first.count, 20);
+  ASSERT_GT(last.count, 20);
+  EXPECT_GT(last.centroid.x() - horizon.centroid.x(), 5);
+  EXPECT_GT(horizon.centroid.x() - first.centroid.x(), 1);
 }
 
 TEST_F(RenderTool, DrawsTheOptimizersContactForcesAsArrows) {
