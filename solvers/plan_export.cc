@@ -10,11 +10,10 @@
 #include "core/base/binary_io.h"
 #include "core/base/output_folder.h"
 #include "core/export/gltf_export.h"
+#include "core/export/mesh_file_uvs.h"
 #include "core/export/obj_sequence.h"
 #include "core/export/report_page.h"
 #include "core/export/surface_animation.h"
-#include "core/export/surface_uvs.h"
-#include "core/mesh/mesh_import.h"
 #include "core/export/vtu_series.h"
 
 namespace deformplan {
@@ -69,21 +68,20 @@ StatusOr<std::string> Report(const PlanProblem& plan, const SurfaceAnimation& an
   return page;
 }
 
-// The user's UVs on the render surface, re-read from the mesh file the body was made from
-// (the body file keeps none). Without them (no file, no UVs, or a weld that does not line up)
-// the export is the same minus TEXCOORD_0 / "vt", and the log says why.
+// The user's UVs on the render surface (core/export/mesh_file_uvs.h). Without them the export
+// is the same minus TEXCOORD_0 / "vt"; a mesh file that is missing, changed since the body was
+// made or no longer lines up is a warning on stderr, saying so, not a silent loss of the UVs.
 void AttachSourceUvs(const Body& body, SurfaceAnimation* animation) {
   if (body.source_mesh.empty() || !body.embedding) return;
-  MeshImportOptions import;
-  import.keep_uvs = true;
-  StatusOr<ImportedMesh> mesh = ImportSurfaceMesh(body.source_mesh, import);
-  const Status attached =
-      mesh.ok() ? AttachCornerUvs(mesh.value(), animation) : mesh.status();
-  if (attached.ok()) {
+  StatusOr<bool> attached =
+      AttachMeshFileUvs(body.source_mesh, body.source_mesh_checksum, animation);
+  if (!attached.ok()) {
+    LOG(WARNING) << "export: no UVs: " << attached.status().message();
+  } else if (attached.value()) {
     LOG(INFO) << "export: UVs of " << body.source_mesh << " on " << animation->num_vertices()
               << " render vertices";
   } else {
-    LOG(INFO) << "export: no UVs (" << body.source_mesh << ": " << attached.message() << ")";
+    LOG(INFO) << "export: no UVs (" << body.source_mesh << " has none)";
   }
 }
 

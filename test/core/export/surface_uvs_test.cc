@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -12,6 +13,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/base/binary_io.h"
+#include "core/export/mesh_file_uvs.h"
 #include "core/export/obj_sequence.h"
 #include "test/testing/tiny_animation.h"
 
@@ -34,6 +37,29 @@ Eigen::Matrix2Xd TetrahedronCornerUvs(const SurfaceAnimation& animation) {
                                  : Eigen::Vector2d(0.5 + 0.1 * v, 0.9 - 0.1 * v);
     }
   return uvs;
+}
+
+// An OBJ file of the tiny animation's rest tetrahedron, under the test temp dir: with the UVs
+// of TetrahedronCornerUvs (one "vt" per corner) when `uvs` is given, without any otherwise.
+fs::path UvTetrahedronFile(const std::string& name, const SurfaceAnimation& tiny,
+                           const Eigen::Matrix2Xd* uvs) {
+  const fs::path file =
+      fs::path(::testing::TempDir()) / (name + "_" + std::to_string(getpid()) + ".obj");
+  std::ofstream obj(file);
+  for (Eigen::Index v = 0; v < tiny.rest.cols(); ++v)
+    obj << "v " << tiny.rest(0, v) << " " << tiny.rest(1, v) << " " << tiny.rest(2, v) << "\n";
+  if (uvs != nullptr)
+    for (Eigen::Index c = 0; c < uvs->cols(); ++c)
+      obj << "vt " << (*uvs)(0, c) << " " << (*uvs)(1, c) << "\n";
+  for (Eigen::Index f = 0; f < tiny.triangles.cols(); ++f) {
+    obj << "f";
+    for (int k = 0; k < 3; ++k) {
+      obj << " " << tiny.triangles(k, f) + 1;
+      if (uvs != nullptr) obj << "/" << 3 * f + k + 1;
+    }
+    obj << "\n";
+  }
+  return file;
 }
 
 TEST(SplitAtUvSeams, OneVertexPerSurfaceVertexAndUvPair) {
@@ -94,20 +120,7 @@ TEST(AttachCornerUvs, LinesUpAScaledMovedBodyAndRefusesAnother) {
   // A file of the tetrahedron with two UV charts, read back through assimp.
   const SurfaceAnimation tiny = MakeTinyAnimation(1);
   const Eigen::Matrix2Xd corner_uvs = TetrahedronCornerUvs(tiny);
-  const fs::path file =
-      fs::path(::testing::TempDir()) / ("uv_tet_" + std::to_string(getpid()) + ".obj");
-  {
-    std::ofstream obj(file);
-    for (Eigen::Index v = 0; v < tiny.rest.cols(); ++v)
-      obj << "v " << tiny.rest(0, v) << " " << tiny.rest(1, v) << " " << tiny.rest(2, v) << "\n";
-    for (Eigen::Index c = 0; c < corner_uvs.cols(); ++c)
-      obj << "vt " << corner_uvs(0, c) << " " << corner_uvs(1, c) << "\n";
-    for (Eigen::Index f = 0; f < tiny.triangles.cols(); ++f) {
-      obj << "f";
-      for (int k = 0; k < 3; ++k) obj << " " << tiny.triangles(k, f) + 1 << "/" << 3 * f + k + 1;
-      obj << "\n";
-    }
-  }
+  const fs::path file = UvTetrahedronFile("uv_tet", tiny, &corner_uvs);
   MeshImportOptions options;
   options.keep_uvs = true;
   StatusOr<ImportedMesh> source = ImportSurfaceMesh(file.string(), options);
@@ -150,6 +163,53 @@ TEST(AttachCornerUvs, LinesUpAScaledMovedBodyAndRefusesAnother) {
   ImportedMesh without = source.value();
   without.corner_uvs.resize(2, 0);
   EXPECT_FALSE(AttachCornerUvs(without, &animation).ok());
+}
+
+// What an export does with the body's mesh file: its UVs when it is the file the body was made
+// from; nothing, and no error, when it has none; an error naming the file when it is missing
+// or changed, so that the export says why its UVs are gone.
+TEST(AttachMeshFileUvs, AttachesTheUnchangedFilesUvsAndNamesAMissingOrChangedFile) {
+  const SurfaceAnimation tiny = MakeTinyAnimation(1);
+  const Eigen::Matrix2Xd corner_uvs = TetrahedronCornerUvs(tiny);
+  const fs::path file = UvTetrahedronFile("mesh_file_uvs", tiny, &corner_uvs);
+  const fs::path plain = UvTetrahedronFile("mesh_file_no_uvs", tiny, nullptr);
+  const StatusOr<std::uint64_t> checksum = FileChecksum(file.string());
+  ASSERT_TRUE(checksum.ok()) << checksum.status().message();
+
+  // The body's render surface as a body is made: the file's plain import (assimp may renumber).
+  const StatusOr<ImportedMesh> imported = ImportSurfaceMesh(file.string());
+  ASSERT_TRUE(imported.ok()) << imported.status().message();
+  SurfaceAnimation animation = MakeTinyAnimation(2);
+  animation.rest = imported.value().mesh.vertices;
+  animation.triangles = imported.value().mesh.triangles;
+  const StatusOr<bool> attached = AttachMeshFileUvs(file.string(), checksum.value(), &animation);
+  ASSERT_TRUE(attached.ok()) << attached.status().message();
+  EXPECT_TRUE(attached.value());
+  EXPECT_EQ(animation.corner_uvs.cols(), corner_uvs.cols());
+
+  SurfaceAnimation without = MakeTinyAnimation(2);
+  const StatusOr<bool> none = AttachMeshFileUvs(plain.string(), 0, &without);
+  ASSERT_TRUE(none.ok()) << none.status().message();
+  EXPECT_FALSE(none.value());
+  EXPECT_EQ(without.corner_uvs.cols(), 0);
+
+  SurfaceAnimation changed = MakeTinyAnimation(2);
+  const StatusOr<bool> other = AttachMeshFileUvs(file.string(), checksum.value() + 1, &changed);
+  ASSERT_FALSE(other.ok());
+  EXPECT_NE(other.status().message().find("'" + file.string() + "' changed since the body was made"),
+            std::string::npos)
+      << other.status().message();
+  EXPECT_EQ(changed.corner_uvs.cols(), 0);
+
+  fs::remove(file);
+  fs::remove(plain);
+  SurfaceAnimation gone = MakeTinyAnimation(2);
+  const StatusOr<bool> missing = AttachMeshFileUvs(file.string(), checksum.value(), &gone);
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.status().message().find("'" + file.string() + "' cannot be read"),
+            std::string::npos)
+      << missing.status().message();
+  EXPECT_EQ(gone.corner_uvs.cols(), 0);
 }
 
 TEST(AnimationToObjSequence, WritesTheUvsOfEveryCorner) {
