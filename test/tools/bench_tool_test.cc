@@ -2,7 +2,6 @@
 // themselves are not judged here (timings belong in benchmarks, not tests); the test checks that
 // every case reports a positive median for every variant and a ratio per goal.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <set>
@@ -21,15 +20,9 @@ using testing_util::RunTool;
 
 const std::string kTool = DEFORMPLAN_BINARY_DIR "/tools/deformplan_bench";
 
-fs::path Scratch(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / (name + "_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
 TEST(BenchTool, QuickRunOfEverySuiteReportsEveryCase) {
-  const fs::path dir = Scratch("bench_quick");
+  const testing_util::ScratchDir scratch("bench_quick");
+  const fs::path& dir = scratch.path();
   const fs::path out = dir / "bench.json";
   const auto run = RunTool(kTool, "--suite=all --quick --out=" + out.string(), dir);
   ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
@@ -56,7 +49,8 @@ TEST(BenchTool, QuickRunOfEverySuiteReportsEveryCase) {
 }
 
 TEST(BenchTool, RefusesAnUnknownSuiteAndAnExistingWorkFolder) {
-  const fs::path dir = Scratch("bench_refusals");
+  const testing_util::ScratchDir scratch("bench_refusals");
+  const fs::path& dir = scratch.path();
   auto run = RunTool(kTool, "--suite=fast --out=" + (dir / "b.json").string(), dir);
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find("--suite=fast"), std::string::npos) << run.err;

@@ -3,16 +3,17 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <tiny_gltf.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <regex>
 #include <sstream>
 #include <string>
 
 #include "test/testing/tiny_letter_t_scene.h"
+#include "test/testing/tool_runner.h"
 
 namespace deformplan {
 namespace {
@@ -24,12 +25,7 @@ const char kExport[] = DEFORMPLAN_BINARY_DIR "/tools/deformplan_export";
 const char kCheckReport[] = DEFORMPLAN_SOURCE_DIR "/tools/report/check_report.mjs";
 constexpr int kFrames = 8;  // T; the files hold T + 1 frames.
 
-std::string ReadFile(const fs::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  std::ostringstream bytes;
-  bytes << file.rdbuf();
-  return bytes.str();
-}
+using testing_util::ReadFile;
 
 // Runs `command` with stdout and stderr into `log`; returns the exit code.
 int RunCommand(const std::string& command, const fs::path& log) {
@@ -40,17 +36,15 @@ int RunCommand(const std::string& command, const fs::path& log) {
 class ExportTool : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    // One folder per process: ctest runs each case as its own process, possibly in parallel.
-    dir_ = fs::path(::testing::TempDir()) / ("deformplan_export_tool_" + std::to_string(getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    scratch_ = std::make_unique<testing_util::ScratchDir>("export_tool");
+    dir_ = scratch_->path();
     std::ofstream(dir_ / "scene.json") << testing_util::TinyLetterTScene();
     run_exit_code_ =
         RunCommand(std::string(kOptimize) + " --scene=" + (dir_ / "scene.json").string() +
                        " --out=" + (dir_ / "run").string() + " --export=all",
                    dir_ / "optimize.log");
   }
-  static void TearDownTestSuite() { fs::remove_all(dir_); }
+  static void TearDownTestSuite() { scratch_.reset(); }
 
   void SetUp() override {
     ASSERT_TRUE(fs::exists(kOptimize) && fs::exists(kExport))
@@ -58,11 +52,11 @@ class ExportTool : public ::testing::Test {
     ASSERT_EQ(run_exit_code_, 0) << ReadFile(dir_ / "optimize.log");
   }
 
-  static fs::path dir_;
+  inline static std::unique_ptr<testing_util::ScratchDir> scratch_;  // One for the suite.
+  inline static fs::path dir_;
   static int run_exit_code_;
 };
 
-fs::path ExportTool::dir_;
 int ExportTool::run_exit_code_ = -1;
 
 TEST_F(ExportTool, OptimizeWritesEveryFormatWithEveryFrame) {

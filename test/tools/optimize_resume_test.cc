@@ -73,14 +73,8 @@ class OptimizeResume : public ::testing::Test {
  protected:
   void SetUp() override {
     ASSERT_TRUE(fs::exists(kOptimize)) << "build deformplan_optimize";
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::path(::testing::TempDir()) /
-           ("optimize_resume_" + std::string(info->name()) + "_" + std::to_string(getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     WriteScene("scene.json", testing_util::TinyLetterTScene());
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   void WriteScene(const std::string& name, const std::string& text) {
     std::ofstream(dir_ / name) << text;
@@ -143,7 +137,8 @@ class OptimizeResume : public ::testing::Test {
       EXPECT_EQ(ReadFile(dir_ / a / file), ReadFile(dir_ / b / file)) << file;
   }
 
-  fs::path dir_;
+  const testing_util::ScratchDir scratch_{"optimize_resume"};
+  const fs::path dir_ = scratch_.path();
 };
 
 TEST_F(OptimizeResume, KilledAfterACheckpointAndResumedItEndsAsTheUninterruptedRun) {

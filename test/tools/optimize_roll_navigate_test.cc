@@ -2,7 +2,6 @@
 // deformplan_optimize plans from the static start with only a target (a quarter turn's
 // distance) or waypoints around a box, and summary.json's physical figures judge the plan.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -54,16 +53,10 @@ class OptimizeRollNavigate : public ::testing::Test {
   void SetUp() override {
     ASSERT_TRUE(fs::exists(kOptimize)) << "build the target deformplan_optimize";
     ASSERT_TRUE(fs::exists(kMakeSphere)) << "build the target deformplan_make_sphere";
-    dir_ = fs::path(::testing::TempDir()) /
-           ("deformplan_roll_navigate_" + std::to_string(getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     const testing_util::ToolRun sphere = RunTool(
         kMakeSphere, "--out=" + (dir_ / "ball.obj").string() + " --radius=0.15 --rings=6 --segments=12", dir_);
     ASSERT_EQ(sphere.exit_code, 0) << sphere.err;
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   nlohmann::json Optimize(const std::string& scene) {
     std::ofstream(dir_ / "scene.json") << scene;
@@ -81,7 +74,8 @@ class OptimizeRollNavigate : public ::testing::Test {
     EXPECT_EQ(summary["hover_frames"].get<int>(), 0);
   }
 
-  fs::path dir_;
+  const testing_util::ScratchDir scratch_{"roll_navigate"};
+  const fs::path dir_ = scratch_.path();
 };
 
 // Asked only to be a quarter turn's distance (π R / 2) further along x in the vertical plane,

@@ -23,9 +23,8 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(OptimizeStop, SigtermWritesTheStateSoFarAndExits3) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("optimize_stop_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const testing_util::ScratchDir scratch("optimize_stop");
+  const fs::path& dir = scratch.path();
   testing_util::WriteTinyStudy(dir);
   const std::string tool = DEFORMPLAN_BINARY_DIR "/tools/deformplan_optimize";
   const std::string scene = "--scene=" + (dir / "tiny.json").string();
@@ -52,7 +51,6 @@ TEST(OptimizeStop, SigtermWritesTheStateSoFarAndExits3) {
   EXPECT_THAT(summary, testing::HasSubstr("\"status\": \"interrupted\""));
   EXPECT_TRUE(fs::exists(dir / "out" / "trajectory.csv"));
   EXPECT_TRUE(fs::exists(dir / "out" / "checkpoint.bin"));
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -1,7 +1,6 @@
 // deformplan_optimize on hostile input, as a user would run it: each refusal names the problem
 // (key, flag, file) and leaves no output file behind.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -35,14 +34,8 @@ class OptimizeTool : public ::testing::Test {
   void SetUp() override {
     ASSERT_TRUE(fs::exists(kOptimize) && fs::exists(kPrecompute))
         << "build the targets deformplan_optimize and deformplan_precompute";
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::path(::testing::TempDir()) / ("deformplan_optimize_tool_" +
-                                             std::string(info->name()) + "_" +
-                                             std::to_string(getpid()));
-    fs::remove_all(dir_);
     fs::create_directories(dir_ / "out");
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   ToolRun Optimize(const std::string& scene, const std::string& flags = "") {
     std::ofstream(dir_ / "scene.json") << scene;
@@ -51,7 +44,8 @@ class OptimizeTool : public ::testing::Test {
                    dir_);
   }
 
-  fs::path dir_;
+  const testing_util::ScratchDir scratch_{"optimize_tool"};
+  const fs::path dir_ = scratch_.path();
 };
 
 TEST_F(OptimizeTool, AnExtremeInitialTranslationIsRefusedNamingTheKey) {

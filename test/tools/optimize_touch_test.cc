@@ -6,7 +6,6 @@
 // 14); with contact.final_touch_distance 1.5 mm the loaded contacts end within 2 mm, with no
 // hover frame, no larger hand of god, and the jump kept.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -48,12 +47,7 @@ class OptimizeTouch : public ::testing::Test {
  protected:
   void SetUp() override {
     ASSERT_TRUE(fs::exists(kOptimize)) << "build the target deformplan_optimize";
-    dir_ = fs::path(::testing::TempDir()) /
-           ("deformplan_optimize_touch_" + std::to_string(getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   // Runs the tiny jump with contact.final_touch_distance = `distance`; returns its summary.
   nlohmann::json Run(const std::string& distance) {
@@ -67,7 +61,8 @@ class OptimizeTouch : public ::testing::Test {
     return nlohmann::json::parse(ReadFile(out / "summary.json"));
   }
 
-  fs::path dir_;
+  const testing_util::ScratchDir scratch_{"optimize_touch"};
+  const fs::path dir_ = scratch_.path();
 };
 
 TEST_F(OptimizeTouch, NarrowingTheTouchDistanceKeepsAJumpsLoadedContactsAtContact) {

@@ -1,7 +1,6 @@
 // deformplan_optimize's account of a run (issue 11): the task verdicts, the travel of the
 // plan and of its start, "stalled", and --seed's reproducible random start.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -32,13 +31,7 @@ class OptimizeVerdict : public ::testing::Test {
  protected:
   void SetUp() override {
     ASSERT_TRUE(fs::exists(kOptimize)) << "build the target deformplan_optimize";
-    dir_ = fs::path(::testing::TempDir()) /
-           ("deformplan_optimize_tool_" + std::to_string(getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   // Runs the tool on TinyScene(guess) with `flags` into dir_/out; returns the exit code and
   // keeps the tool's output in dir_/out.log.
@@ -55,7 +48,8 @@ class OptimizeVerdict : public ::testing::Test {
     return nlohmann::json::parse(ReadFile(dir_ / out / "summary.json"));
   }
 
-  fs::path dir_;
+  const testing_util::ScratchDir scratch_{"optimize_verdict"};
+  const fs::path dir_ = scratch_.path();
 };
 
 TEST_F(OptimizeVerdict, SummaryJudgesTheTaskAgainstTheDistanceAsked) {

@@ -5,7 +5,6 @@
 // about 5 s). The T rests on the ground (its centre of mass then at z = 0.3445 m) and is asked
 // to be 0.1 m along x at the end, with the gallery scenes' physics weights.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -48,10 +47,8 @@ std::string TinyWalkScene() {
 
 TEST(OptimizeWalk, TinyLetterTTravelsOnTheGroundWithoutAHandOfGod) {
   ASSERT_TRUE(fs::exists(kOptimize)) << "build the target deformplan_optimize";
-  const fs::path dir = fs::path(::testing::TempDir()) /
-                       ("deformplan_optimize_walk_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const testing_util::ScratchDir scratch("optimize_walk");
+  const fs::path& dir = scratch.path();
   std::ofstream(dir / "walk.json") << TinyWalkScene();
   const testing_util::ToolRun run =
       RunTool(kOptimize, "--scene=" + (dir / "walk.json").string() + " --out=" +
@@ -68,7 +65,6 @@ TEST(OptimizeWalk, TinyLetterTTravelsOnTheGroundWithoutAHandOfGod) {
   EXPECT_EQ(summary["start_travel"].get<double>(), 0.0);
   EXPECT_GE(summary["travel"].get<double>(), 0.07);
   EXPECT_TRUE(summary["task_error"]["com_target"]["met"].get<bool>());
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -1,6 +1,5 @@
 // deformplan_plot_logs on two hand-written log.csv files, as a user runs it.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -24,8 +23,8 @@ int RunPlot(const std::string& arguments, const fs::path& dir, std::string* err)
 
 TEST(PlotLogsTool, DrawsOneLinePerRunAndRefusesOtherFiles) {
   ASSERT_TRUE(fs::exists(kPlot)) << "build the target deformplan_plot_logs";
-  const fs::path dir = fs::path(::testing::TempDir()) / ("plot_logs_" + std::to_string(getpid()));
-  fs::create_directories(dir);
+  const testing_util::ScratchDir scratch("plot_logs");
+  const fs::path& dir = scratch.path();
   // The event column is quoted and may hold commas; it is never read.
   std::ofstream(dir / "a.csv") << "iteration,total,eom,event\n0,100,1,\"\"\n"
                                   "1,10,1,\"tau changed; a, b\"\n2,1,0,\"\"\n";
@@ -54,7 +53,6 @@ TEST(PlotLogsTool, DrawsOneLinePerRunAndRefusesOtherFiles) {
                         (dir / "y.svg").string(),
                     dir, &err),
             0);
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -31,12 +31,8 @@ class PrecomputeTool : public ::testing::Test {
  protected:
   void SetUp() override {
     ASSERT_TRUE(fs::exists(kTool)) << kTool << " is not built (target deformplan_precompute)";
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::path(::testing::TempDir()) / (std::string("precompute_tool_") + info->name());
-    fs::remove_all(dir_);
     fs::create_directories(dir_ / "out");
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   // Runs the tool with `arguments` (already shell-quoted where needed).
   ToolRun Run(const std::string& arguments) const {
@@ -46,7 +42,8 @@ class PrecomputeTool : public ::testing::Test {
   std::string Out(const std::string& name) const { return (dir_ / "out" / name).string(); }
   bool OutputFolderEmpty() const { return fs::is_empty(dir_ / "out"); }
 
-  fs::path dir_;
+  const testing_util::ScratchDir scratch_{"precompute_tool"};
+  const fs::path dir_ = scratch_.path();
 };
 
 // Flags of a small, fast run (seconds) on letter_t.obj.

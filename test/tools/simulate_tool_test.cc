@@ -3,10 +3,10 @@
 // plan that is the simulator's own output replays with zero gap, and a longer --duration runs
 // past the horizon.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -46,14 +46,13 @@ std::vector<std::vector<double>> Rows(const std::string& csv, size_t columns) {
 class SimulateTool : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = fs::path(::testing::TempDir()) / ("deformplan_simulate_tool_" + std::to_string(getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    scratch_ = std::make_unique<testing_util::ScratchDir>("simulate_tool");
+    dir_ = scratch_->path();
     std::ofstream(dir_ / "scene.json") << testing_util::TinyLetterTScene();
     optimize_ = RunTool(kOptimize, "--scene=" + (dir_ / "scene.json").string() +
                                        " --out=" + (dir_ / "run").string(), dir_);
   }
-  static void TearDownTestSuite() { fs::remove_all(dir_); }
+  static void TearDownTestSuite() { scratch_.reset(); }
 
   void SetUp() override {
     ASSERT_TRUE(fs::exists(kOptimize) && fs::exists(kSimulate))
@@ -67,11 +66,11 @@ class SimulateTool : public ::testing::Test {
                                   (dir_ / out).string() + " " + extra, dir_);
   }
 
-  static fs::path dir_;
+  inline static std::unique_ptr<testing_util::ScratchDir> scratch_;  // One for the suite.
+  inline static fs::path dir_;
   static testing_util::ToolRun optimize_;
 };
 
-fs::path SimulateTool::dir_;
 testing_util::ToolRun SimulateTool::optimize_;
 
 TEST_F(SimulateTool, ReplaysTheOptimizersControllerWithTheSameCode) {

@@ -46,9 +46,8 @@ TEST(SweepSlurm, ArrayRecordsAbortAndHangAndRetryResubmitsOnlyThose) {
     GTEST_SKIP() << "Slurm is not installed (missing: " << missing
                  << "); apt-get install slurmctld slurmd slurm-client munge, or run .ci/run";
   if (::geteuid() != 0) GTEST_SKIP() << "the private Slurm runs its daemons as root";
-  const fs::path dir = fs::path("/tmp") / ("deformplan_sweep_slurm_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const testing_util::ScratchDir scratch("deformplan_sweep_slurm", "/tmp");
+  const fs::path& dir = scratch.path();
   fs::permissions(dir, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
                            fs::perms::others_read | fs::perms::others_exec);
   const auto start = std::chrono::steady_clock::now();
@@ -93,7 +92,6 @@ TEST(SweepSlurm, ArrayRecordsAbortAndHangAndRetryResubmitsOnlyThose) {
   std::cout << "private Slurm cycle: "
             << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
             << " s\n";
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -2,7 +2,6 @@
 // which one run aborts and one hangs, then retry; the sweep stopped by SIGTERM and killed by
 // SIGKILL; bad study files; the sbatch script of a dry run.
 #include <signal.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -31,15 +30,9 @@ class SweepTool : public ::testing::Test {
  protected:
   void SetUp() override {
     ASSERT_TRUE(fs::exists(kSweepTool)) << "build deformplan_sweep and deformplan_optimize";
-    dir_ = fs::path(::testing::TempDir()) /
-           ("deformplan_sweep_" + std::to_string(getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     study_file_ = testing_util::WriteTinyStudy(dir_);
     study_ = dir_ / "study";
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   ToolRun Sweep(const std::string& arguments, const std::string& env = "") {
     return RunTool(env + " " + kSweepTool, arguments, dir_);
@@ -75,7 +68,9 @@ class SweepTool : public ::testing::Test {
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
 
-  fs::path dir_, study_file_, study_;
+  const testing_util::ScratchDir scratch_{"sweep"};
+  const fs::path dir_ = scratch_.path();
+  fs::path study_file_, study_;
 };
 
 // The status line of run `index`.

@@ -35,8 +35,8 @@ std::vector<ToolFlags> Tools() {
 }
 
 TEST(ToolHelp, ListsTheToolsOwnFlagsAndNotGlogs) {
-  const fs::path scratch = fs::path(::testing::TempDir()) / "tool_help_test";
-  fs::create_directories(scratch);
+  const testing_util::ScratchDir scratch_dir("tool_help");
+  const fs::path& scratch = scratch_dir.path();
   for (const ToolFlags& t : Tools()) {
     const std::string path = std::string(DEFORMPLAN_BINARY_DIR) + "/tools/" + t.tool;
     ASSERT_TRUE(fs::exists(path)) << path << " is not built";
@@ -55,7 +55,6 @@ TEST(ToolHelp, ListsTheToolsOwnFlagsAndNotGlogs) {
     const testing_util::ToolRun full = testing_util::RunTool(path, "--helpfull", scratch);
     EXPECT_THAT(full.out + full.err, testing::HasSubstr("logtostderr")) << t.tool;
   }
-  fs::remove_all(scratch);
 }
 
 }  // namespace
