@@ -32,16 +32,15 @@ inline std::string ReadFile(const std::filesystem::path& path) {
 
 // A fresh, empty folder for a test's files, removed with everything in it when it goes out of
 // scope (a fixture member: one per test; a static one: one per suite). Its name is `label`, the
-// running test's name (if any), the process id and a per-process count, under `root` (the
-// test temp dir unless given), so parallel ctest processes and repeated tests never share one.
+// process id and a per-process count, under `root` (the test temp dir unless given), so
+// parallel ctest processes and repeated tests never share one. No test name in it: paths stay
+// short enough for the Unix socket paths (108 bytes) that the private Slurm's daemons put there.
 class ScratchDir {
  public:
   explicit ScratchDir(const std::string& label,
                       const std::filesystem::path& root = ::testing::TempDir()) {
     static std::atomic<int> count{0};
-    const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = root / (label + (test != nullptr ? std::string("_") + test->name() : "") + "_" +
-                    std::to_string(getpid()) + "_" + std::to_string(count++));
+    path_ = root / (label + "_" + std::to_string(getpid()) + "_" + std::to_string(count++));
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }

@@ -46,7 +46,7 @@ TEST(SweepSlurm, ArrayRecordsAbortAndHangAndRetryResubmitsOnlyThose) {
     GTEST_SKIP() << "Slurm is not installed (missing: " << missing
                  << "); apt-get install slurmctld slurmd slurm-client munge, or run .ci/run";
   if (::geteuid() != 0) GTEST_SKIP() << "the private Slurm runs its daemons as root";
-  const testing_util::ScratchDir scratch("deformplan_sweep_slurm", "/tmp");
+  const testing_util::ScratchDir scratch("deformplan_sweep_slurm", "/tmp");  // /tmp: short socket paths
   const fs::path& dir = scratch.path();
   fs::permissions(dir, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
                            fs::perms::others_read | fs::perms::others_exec);
