@@ -75,7 +75,8 @@ DEFINE_int32(seed, 0, "Overrides initial.seed (the random start and the DMP's in
                       "beta).");
 DEFINE_int32(starts, 0, "Overrides solver.starts (the seeded multi-start's number of runs).");
 DEFINE_double(relative_tolerance, 1e-4,
-              "Stop when the cost falls by less than this fraction over --patience iterations.");
+              "Stop (converged) when the cost fell, by less than this fraction, over --patience "
+              "iterations; a rise is not convergence.");
 DEFINE_int32(patience, 5, "Outer iterations over which --relative_tolerance is measured.");
 DEFINE_string(initial_trajectory, "",
               "Start from this trajectory.csv (an earlier run's, or a hand-made guess) instead of "

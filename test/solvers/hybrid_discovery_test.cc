@@ -90,7 +90,7 @@ TEST(HybridDiscovery, RandomStartWithOneSeedIsReproducible) {
 
 
 // The λ_EOM ramp is logged on its iterations, and convergence waits for the full λ_EOM: with
-// a tolerance that any run meets at once (1: the cost need not fall at all), the run stops
+// a tolerance that any run whose cost does not rise meets at once (1), the run stops
 // only after the ramp plus the patience window.
 TEST(HybridDiscovery, ContinuationRampsLambdaEomBeforeConvergenceIsTested) {
   SwimmerPlan s(-1.0);

@@ -66,7 +66,7 @@ TEST_F(OptimizeVerdict, SummaryJudgesTheTaskAgainstTheDistanceAsked) {
   EXPECT_GE(summary["travel"].get<double>(), 0.0);
 }
 
-// A run that converges at once (tolerance 1: any cost counts as no progress) with the task
+// A run that converges at once (tolerance 1: any fall counts as no progress) with the task
 // unmet is "stalled", not "converged".
 TEST_F(OptimizeVerdict, ConvergedFarFromTheTaskSaysStalled) {
   ASSERT_EQ(Run("static", "run", "--outer_iterations=4 --relative_tolerance=1 --patience=1"), 0)
