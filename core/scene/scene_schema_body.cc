@@ -7,6 +7,7 @@ namespace deformplan {
 
 std::vector<SchemaEntry> BodySchema() {
   using T = SchemaType;
+  using namespace schema_range;  // Length(), Weight(), ...: the ranges by their short names.
   return {
     {"body", T::kObject, nullptr, Any(), nullptr, "", "The deformable body."},
     {"body.mesh", T::kFile, nullptr, Any(), nullptr, "",

@@ -7,6 +7,7 @@ namespace deformplan {
 
 std::vector<SchemaEntry> ContactSchema() {
   using T = SchemaType;
+  using namespace schema_range;  // Length(), Weight(), ...: the ranges by their short names.
   return {
     {"contact", T::kObject, nullptr, Any(), nullptr, "", "Contact detection."},
     {"contact.distance_threshold", T::kNumber, "0.01", Distance(), nullptr, "m",

@@ -7,6 +7,7 @@ namespace deformplan {
 
 std::vector<SchemaEntry> ControllerSchema() {
   using T = SchemaType;
+  using namespace schema_range;  // Length(), Weight(), ...: the ranges by their short names.
   return {
     {"controller", T::kObject, nullptr, Any(), nullptr, "", "The DMP controller D(t; W)."},
     {"controller.periodic", T::kBool, "true", Any(), nullptr, "",

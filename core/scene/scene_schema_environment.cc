@@ -7,6 +7,7 @@ namespace deformplan {
 
 std::vector<SchemaEntry> EnvironmentSchema() {
   using T = SchemaType;
+  using namespace schema_range;  // Length(), Weight(), ...: the ranges by their short names.
   return {
     {"environment", T::kObject, nullptr, Any(), nullptr, "", "What the body interacts with."},
     {"environment.ground", T::kObject, nullptr, Any(), nullptr, "",

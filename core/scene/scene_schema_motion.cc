@@ -7,6 +7,7 @@ namespace deformplan {
 
 std::vector<SchemaEntry> MotionSchema() {
   using T = SchemaType;
+  using namespace schema_range;  // Length(), Weight(), ...: the ranges by their short names.
   return {
     {"gravity", T::kVector3, "[0, 0, -9.81]", Rate(), nullptr, "m/s^2", "Gravitational acceleration."},
     {"horizon", T::kObject, nullptr, Any(), nullptr, "", "The time discretization."},

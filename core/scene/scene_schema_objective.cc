@@ -7,6 +7,7 @@ namespace deformplan {
 
 std::vector<SchemaEntry> ObjectiveSchema() {
   using T = SchemaType;
+  using namespace schema_range;  // Length(), Weight(), ...: the ranges by their short names.
   return {
     {"weights", T::kObject, nullptr, Any(), nullptr, "", "Weights of the physics terms."},
     {"weights.eom", T::kNumber, "1", OpenClosed(0, 1e8), nullptr, "", "lambda_EOM, physics violation."},

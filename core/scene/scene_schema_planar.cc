@@ -7,6 +7,7 @@ namespace deformplan {
 
 std::vector<SchemaEntry> PlanarSchema() {
   using T = SchemaType;
+  using namespace schema_range;  // Length(), Weight(), ...: the ranges by their short names.
   return {
     {"planar", T::kOptionalObject, nullptr, Any(), nullptr, "",
      "Restrict the motion to a vertical plane (2D problems)."},

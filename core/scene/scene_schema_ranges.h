@@ -1,5 +1,6 @@
 // The ranges the scene schema's sections give their keys (scene_schema_sections.h), named by
-// what they bound so that one kind of quantity has one range everywhere.
+// what they bound so that one kind of quantity has one range everywhere. In their own
+// namespace: the short names are for the schema's tables only.
 #ifndef DEFORMPLAN_CORE_SCENE_SCENE_SCHEMA_RANGES_H_
 #define DEFORMPLAN_CORE_SCENE_SCENE_SCHEMA_RANGES_H_
 
@@ -7,7 +8,7 @@
 
 #include "core/scene/scene_schema.h"
 
-namespace deformplan {
+namespace deformplan::schema_range {
 
 inline SchemaRange Any() { return SchemaRange(); }
 inline SchemaRange AtLeast(double lo) { return {lo, std::numeric_limits<double>::infinity(), false, false}; }
@@ -24,6 +25,6 @@ inline SchemaRange Scale() { return Closed(1e-4, 1e4); }          // Scale facto
 inline SchemaRange Weight() { return Closed(0, 1e8); }            // Objective weights.
 inline SchemaRange Distance() { return OpenClosed(0, 1e3); }      // m, > 0: thresholds.
 
-}  // namespace deformplan
+}  // namespace deformplan::schema_range
 
 #endif  // DEFORMPLAN_CORE_SCENE_SCENE_SCHEMA_RANGES_H_

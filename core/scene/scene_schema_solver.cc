@@ -7,6 +7,7 @@ namespace deformplan {
 
 std::vector<SchemaEntry> SolverSchema() {
   using T = SchemaType;
+  using namespace schema_range;  // Length(), Weight(), ...: the ranges by their short names.
   return {
     {"solver", T::kObject, nullptr, Any(), nullptr, "", "The spacetime optimizer."},
     {"solver.method", T::kString, "\"hybrid\"", Any(), "hybrid|lbfgs", "",

@@ -14,6 +14,7 @@ constexpr char kFrameDoc[] = "Frame index in [0, horizon.frames]; -1 means the l
 
 std::vector<SchemaEntry> TaskSchema() {
   using T = SchemaType;
+  using namespace schema_range;  // Length(), Weight(), ...: the ranges by their short names.
   return {
     {"task", T::kObject, nullptr, Any(), nullptr, "", "Task terms C_OBJ; each is optional."},
     {"task.tolerance", T::kNumber, "0.1", Closed(0, 1), nullptr, "",
