@@ -3,9 +3,7 @@
 #define DEFORMPLAN_TEST_TESTING_TOOL_RUNNER_H_
 
 #include <sys/wait.h>
-#include <unistd.h>
 
-#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +11,8 @@
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include "test/testing/scratch_dir.h"
 
 namespace deformplan {
 namespace testing_util {
@@ -29,33 +29,6 @@ inline std::string ReadFile(const std::filesystem::path& path) {
   bytes << file.rdbuf();
   return bytes.str();
 }
-
-// A fresh, empty folder for a test's files, removed with everything in it when it goes out of
-// scope (a fixture member: one per test; a static one: one per suite). Its name is `label`, the
-// process id and a per-process count, under `root` (the test temp dir unless given), so
-// parallel ctest processes and repeated tests never share one. No test name in it: paths stay
-// short enough for the Unix socket paths (108 bytes) that the private Slurm's daemons put there.
-class ScratchDir {
- public:
-  explicit ScratchDir(const std::string& label,
-                      const std::filesystem::path& root = ::testing::TempDir()) {
-    static std::atomic<int> count{0};
-    path_ = root / (label + "_" + std::to_string(getpid()) + "_" + std::to_string(count++));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~ScratchDir() {
-    std::error_code ignored;  // A destructor must not throw; a leftover folder is harmless.
-    std::filesystem::remove_all(path_, ignored);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
 
 // Runs `tool` with `arguments` (already shell-quoted where needed) through the shell, its
 // stdout and stderr captured in files of `scratch` (an existing folder).

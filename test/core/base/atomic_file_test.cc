@@ -1,13 +1,13 @@
 #include "core/base/atomic_file.h"
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include "test/testing/scratch_dir.h"
 
 namespace deformplan {
 namespace {
@@ -25,14 +25,8 @@ std::string Read(const fs::path& path) {
 class AtomicFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    root_ = fs::path(::testing::TempDir()) /
-            ("atomic_file_" + std::string(info->name()) + "_" + std::to_string(getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
     std::ofstream(root_ / "trajectory.csv") << "old";
   }
-  void TearDown() override { fs::remove_all(root_); }
 
   // The folder's entries apart from the old trajectory.csv: no temporaries, nothing new.
   int OtherEntries() const {
@@ -43,7 +37,8 @@ class AtomicFileTest : public ::testing::Test {
     return count;
   }
 
-  fs::path root_;
+  testing_util::ScratchDir scratch_{"atomic_file"};
+  const fs::path root_ = scratch_.path();
 };
 
 TEST_F(AtomicFileTest, WritesAWholeSet) {

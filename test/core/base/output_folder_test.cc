@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test/testing/scratch_dir.h"
+
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -14,15 +16,8 @@ namespace fs = std::filesystem;
 // A fresh folder per test, removed afterwards.
 class OutputFolderTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    root_ = fs::path(::testing::TempDir()) / (std::string("output_folder_") + info->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
-
-  fs::path root_;
+  testing_util::ScratchDir scratch_{"output_folder"};
+  const fs::path root_ = scratch_.path();
 };
 
 TEST_F(OutputFolderTest, CreatesTheFolderWithItsParents) {

@@ -1,7 +1,8 @@
 #include "core/base/staged_file_set.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
+
+#include "test/testing/scratch_dir.h"
 
 #include <filesystem>
 #include <fstream>
@@ -17,15 +18,10 @@ namespace fs = std::filesystem;
 class StagedFileSetTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) / ("staged_" + std::to_string(getpid()) + "_" +
-                                             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     // An older run's set of three frames, and a file of another kind.
     for (const char* name : {"frame_0000.png", "frame_0001.png", "frame_0002.png", "notes.txt"})
       std::ofstream(dir_ / name) << "old " << name;
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   std::set<std::string> Names() const {
     std::set<std::string> names;
@@ -39,7 +35,8 @@ class StagedFileSetTest : public ::testing::Test {
     return text.str();
   }
 
-  fs::path dir_;
+  testing_util::ScratchDir scratch_{"staged"};
+  const fs::path dir_ = scratch_.path();
 };
 
 bool IsFrame(const std::string& name) { return name.rfind("frame_", 0) == 0; }

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test/testing/scratch_dir.h"
+
 #include "core/base/binary_io.h"
 #include "core/mesh/box_tet_mesh.h"
 
@@ -115,10 +117,8 @@ TEST(BodyFile, RefusesInconsistentMatricesUnderAValidChecksum) {
 }
 
 TEST(BodyFile, SaveIsAtomicAndLoadNamesMissingFiles) {
-  const std::filesystem::path folder =
-      std::filesystem::path(testing::TempDir()) / "body_file_test";
-  std::filesystem::remove_all(folder);
-  std::filesystem::create_directories(folder);
+  const testing_util::ScratchDir scratch("body_file");
+  const std::filesystem::path& folder = scratch.path();
   const std::string path = (folder / "x.body").string();
   ASSERT_TRUE(SaveBody(MakeTestBody(), path).ok());
   EXPECT_TRUE(LoadBody(path).ok());

@@ -8,6 +8,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "test/testing/scratch_dir.h"
+
 namespace deformplan {
 namespace {
 
@@ -15,13 +17,8 @@ namespace fs = std::filesystem;
 
 class RunRecord : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = (fs::path(::testing::TempDir()) / ("run_record_" + std::to_string(getpid()))).string();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string dir_;
+  testing_util::ScratchDir scratch_{"run_record"};
+  const std::string dir_ = scratch_.path().string();
 };
 
 TEST_F(RunRecord, ResultsRoundTrip) {

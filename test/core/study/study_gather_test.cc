@@ -1,12 +1,12 @@
 #include "core/study/study_gather.h"
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include "test/testing/scratch_dir.h"
 
 namespace deformplan {
 namespace {
@@ -17,8 +17,7 @@ using testing::HasSubstr;
 class StudyGatherTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    m_.dir = (fs::path(::testing::TempDir()) / ("gather_" + std::to_string(getpid()))).string();
-    fs::remove_all(m_.dir);
+    m_.dir = scratch_.path().string();
     m_.rank_by = "cost.total";
     m_.rank_goal = RankGoal::kMinimize;
     m_.keys = {"weights.eom"};
@@ -36,7 +35,7 @@ class StudyGatherTest : public ::testing::Test {
       rows_.push_back({k, r.state, r});
     }
   }
-  void TearDown() override { fs::remove_all(m_.dir); }
+  testing_util::ScratchDir scratch_{"gather"};
   StudyManifest m_;
   std::vector<RunStatusRow> rows_;
 };

@@ -1,7 +1,5 @@
 #include "core/study/study_manifest.h"
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -9,6 +7,8 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include "test/testing/scratch_dir.h"
 
 namespace deformplan {
 namespace {
@@ -19,13 +19,9 @@ using testing::HasSubstr;
 class StudyManifestTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) / ("manifest_" + std::to_string(getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     std::ofstream(dir_ / "base.json") << R"({"body": {"mesh": ")" DEFORMPLAN_SOURCE_DIR
         R"(/scenes/meshes/letter_t.obj"}, "horizon": {"frames": 8, "time_step": 0.04}})";
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   StudySpec Spec(const std::string& overrides) {
     StatusOr<StudySpec> spec = ParseStudySpec(
@@ -40,7 +36,8 @@ class StudyManifestTest : public ::testing::Test {
     text << in.rdbuf();
     return text.str();
   }
-  fs::path dir_;
+  testing_util::ScratchDir scratch_{"manifest"};
+  const fs::path dir_ = scratch_.path();
 };
 
 TEST_F(StudyManifestTest, PlansEveryVariantWithAStableIdAndReadsItBack) {

@@ -1,12 +1,12 @@
 #include "core/study/study_status.h"
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include "test/testing/scratch_dir.h"
 
 namespace deformplan {
 namespace {
@@ -16,8 +16,7 @@ namespace fs = std::filesystem;
 class StudyStatusTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    m_.dir = (fs::path(::testing::TempDir()) / ("status_" + std::to_string(getpid()))).string();
-    fs::remove_all(m_.dir);
+    m_.dir = scratch_.path().string();
     for (int k = 0; k < 4; ++k) {
       m_.runs.push_back({k, "000000000000000" + std::to_string(k), {{"weights.eom", std::to_string(k)}}});
       fs::create_directories(m_.RunFolder(m_.runs[k]));
@@ -32,7 +31,7 @@ class StudyStatusTest : public ::testing::Test {
     EXPECT_TRUE(WriteRunStart(m_.RunFolder(m_.runs[2]), {"node7", 99, "12_0"}).ok());
     EXPECT_TRUE(WriteRunStart(m_.RunFolder(m_.runs[3]), {"node7", 98, "17_2"}).ok());
   }
-  void TearDown() override { fs::remove_all(m_.dir); }
+  testing_util::ScratchDir scratch_{"status"};
   StudyManifest m_;
 };
 
