@@ -342,7 +342,7 @@ ForwardSimulator::Attempt ForwardSimulator::Solve(const Motion& motion,
   bool linearized = false;
   for (; attempt.iterations < options_.max_newton_iterations; ++attempt.iterations) {
     const size_t contacts_before = attempt.contacts.held.vertices.size();
-    if (has_world) GrowContacts(contact_model_, p, &attempt.contacts);
+    if (has_world) GrowContacts(contact_model_, p, motion.current, &attempt.contacts);
     const bool same_set = attempt.contacts.held.vertices.size() == contacts_before;
     if (linearized && same_set) {
       g.swap(trial_g);
@@ -364,7 +364,7 @@ ForwardSimulator::Attempt ForwardSimulator::Solve(const Motion& motion,
     Eigen::VectorXd rhs = -g_free;
     double change = 0;
     if (!attempt.contacts.held.vertices.empty()) {
-      if (SolveStepContacts(contact_model_, p, motion.current, free_, g_free, newton,
+      if (SolveStepContacts(contact_model_, p, free_, g_free, newton,
                             options_.contact_tolerance * force_scale, &attempt.contacts,
                             &force_change) != QcqpStatus::kSolved)
         return attempt;  // Not converged: the caller halves the step.

@@ -20,7 +20,8 @@ Eigen::Vector3d Tangential(const Eigen::Vector3d& x, const Eigen::Vector3d& n) {
 
 }  // namespace
 
-void GrowContacts(const ContactModel& world, const Eigen::VectorXd& p, StepContactState* state) {
+void GrowContacts(const ContactModel& world, const Eigen::VectorXd& p,
+                  const Eigen::VectorXd& current, StepContactState* state) {
   VertexEvaluation at_p;
   world.model->EvaluateVertices(p, world.candidates, Derivatives::kNone, &at_p);
   std::vector<int>& vertices = state->held.vertices;
@@ -33,12 +34,18 @@ void GrowContacts(const ContactModel& world, const Eigen::VectorXd& p, StepConta
   if (vertices.size() == before) return;
   state->held.forces.conservativeResize(3, static_cast<Eigen::Index>(vertices.size()));
   state->held.forces.rightCols(vertices.size() - before).setZero();
+  const std::vector<int> joined(vertices.begin() + static_cast<std::ptrdiff_t>(before),
+                                vertices.end());
+  VertexEvaluation at_current;
+  world.model->EvaluateVertices(current, joined, Derivatives::kNone, &at_current);
+  state->start_positions.conservativeResize(3, static_cast<Eigen::Index>(vertices.size()));
+  state->start_positions.rightCols(joined.size()) = at_current.positions;
   state->slip.resize(vertices.size(), Eigen::Vector3d::Zero());
   state->warm_start.reset();
 }
 
 QcqpStatus SolveStepContacts(const ContactModel& world, const Eigen::VectorXd& p_bar,
-                             const Eigen::VectorXd& current, const std::vector<int>& free,
+                             const std::vector<int>& free,
                              const Eigen::VectorXd& gradient, const ModifiedHessian& hessian,
                              double force_tolerance, StepContactState* state,
                              Eigen::VectorXd* force_change) {
@@ -46,9 +53,9 @@ QcqpStatus SolveStepContacts(const ContactModel& world, const Eigen::VectorXd& p
   const int k = static_cast<int>(vertices.size());
   const int nf = static_cast<int>(free.size());
   CHECK_GT(k, 0);
-  VertexEvaluation at_bar, at_current;
+  CHECK_EQ(state->start_positions.cols(), k);
+  VertexEvaluation at_bar;
   world.model->EvaluateVertices(p_bar, vertices, Derivatives::kFirst, &at_bar);
-  world.model->EvaluateVertices(current, vertices, Derivatives::kNone, &at_current);
   Eigen::MatrixXd b(3 * k, nf);   // B on the free coordinates.
   Eigen::VectorXd y_bar(3 * k);   // y at p̄.
   Eigen::Matrix3Xd normals(3, k);
@@ -59,7 +66,7 @@ QcqpStatus SolveStepContacts(const ContactModel& world, const Eigen::VectorXd& p
     normals.col(j) = point->normal;
     for (int c = 0; c < nf; ++c) b.block<3, 1>(3 * j, c) = at_bar.jacobians[j].col(free[c]);
     y_bar.segment<3>(3 * j) =
-        Tangential(x - at_current.positions.col(j), point->normal) +
+        Tangential(x - state->start_positions.col(j), point->normal) +
         point->normal * point->signed_distance;
   }
   // A = B H̃⁻¹ Bᵀ = U Uᵀ with U = (L⁻¹ Bᵀ)ᵀ (3K × |free|, H̃ = L Lᵀ), plus the compliance:

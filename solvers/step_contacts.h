@@ -38,6 +38,7 @@ struct ContactModel {
 // The contacts of a step with the forces the Newton iterations carry.
 struct StepContactState {
   HeldForces held;                   // Contact vertices and their forces f (3 × K).
+  Eigen::Matrix3Xd start_positions;  // 3 × K: the contact vertices at p_i, the slip's origin.
   std::vector<Eigen::Vector3d> slip;  // K: the last predicted tangential motions y_t.
   std::optional<QcqpWarmStart> warm_start;
   int solves = 0;                    // QCQPs solved so far in the step.
@@ -45,14 +46,17 @@ struct StepContactState {
 
 // The contact set at p: the current contacts (a step's set only grows, so the iteration
 // cannot cycle between sets) plus every candidate within `distance`; new contacts start with
-// zero force and slip, and a changed set drops the warm start.
-void GrowContacts(const ContactModel& world, const Eigen::VectorXd& p, StepContactState* state);
+// zero force and slip, and a changed set drops the warm start. `current` is the step's p_i:
+// a new contact's position there is evaluated once, when it joins.
+void GrowContacts(const ContactModel& world, const Eigen::VectorXd& p,
+                  const Eigen::VectorXd& current, StepContactState* state);
 
 // One contact solve at the Newton iterate p̄ of the step p_i → p_{i+1}. `gradient` g and
 // `hessian` H̃ (positive definite) are the step's Newton system on the coordinates `free`
 // with the forces f̄ of `state` held, so the Newton step with forces f is
 //   Δp = H̃⁻¹ (−g + Bᵀ (f − f̄)),  B = (∂v_j/∂p)_j (3K × free).
 // The contacts' motions y_j = Π_t (v_j(p_{i+1}) − v_j(p_i)) + n_j d_j(p_{i+1}) (tangential slip
+// from state->start_positions
 // and normal gap) are then affine in f, y = A f + b with A = B H̃⁻¹ Bᵀ (+ the compliance), and
 //   min ½ fᵀ A f + (b + μ |y_t| n)ᵀ f  over the friction cones
 // has as KKT conditions y + μ|y_t| n ∈ K*, f ∈ K, f ⊥ (y + μ|y_t| n) (De Saxcé): with the
@@ -63,7 +67,7 @@ void GrowContacts(const ContactModel& world, const Eigen::VectorXd& p, StepConta
 // forces, slips and warm start of `state` and sets *force_change = Bᵀ (f − f̄) (|free|);
 // if the first QCQP fails it leaves `state` and returns the status.
 QcqpStatus SolveStepContacts(const ContactModel& world, const Eigen::VectorXd& p_bar,
-                             const Eigen::VectorXd& current, const std::vector<int>& free,
+                             const std::vector<int>& free,
                              const Eigen::VectorXd& gradient, const ModifiedHessian& hessian,
                              double force_tolerance, StepContactState* state,
                              Eigen::VectorXd* force_change);

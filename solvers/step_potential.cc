@@ -9,10 +9,13 @@
 namespace deformplan {
 namespace {
 
-// Kinetic vertices followed by the held contact vertices: one model evaluation for both sums.
-std::vector<int> Joined(const std::vector<int>& kinetic, const std::vector<int>& contacts) {
+// Kinetic vertices followed by the held contact vertices (and the external force's): one
+// model evaluation for every sum.
+std::vector<int> Joined(const std::vector<int>& kinetic, const std::vector<int>& contacts,
+                        const std::vector<int>& external = {}) {
   std::vector<int> vertices = kinetic;
   vertices.insert(vertices.end(), contacts.begin(), contacts.end());
+  vertices.insert(vertices.end(), external.begin(), external.end());
   return vertices;
 }
 
@@ -45,6 +48,11 @@ StepPotential::StepPotential(const ReducedModel& model, const KineticSum& kineti
     rounding_force_ += kinetic.weights[k] * masses[kinetic.vertices[k]] * predicted_.col(k).norm();
   rounding_force_ += model.total_mass() * predicted_centre_.norm();
   rounding_force_ *= std::numeric_limits<double>::epsilon() * inv_h2_;
+  if (external_force != nullptr) {
+    VertexEvaluation at_current;
+    model.EvaluateVertices(current, external_force->vertices(), Derivatives::kNone, &at_current);
+    external_now_ = std::move(at_current.positions);
+  }
 }
 
 double StepPotential::Energy(const Eigen::VectorXd& p, const HeldForces& held,
@@ -86,7 +94,10 @@ void StepPotential::Gradient(const Eigen::VectorXd& p, const HeldForces& held,
                              Eigen::VectorXd* gradient, Eigen::MatrixXd* hessian,
                              Eigen::VectorXd* external) const {
   const int num_kinetic = static_cast<int>(kinetic_.vertices.size());
-  const std::vector<int> vertices = Joined(kinetic_.vertices, held.vertices);
+  const int num_held = static_cast<int>(held.vertices.size());
+  const std::vector<int> vertices =
+      Joined(kinetic_.vertices, held.vertices,
+             external_force_ != nullptr ? external_force_->vertices() : std::vector<int>());
   VertexEvaluation eval;
   model_.EvaluateVertices(p, vertices, Derivatives::kFirst, &eval);
   Eigen::VectorXd& g = *gradient;
@@ -100,7 +111,8 @@ void StepPotential::Gradient(const Eigen::VectorXd& p, const HeldForces& held,
   g.segment<3>(c) += m_h2 * (centre - predicted_centre_);
   if (hessian != nullptr) hessian->block<3, 3>(c, c).diagonal().array() += m_h2;
   // The relative motion y_k = v_k − c (∂y_k/∂c = 0) and the curvature Σ_k Σ_a W_ka ∂²v_ka/∂p²
-  // of both vertex sums (c enters v linearly), in one contraction.
+  // of every vertex sum (c enters v linearly; the external force's weights are −F, since g
+  // subtracts Q), in one contraction: its cost is the model's element sum, not the vertices.
   Eigen::Matrix3Xd curvature_weights(3, vertices.size());
   const Eigen::VectorXd& masses = model_.vertex_masses();
   for (int k = 0; k < num_kinetic; ++k) {
@@ -113,10 +125,19 @@ void StepPotential::Gradient(const Eigen::VectorXd& p, const HeldForces& held,
     curvature_weights.col(k) = wm * a;
     hessian->noalias() += wm * jacobian.transpose() * jacobian;
   }
-  for (size_t j = 0; j < held.vertices.size(); ++j) {
+  for (int j = 0; j < num_held; ++j) {
     const Eigen::Vector3d f = held.forces.col(j);
     g.noalias() -= eval.jacobians[num_kinetic + j].transpose() * f;
     curvature_weights.col(num_kinetic + j) = -f;
+  }
+  Eigen::VectorXd q;
+  Eigen::MatrixXd q_first_order;  // ∂Q/∂p without its curvature
+  if (external_force_ != nullptr) {
+    Eigen::Matrix3Xd vertex_forces;
+    external_force_->EvaluateAtVertices(eval, num_kinetic + num_held, external_now_, &q,
+                                        hessian != nullptr ? &q_first_order : nullptr,
+                                        &vertex_forces);
+    curvature_weights.rightCols(vertex_forces.cols()) = -vertex_forces;
   }
   if (hessian != nullptr && !vertices.empty()) {
     Eigen::MatrixXd curvature;
@@ -128,18 +149,18 @@ void StepPotential::Gradient(const Eigen::VectorXd& p, const HeldForces& held,
     if (external != nullptr) *external = Eigen::VectorXd::Zero(p.size());
     return;
   }
-  Eigen::VectorXd q;
-  Eigen::MatrixXd d_next;
-  external_force_->Evaluate(p, current_, &q, hessian ? &d_next : nullptr, nullptr);
   g -= q;
-  if (hessian != nullptr) *hessian -= d_next;
+  if (hessian != nullptr) *hessian -= q_first_order;
   if (external != nullptr) *external = std::move(q);
 }
 
 Eigen::VectorXd StepPotential::ExternalForce(const Eigen::VectorXd& p) const {
   if (external_force_ == nullptr) return Eigen::VectorXd::Zero(model_.dof());
+  VertexEvaluation eval;
+  model_.EvaluateVertices(p, external_force_->vertices(), Derivatives::kFirst, &eval);
   Eigen::VectorXd q;
-  external_force_->Evaluate(p, current_, &q, nullptr, nullptr);
+  Eigen::Matrix3Xd vertex_forces;
+  external_force_->EvaluateAtVertices(eval, 0, external_now_, &q, nullptr, &vertex_forces);
   return q;
 }
 

@@ -37,7 +37,9 @@ struct HeldForces {
 // M Δ²c / h², its u and w rows Σ_k w_k m_k (∂y_k/∂p)ᵀ Δ²y_k / h², plus ∇P − [q; 0] − Σ_j
 // (∂v_j/∂p)ᵀ f_j. An external force Q(p, p_i) (the drag) has no potential in general (its normals
 // turn with p): Gradient adds −Q and Hessian −∂Q/∂p, and the line search measures its work
-// along a segment with ExternalForce (trapezoidal rule).
+// along a segment with ExternalForce (trapezoidal rule). Q is read through
+// GeneralizedForce::EvaluateAtVertices: its vertices at p_i once per step, at p with the other
+// sums' vertices, and its curvature in their contraction.
 //
 // Holds references to its arguments, which must outlive it.
 class StepPotential {
@@ -72,6 +74,8 @@ class StepPotential {
   const GeneralizedForce* external_force_;
   Eigen::Matrix3Xd predicted_;  // 3 × |kinetic|: ỹ_k.
   Eigen::Vector3d predicted_centre_;  // c̃
+  // 3 × |external_force_->vertices()|: their positions at p_i, evaluated once per step.
+  Eigen::Matrix3Xd external_now_;
   double rounding_force_ = 0;
 };
 

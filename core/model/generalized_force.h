@@ -38,6 +38,19 @@ class GeneralizedForce {
   // The same force for steps of `time_step` s (> 0) instead of its own: a forward simulator
   // that halves a step it cannot solve needs the drag of the shorter step.
   virtual std::unique_ptr<GeneralizedForce> WithTimeStep(double time_step) const = 0;
+
+  // Evaluate from vertex evaluations the caller already has, for a caller that evaluates many
+  // p_{i+1} against one p_i (a forward-simulation step) and has its own vertex sums at p_{i+1}:
+  // `next` holds EvaluateVertices(p_{i+1}, ·, kFirst) with vertices() at columns [offset,
+  // offset + |vertices()|), `now_positions` (3 × |vertices()|) their positions at p_i. Q is
+  // Σ_j (∂v_j/∂p)ᵀ F_j over vertices(), so ∂Q/∂p_{i+1} is `first_order` (if non-null, n × n:
+  // the part through ∂F/∂p) plus the curvature Σ_j F_jᵀ ∂²v_j/∂p², which this leaves to the
+  // caller (ReducedModel::ContractVertexHessians with the weights F, in one contraction with
+  // the caller's own sums): `vertex_forces` gets F (3 × |vertices()|), `force` Q (n).
+  virtual void EvaluateAtVertices(const VertexEvaluation& next, int offset,
+                                  const Eigen::Matrix3Xd& now_positions, Eigen::VectorXd* force,
+                                  Eigen::MatrixXd* first_order,
+                                  Eigen::Matrix3Xd* vertex_forces) const = 0;
 };
 
 }  // namespace deformplan

@@ -140,7 +140,8 @@ std::unique_ptr<GeneralizedForce> FluidDrag::WithTimeStep(double time_step) cons
   return copy;
 }
 
-Eigen::Matrix3d FluidDrag::Corners(const Eigen::Matrix3Xd& positions, int k) const {
+Eigen::Matrix3d FluidDrag::Corners(const Eigen::Ref<const Eigen::Matrix3Xd>& positions,
+                                   int k) const {
   Eigen::Matrix3d corners;
   for (int a = 0; a < 3; ++a) corners.col(a) = positions.col(slots_(a, k));
   return corners;
@@ -149,42 +150,77 @@ Eigen::Matrix3d FluidDrag::Corners(const Eigen::Matrix3Xd& positions, int k) con
 void FluidDrag::Evaluate(const Eigen::VectorXd& p_next, const Eigen::VectorXd& p_now,
                          Eigen::VectorXd* force, Eigen::MatrixXd* d_next,
                          Eigen::MatrixXd* d_now) const {
-  const int n = model_->dof();
   VertexEvaluation next, now;
   model_->EvaluateVertices(p_next, vertices_, Derivatives::kFirst, &next);
   model_->EvaluateVertices(p_now, vertices_,
                            d_now != nullptr ? Derivatives::kFirst : Derivatives::kNone, &now);
+  Eigen::Matrix3Xd vertex_forces;
+  Accumulate(next, 0, now.positions, d_now != nullptr ? &now.jacobians : nullptr, force, d_next,
+             d_now, &vertex_forces);
+  if (d_next == nullptr || vertices_.empty()) return;
+  // The curvature part Σ_j Σ_axis F_j,axis ∂²v_j,axis/∂p², one contraction.
+  Eigen::MatrixXd curvature;
+  model_->ContractVertexHessians(p_next, vertices_, vertex_forces, &curvature, &next);
+  *d_next += curvature;
+}
+
+void FluidDrag::EvaluateAtVertices(const VertexEvaluation& next, int offset,
+                                   const Eigen::Matrix3Xd& now_positions, Eigen::VectorXd* force,
+                                   Eigen::MatrixXd* first_order,
+                                   Eigen::Matrix3Xd* vertex_forces) const {
+  Accumulate(next, offset, now_positions, nullptr, force, first_order, nullptr, vertex_forces);
+}
+
+void FluidDrag::Accumulate(const VertexEvaluation& next, int offset,
+                           const Eigen::Matrix3Xd& now_positions,
+                           const std::vector<Eigen::Matrix3Xd>* now_jacobians,
+                           Eigen::VectorXd* force, Eigen::MatrixXd* d_next,
+                           Eigen::MatrixXd* d_now, Eigen::Matrix3Xd* vertex_forces) const {
+  const int n = model_->dof();
+  const int num_vertices = static_cast<int>(vertices_.size());
+  CHECK_GE(offset, 0);
+  CHECK_LE(offset + num_vertices, next.positions.cols());
+  CHECK_EQ(next.jacobians.size(), static_cast<size_t>(next.positions.cols()))
+      << "FluidDrag: `next` lacks first derivatives";
+  CHECK_EQ(now_positions.cols(), num_vertices);
+  CHECK(d_now == nullptr || now_jacobians != nullptr);
+  const auto next_positions = next.positions.middleCols(offset, num_vertices);
+  const auto next_jacobian = [&](int slot) -> const Eigen::Matrix3Xd& {
+    return next.jacobians[offset + slot];
+  };
   // The weighted drag of each patch, a third on each corner: Q = Σ_j (∂v_j/∂p)ᵀ F_j. The
   // Gauss–Newton-like part of its Jacobians, Σ_k w_k J̄_kᵀ (∂f_k/∂x) J with J̄_k = Σ_c J_c / 3
   // over the corners c, is gathered per corner vertex into 3 rows of `next_rows` / `now_rows`
   // (3 |vertices| × n) and ends as one product Jᵀ rows: one per patch cost a small matrix
   // product each, most of the drag's time in a replay step.
-  const int num_vertices = static_cast<int>(vertices_.size());
-  Eigen::Matrix3Xd vertex_forces = Eigen::Matrix3Xd::Zero(3, num_vertices);
+  vertex_forces->setZero(3, num_vertices);
   Eigen::MatrixXd next_rows, now_rows;
   if (d_next != nullptr) next_rows.setZero(3 * num_vertices, n);
   if (d_now != nullptr) now_rows.setZero(3 * num_vertices, n);
   Eigen::Matrix3Xd d_force(3, n);
   // rows of patch k's corners += weight ∂f_k/∂p, from ∂f_k/∂(corners) and the corners' J.
   const auto gather = [&](int k, const Eigen::Matrix<double, 3, 9>& d_corners,
-                          const VertexEvaluation& at, double weight, Eigen::MatrixXd* rows) {
+                          const auto& jacobian_of, double weight, Eigen::MatrixXd* rows) {
     d_force.setZero();
     for (int a = 0; a < 3; ++a)
-      d_force.noalias() += d_corners.middleCols<3>(3 * a) * at.jacobians[slots_(a, k)];
+      d_force.noalias() += d_corners.middleCols<3>(3 * a) * jacobian_of(slots_(a, k));
     for (int c = 0; c < 3; ++c) rows->middleRows<3>(3 * slots_(c, k)) += weight * d_force;
+  };
+  const auto now_jacobian = [&](int slot) -> const Eigen::Matrix3Xd& {
+    return (*now_jacobians)[slot];
   };
   for (int k = 0; k < num_patches(); ++k) {
     if (weights_[k] == 0.0) continue;
-    const PatchDrag drag = EvaluatePatchDrag(Corners(next.positions, k), Corners(now.positions, k),
-                                             time_step_, options_);
-    for (int a = 0; a < 3; ++a) vertex_forces.col(slots_(a, k)) += weights_[k] / 3.0 * drag.force;
-    if (d_next != nullptr) gather(k, drag.d_next, next, weights_[k] / 3.0, &next_rows);
-    if (d_now != nullptr) gather(k, drag.d_now, now, weights_[k] / 3.0, &now_rows);
+    const PatchDrag drag = EvaluatePatchDrag(Corners(next_positions, k),
+                                             Corners(now_positions, k), time_step_, options_);
+    for (int a = 0; a < 3; ++a) vertex_forces->col(slots_(a, k)) += weights_[k] / 3.0 * drag.force;
+    if (d_next != nullptr) gather(k, drag.d_next, next_jacobian, weights_[k] / 3.0, &next_rows);
+    if (d_now != nullptr) gather(k, drag.d_now, now_jacobian, weights_[k] / 3.0, &now_rows);
   }
   force->setZero(n);
   if (num_vertices > 0 && (d_next != nullptr || d_now != nullptr)) {
     Eigen::MatrixXd jacobian(3 * num_vertices, n);  // J of every vertex, stacked
-    for (int j = 0; j < num_vertices; ++j) jacobian.middleRows<3>(3 * j) = next.jacobians[j];
+    for (int j = 0; j < num_vertices; ++j) jacobian.middleRows<3>(3 * j) = next_jacobian(j);
     if (d_next != nullptr) d_next->noalias() = jacobian.transpose() * next_rows;
     if (d_now != nullptr) d_now->noalias() = jacobian.transpose() * now_rows;
   } else {
@@ -192,12 +228,7 @@ void FluidDrag::Evaluate(const Eigen::VectorXd& p_next, const Eigen::VectorXd& p
     if (d_now != nullptr) d_now->setZero(n, n);
   }
   for (int j = 0; j < num_vertices; ++j)
-    force->noalias() += next.jacobians[j].transpose() * vertex_forces.col(j);
-  if (d_next == nullptr || vertices_.empty()) return;
-  // The curvature part Σ_j Σ_axis F_j,axis ∂²v_j,axis/∂p², one contraction.
-  Eigen::MatrixXd curvature;
-  model_->ContractVertexHessians(p_next, vertices_, vertex_forces, &curvature, &next);
-  *d_next += curvature;
+    force->noalias() += next_jacobian(j).transpose() * vertex_forces->col(j);
 }
 
 Eigen::Matrix3Xd FluidDrag::PatchForces(const Eigen::VectorXd& p_next,

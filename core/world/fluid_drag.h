@@ -72,6 +72,10 @@ class FluidDrag final : public GeneralizedForce {
 
   void Evaluate(const Eigen::VectorXd& p_next, const Eigen::VectorXd& p_now, Eigen::VectorXd* force,
                 Eigen::MatrixXd* d_next, Eigen::MatrixXd* d_now) const override;
+  void EvaluateAtVertices(const VertexEvaluation& next, int offset,
+                          const Eigen::Matrix3Xd& now_positions, Eigen::VectorXd* force,
+                          Eigen::MatrixXd* first_order,
+                          Eigen::Matrix3Xd* vertex_forces) const override;
   const std::vector<int>& vertices() const override { return vertices_; }
   std::unique_ptr<GeneralizedForce> WithModel(const ReducedModel& model) const override;
   std::unique_ptr<GeneralizedForce> WithTimeStep(double time_step) const override;
@@ -95,7 +99,14 @@ class FluidDrag final : public GeneralizedForce {
             const FluidDragOptions& options, double time_step);
 
   // Corner positions of patch k from per-vertex positions ordered like vertices_.
-  Eigen::Matrix3d Corners(const Eigen::Matrix3Xd& positions, int k) const;
+  Eigen::Matrix3d Corners(const Eigen::Ref<const Eigen::Matrix3Xd>& positions, int k) const;
+  // Q, F and the parts of ∂Q/∂p_{i+1} and ∂Q/∂p_i through ∂F (each if non-null) from the
+  // vertices at p_{i+1} (columns [offset, offset + |vertices_|) of `next`) and at p_i
+  // (`now_positions`; `now_jacobians` ordered like vertices_, needed for `d_now`).
+  void Accumulate(const VertexEvaluation& next, int offset, const Eigen::Matrix3Xd& now_positions,
+                  const std::vector<Eigen::Matrix3Xd>* now_jacobians, Eigen::VectorXd* force,
+                  Eigen::MatrixXd* d_next, Eigen::MatrixXd* d_now,
+                  Eigen::Matrix3Xd* vertex_forces) const;
 
   const ReducedModel* model_;
   Eigen::Matrix3Xi triangles_;  // 3 × K mesh vertex indices.

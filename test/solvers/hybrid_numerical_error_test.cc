@@ -32,6 +32,15 @@ class PoisonedForce : public GeneralizedForce {
     if (poisoned_->load() || p_next(c_x_) > x_limit_)
       force->setConstant(std::numeric_limits<double>::quiet_NaN());
   }
+  void EvaluateAtVertices(const VertexEvaluation& /*next*/, int /*offset*/,
+                          const Eigen::Matrix3Xd& /*now_positions*/, Eigen::VectorXd* force,
+                          Eigen::MatrixXd* first_order,
+                          Eigen::Matrix3Xd* vertex_forces) const override {
+    // Only the planner's C_EOM reads this force; the forward simulator is not run here.
+    force->setConstant(dof_, std::numeric_limits<double>::quiet_NaN());
+    if (first_order != nullptr) first_order->setZero(dof_, dof_);
+    vertex_forces->resize(3, 0);
+  }
   const std::vector<int>& vertices() const override { return vertices_; }
   std::unique_ptr<GeneralizedForce> WithModel(const ReducedModel& /*model*/) const override {
     return std::make_unique<PoisonedForce>(*this);

@@ -107,6 +107,47 @@ TEST(FluidDrag, JacobiansMatchFiniteDifferences) {
   }
 }
 
+// EvaluateAtVertices (the forward simulator's path: the drag's vertices behind other vertices
+// of one evaluation, p_i's positions given, the curvature contracted by the caller) against
+// Evaluate, whose Jacobian the test above checks by finite differences.
+TEST(FluidDrag, EvaluateAtVerticesMatchesEvaluate) {
+  const auto model = testing_util::MakeSmallLinearModel();
+  const auto patches = ExtractSurfacePatches(MakeBoxTetMesh({2, 1, 1}, {0.4, 0.2, 0.2}));
+  ASSERT_TRUE(patches.ok());
+  std::mt19937 rng(11);
+  const int k = patches.value().num_patches();
+  const Eigen::VectorXd weights = (RandomVector(k, 1.0, &rng).array() + 1.5).matrix();
+  FluidDragOptions options;
+  options.fluid_velocity = Eigen::Vector3d(0.3, -0.2, 0.1);
+  const auto drag = FluidDrag::Create(*model, patches.value().triangles, weights, options, 0.05);
+  ASSERT_TRUE(drag.ok()) << drag.status().message();
+  const std::vector<int>& drag_vertices = drag.value().vertices();
+  std::vector<int> vertices = {2, 0, 5};  // Other sums' vertices first.
+  vertices.insert(vertices.end(), drag_vertices.begin(), drag_vertices.end());
+  const Eigen::VectorXd now = RandomVector(model->dof(), 0.5, &rng);
+  const Eigen::VectorXd next = now + RandomVector(model->dof(), 0.05, &rng);
+  VertexEvaluation at_next, at_now;
+  model->EvaluateVertices(next, vertices, Derivatives::kFirst, &at_next);
+  model->EvaluateVertices(now, drag_vertices, Derivatives::kNone, &at_now);
+  Eigen::VectorXd q;
+  Eigen::MatrixXd first_order;
+  Eigen::Matrix3Xd vertex_forces;
+  drag.value().EvaluateAtVertices(at_next, 3, at_now.positions, &q, &first_order,
+                                  &vertex_forces);
+  Eigen::MatrixXd curvature;
+  model->ContractVertexHessians(next, drag_vertices, vertex_forces, &curvature);
+  Eigen::VectorXd q_expected;
+  Eigen::MatrixXd d_next_expected;
+  drag.value().Evaluate(next, now, &q_expected, &d_next_expected, nullptr);
+  EXPECT_GT(q_expected.norm(), 0.0);
+  EXPECT_LE((q - q_expected).norm(), 1e-12 * q_expected.norm());
+  EXPECT_LE((first_order + curvature - d_next_expected).norm(), 1e-12 * d_next_expected.norm());
+  Eigen::VectorXd q_alone;
+  drag.value().EvaluateAtVertices(at_next, 3, at_now.positions, &q_alone, nullptr,
+                                  &vertex_forces);
+  EXPECT_EQ(q_alone, q);
+}
+
 // A flat plate (0.3 × 0.2 × 0.01 m), rotated, moving at speed v along its normal n, against
 // its normal, and along its length t.
 struct PlateMotion {
