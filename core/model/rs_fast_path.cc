@@ -168,28 +168,20 @@ void RsFastPath::EvaluateShape(const Eigen::VectorXd& u, const std::vector<int>&
   const bool first = derivatives != Derivatives::kNone;
   const bool second = derivatives == Derivatives::kFirstAndSecond;
   const int k = static_cast<int>(vertices.size());
-  // The vertices' rows of U (3K × m) gathered, so that their offsets and Jacobians are one
-  // product each: K products of 3 × m by m × r were half of a replay step's time, most of it
-  // the matrix-product set-up, not the arithmetic.
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> basis_rows(
-      3 * k, subspace_dimension());
+  shape->positions.resize(3, k);
+  shape->jacobians.assign(first ? k : 0, Eigen::Matrix3Xd());
+  shape->hessians.assign(second ? k : 0, Eigen::MatrixXd());
   for (int a = 0; a < k; ++a) {
     const int j = vertices[a];
     CHECK(j >= 0 && j < num_vertices()) << "vertex " << j;
-    basis_rows.middleRows<3>(3 * a) = subspace_basis_.middleRows<3>(3 * j);
+    const auto basis_rows = subspace_basis_.middleRows<3>(3 * j);  // 3 × m
+    // Coefficient-wise products: a general matrix product's set-up cost more than its
+    // 3 × m × r arithmetic (half of a replay step's time), and each vertex's answer stays
+    // independent of the others asked with it (a frame cache's answers equal the model's).
+    shape->positions.col(a) = rest_.col(j) + basis_rows.lazyProduct(jet.z);
+    if (first) shape->jacobians[a] = basis_rows.lazyProduct(jet.first);
+    if (second) UnpackVertexHessian(basis_rows * jet.second, r, &shape->hessians[a]);
   }
-  const Eigen::VectorXd offsets = basis_rows * jet.z;
-  shape->positions.resize(3, k);
-  for (int a = 0; a < k; ++a)
-    shape->positions.col(a) = rest_.col(vertices[a]) + offsets.segment<3>(3 * a);
-  shape->jacobians.assign(first ? k : 0, Eigen::Matrix3Xd());
-  if (first) {
-    const Eigen::MatrixXd jacobians = basis_rows * jet.first;  // 3K × r
-    for (int a = 0; a < k; ++a) shape->jacobians[a] = jacobians.middleRows<3>(3 * a);
-  }
-  shape->hessians.assign(second ? k : 0, Eigen::MatrixXd());
-  for (int a = 0; second && a < k; ++a)
-    UnpackVertexHessian(basis_rows.middleRows<3>(3 * a) * jet.second, r, &shape->hessians[a]);
 }
 
 Eigen::MatrixXd RsFastPath::ContractShapeHessians(const Eigen::VectorXd& u,
