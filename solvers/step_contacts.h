@@ -56,8 +56,8 @@ void GrowContacts(const ContactModel& world, const Eigen::VectorXd& p,
 // with the forces f̄ of `state` held, so the Newton step with forces f is
 //   Δp = H̃⁻¹ (−g + Bᵀ (f − f̄)),  B = (∂v_j/∂p)_j (3K × free).
 // The contacts' motions y_j = Π_t (v_j(p_{i+1}) − v_j(p_i)) + n_j d_j(p_{i+1}) (tangential slip
-// from state->start_positions
-// and normal gap) are then affine in f, y = A f + b with A = B H̃⁻¹ Bᵀ (+ the compliance), and
+// from v_j(p_i) = state->start_positions, and normal gap) are then affine in f, y = A f + b
+// with A = B H̃⁻¹ Bᵀ (+ the compliance), and
 //   min ½ fᵀ A f + (b + μ |y_t| n)ᵀ f  over the friction cones
 // has as KKT conditions y + μ|y_t| n ∈ K*, f ∈ K, f ⊥ (y + μ|y_t| n) (De Saxcé): with the
 // shift μ|y_t| held from a previous solve, its fixed point is Coulomb friction with no
