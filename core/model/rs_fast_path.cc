@@ -175,8 +175,11 @@ void RsFastPath::EvaluateShape(const Eigen::VectorXd& u, const std::vector<int>&
     const int j = vertices[a];
     CHECK(j >= 0 && j < num_vertices()) << "vertex " << j;
     const auto basis_rows = subspace_basis_.middleRows<3>(3 * j);  // 3 × m
-    shape->positions.col(a) = rest_.col(j) + basis_rows * jet.z;
-    if (first) shape->jacobians[a] = basis_rows * jet.first;
+    // Coefficient-wise products: a general matrix product's set-up cost more than its
+    // 3 × m × r arithmetic (half of a replay step's time), and each vertex's answer stays
+    // independent of the others asked with it (a frame cache's answers equal the model's).
+    shape->positions.col(a) = rest_.col(j) + basis_rows.lazyProduct(jet.z);
+    if (first) shape->jacobians[a] = basis_rows.lazyProduct(jet.first);
     if (second) UnpackVertexHessian(basis_rows * jet.second, r, &shape->hessians[a]);
   }
 }
