@@ -12,6 +12,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -208,6 +209,10 @@ nlohmann::ordered_json SummaryJson(const ScenePlan& scene_plan, const Body& body
   if (plan.environment != nullptr) {
     json["longest_flight_frames"] = metrics.longest_flight;
     json["airborne_frames"] = LongestAirborneRun(metrics.clearance);
+    // The deepest a contact candidate goes into the world (negative: penetration), which
+    // max_loaded_contact_distance, measured from above, does not see.
+    json["min_world_clearance"] =
+        *std::min_element(metrics.clearance.begin(), metrics.clearance.end());
     json["max_loaded_contact_distance"] = metrics.max_loaded_contact_distance;
     json["hover_frames"] = metrics.hover_frames;
     // Where the distance above comes from (null: the frame has no loaded contact).

@@ -2,8 +2,11 @@
 // plan and of its start, "stalled", and --seed's reproducible random start.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -64,6 +67,15 @@ TEST_F(OptimizeVerdict, SummaryJudgesTheTaskAgainstTheDistanceAsked) {
   EXPECT_EQ(summary["task_met"].get<bool>(), target["met"].get<bool>());
   EXPECT_EQ(summary["start_travel"].get<double>(), 0.0);  // The static start stays put.
   EXPECT_GE(summary["travel"].get<double>(), 0.0);
+  // min_world_clearance is the smallest of trajectory.csv's clearance column.
+  std::istringstream csv(ReadFile(dir_ / "run" / "trajectory.csv"));
+  std::string line;
+  std::getline(csv, line);
+  ASSERT_EQ(line.substr(line.rfind(',') + 1), "clearance");
+  double lowest = std::numeric_limits<double>::infinity();
+  while (std::getline(csv, line))
+    lowest = std::min(lowest, std::stod(line.substr(line.rfind(',') + 1)));
+  EXPECT_DOUBLE_EQ(summary["min_world_clearance"].get<double>(), lowest);
 }
 
 // A run that converges at once (tolerance 1: any fall counts as no progress) with the task
