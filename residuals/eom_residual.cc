@@ -47,13 +47,28 @@ bool EomResidual::Evaluate(double const* const* parameters, double* residuals,
   const bool want_jacobians = jacobians != nullptr;
   const double inv_h2 = 1.0 / (frame_.time_step * frame_.time_step);
 
+  // Per-thread scratch: its matrices keep their storage from one evaluation to the next, so
+  // an evaluation allocates (almost) nothing; Ceres calls this from many threads at once.
+  struct Scratch {
+    std::vector<Eigen::VectorXd> points;
+    std::vector<VertexEvaluation> eval;
+    std::vector<Eigen::MatrixXd> d;  // ∂g/∂block.
+    Eigen::MatrixXd weighted_next, stacked;  // 3K × n stacked kinetic Jacobians.
+  };
+  thread_local Scratch scratch;
+  scratch.points.resize(num_blocks);
+  scratch.eval.resize(num_blocks);
+  scratch.d.resize(num_blocks);
+  for (int b = 0; b < num_blocks; ++b)
+    scratch.points[b] = Eigen::Map<const Eigen::VectorXd>(parameters[b], n);
+  std::vector<VertexEvaluation>& eval = scratch.eval;
+  std::vector<Eigen::MatrixXd>& d = scratch.d;
+  const Eigen::VectorXd& next = scratch.points[0];
+
   // Frame i+1: kinetic and contact vertices (their curvature is contracted below).
-  std::vector<VertexEvaluation> eval(num_blocks);
-  const Eigen::Map<const Eigen::VectorXd> next(parameters[0], n);
   model_.EvaluateVertices(next, vertices_, Derivatives::kFirst, &eval[0]);
   for (int b = 1; b < num_blocks; ++b)
-    model_.EvaluateVertices(Eigen::Map<const Eigen::VectorXd>(parameters[b], n),
-                            weights_.kinetic_vertices,
+    model_.EvaluateVertices(scratch.points[b], weights_.kinetic_vertices,
                             want_jacobians ? Derivatives::kFirst : Derivatives::kNone, &eval[b]);
 
   Eigen::VectorXd potential_gradient;
@@ -63,8 +78,10 @@ bool EomResidual::Evaluate(double const* const* parameters, double* residuals,
 
   Eigen::VectorXd g = potential_gradient;
   g.head(model_.num_modes()) -= frame_.dmp_target;
-  std::vector<Eigen::MatrixXd> d(num_blocks, Eigen::MatrixXd::Zero(n, n));  // ∂g/∂block.
-  if (want_jacobians) d[0] = potential_hessian;
+  if (want_jacobians) {
+    d[0] = potential_hessian;
+    for (int b = 1; b < num_blocks; ++b) d[b].setZero(n, n);
+  }
 
   // The kinetic term split as docs/method.md §2 states it: the c-rows are M Δ²c / h² exactly,
   // and the u- and w-rows sum over the kinetic set with the relative positions y_k = v_k − c,
@@ -74,7 +91,7 @@ bool EomResidual::Evaluate(double const* const* parameters, double* residuals,
   const int c0 = model_.layout().c();
   Eigen::Vector3d com_acceleration = Eigen::Vector3d::Zero();
   for (int b = 0; b < num_blocks; ++b)
-    com_acceleration += coefficients_[b] * Eigen::Map<const Eigen::VectorXd>(parameters[b], n).segment<3>(c0);
+    com_acceleration += coefficients_[b] * scratch.points[b].segment<3>(c0);
   const double mass_h2 = model_.total_mass() * inv_h2;
   g.segment<3>(c0) += mass_h2 * com_acceleration;
   if (want_jacobians)
@@ -85,23 +102,34 @@ bool EomResidual::Evaluate(double const* const* parameters, double* residuals,
   // (∂²y_k/∂p² = ∂²v_k/∂p², v being linear in c).
   Eigen::Matrix3Xd curvature_weights(3, vertices_.size());
   const Eigen::VectorXd& masses = model_.vertex_masses();
-  std::vector<Eigen::Matrix3Xd> relative_jacobians(want_jacobians ? num_blocks : 1);
+  // Σ_k w_k m_k (∂v_k/∂p)ᵀ Δ²y_k / h², whose c-rows are dropped below (∂y_k/∂c = 0).
+  Eigen::VectorXd kinetic_force = Eigen::VectorXd::Zero(n);
+  if (want_jacobians) scratch.weighted_next.resize(3 * num_kinetic, n);
   for (int k = 0; k < num_kinetic; ++k) {
     const double wm = weights_.kinetic_weights[k] * masses[weights_.kinetic_vertices[k]] * inv_h2;
     Eigen::Vector3d a = -com_acceleration;
     for (int b = 0; b < num_blocks; ++b) a += coefficients_[b] * eval[b].positions.col(k);
-    for (size_t b = 0; b < relative_jacobians.size(); ++b) {
-      relative_jacobians[b] = eval[b].jacobians[k];
-      relative_jacobians[b].middleCols<3>(c0).setZero();
-    }
-    const Eigen::Matrix3Xd& j_next = relative_jacobians[0];
-    g.noalias() += wm * j_next.transpose() * a;
+    const Eigen::Vector3d weighted = wm * a;
+    kinetic_force.noalias() += eval[0].jacobians[k].transpose() * weighted;
     if (!want_jacobians) continue;
-    // ∂/∂p_{i+1} of J_kᵀ Δ²y_k: the Gauss–Newton part J_kᵀ J_k (coefficient 1) plus the
-    // curvature Σ_a (Δ²y_k)_a ∂²v_ka/∂p² (contracted below).
-    curvature_weights.col(k) = wm * a;
-    for (int b = 0; b < num_blocks; ++b)
-      d[b].noalias() += wm * coefficients_[b] * j_next.transpose() * relative_jacobians[b];
+    // The curvature Σ_a (Δ²y_k)_a ∂²v_ka/∂p² (contracted below).
+    curvature_weights.col(k) = weighted;
+    scratch.weighted_next.middleRows<3>(3 * k) = wm * eval[0].jacobians[k];
+  }
+  kinetic_force.segment<3>(c0).setZero();
+  g += kinetic_force;
+  if (want_jacobians && num_kinetic > 0) {
+    // ∂/∂p_b of Σ_k w_k m_k (∂y_k/∂p_{i+1})ᵀ Δ²y_k / h² through Δ²y_k: the Gauss–Newton part,
+    // coefficient_b Σ_k w_k m_k (∂y_k/∂p_{i+1})ᵀ ∂y_k/∂p_b / h², one product of the stacked
+    // 3K × n Jacobians per block.
+    scratch.weighted_next.middleCols<3>(c0).setZero();
+    for (int b = 0; b < num_blocks; ++b) {
+      scratch.stacked.resize(3 * num_kinetic, n);
+      for (int k = 0; k < num_kinetic; ++k)
+        scratch.stacked.middleRows<3>(3 * k) = eval[b].jacobians[k];
+      scratch.stacked.middleCols<3>(c0).setZero();
+      d[b].noalias() += coefficients_[b] * scratch.weighted_next.transpose() * scratch.stacked;
+    }
   }
   for (int c = 0; c < static_cast<int>(frame_.contact_vertices.size()); ++c) {
     const int e = num_kinetic + c;
@@ -118,8 +146,7 @@ bool EomResidual::Evaluate(double const* const* parameters, double* residuals,
   if (frame_.external_force != nullptr) {
     Eigen::VectorXd q;
     Eigen::MatrixXd d_next, d_now;
-    frame_.external_force->Evaluate(next,
-                                    Eigen::Map<const Eigen::VectorXd>(parameters[1], n), &q,
+    frame_.external_force->Evaluate(next, scratch.points[1], &q,
                                     want_jacobians ? &d_next : nullptr,
                                     want_jacobians ? &d_now : nullptr);
     g -= q;

@@ -14,9 +14,8 @@ FrameCacheCallback::FrameCacheCallback(FrameCache* cache, const Eigen::MatrixXd*
 void FrameCacheCallback::set_requests(std::vector<FrameRequest> requests) {
   CHECK_EQ(static_cast<Eigen::Index>(requests.size()), frames_->cols());
   requests_ = std::move(requests);
-  lower_requests_.clear();
-  for (const FrameRequest& request : requests_) lower_requests_.push_back(OneOrderLower(request));
   holds_jacobian_orders_ = false;
+  laid_out_ = false;
   cache_->Update({}, {});  // Nothing cached matches the new requests.
 }
 
@@ -27,7 +26,12 @@ void FrameCacheCallback::PrepareForEvaluation(bool evaluate_jacobians,
   std::vector<const double*> columns(frames_->cols());
   for (Eigen::Index i = 0; i < frames_->cols(); ++i) columns[i] = frames_->col(i).data();
   if (cache_->Holds(columns) && (holds_jacobian_orders_ || !evaluate_jacobians)) return;
-  cache_->Update(columns, requests_);
+  if (laid_out_) {
+    cache_->Update(columns);
+  } else {
+    cache_->Update(columns, requests_);
+    laid_out_ = true;
+  }
   holds_jacobian_orders_ = true;
 }
 

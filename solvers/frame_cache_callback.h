@@ -20,8 +20,9 @@ class FrameCacheCallback final : public ceres::EvaluationCallback {
  public:
   FrameCacheCallback(FrameCache* cache, const Eigen::MatrixXd* frames);
 
-  // What frame i's terms read when Jacobians are evaluated (F entries); residual-only
-  // evaluations read OneOrderLower of it.
+  // What frame i's terms read when Jacobians are evaluated (F entries). Every new point is
+  // filled at these orders, so LM's accepted trial point is not evaluated again for its
+  // Jacobian.
   void set_requests(std::vector<FrameRequest> requests);
 
   void PrepareForEvaluation(bool evaluate_jacobians, bool new_evaluation_point) override;
@@ -29,8 +30,9 @@ class FrameCacheCallback final : public ceres::EvaluationCallback {
  private:
   FrameCache* cache_;
   const Eigen::MatrixXd* frames_;
-  std::vector<FrameRequest> requests_, lower_requests_;
+  std::vector<FrameRequest> requests_;
   bool holds_jacobian_orders_ = false;  // The cache was last filled for Jacobians.
+  bool laid_out_ = false;  // The cache holds requests_' layout (FrameCache::Update).
 };
 
 }  // namespace deformplan

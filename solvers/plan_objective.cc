@@ -265,9 +265,18 @@ void PlanObjective::AddTaskTerms() {
         {task.height->frame});
   if (task.clearance && plan_.environment != nullptr) {
     // The collision hinge with the clearance as its margin, on every candidate of each frame.
+    // Its Jacobian is read only within the margin (VertexSignedDistance): the cache holds
+    // first derivatives for the candidates within margin + slack now and positions for the
+    // rest, which LM's step rarely brings within reach (a read there falls back to the model).
+    const double reach = task.clearance->clearance + plan_.collision_slack;
     for (int i = task.clearance->frames.first; i <= task.clearance->frames.last; ++i) {
-      for (int vertex : plan_.contact_candidates) {
-        requests_[i].Need(vertex, Derivatives::kFirst);
+      VertexEvaluation now;
+      plan_.model->EvaluateVertices(frames_->col(i), plan_.contact_candidates,
+                                    Derivatives::kNone, &now);
+      for (size_t k = 0; k < plan_.contact_candidates.size(); ++k) {
+        const int vertex = plan_.contact_candidates[k];
+        const bool within_reach = plan_.environment->Query(now.positions.col(k), reach).has_value();
+        requests_[i].Need(vertex, within_reach ? Derivatives::kFirst : Derivatives::kNone);
         Add(PlanTerm::kClearance,
             std::make_unique<ObstacleCollisionResidual>(model(), *plan_.environment, vertex,
                                                         task.clearance->clearance,

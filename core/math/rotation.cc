@@ -21,21 +21,38 @@ struct RodriguesCoefficients {
 constexpr double kSeriesLimit = 1.0;
 constexpr int kSeriesTerms = 12;
 
+// The series' coefficients of s^n, α_n = (−1)^n / (2n+1)! in a and β_n = α_n / (2n+2) in b,
+// formed once at compile time (dividing per term and call was most of the series' cost).
+struct SeriesTable {
+  double alpha[kSeriesTerms];
+  double beta[kSeriesTerms];
+};
+
+constexpr SeriesTable MakeSeriesTable() {
+  SeriesTable table{};
+  double factorial = 1.0;  // (2n+1)!
+  for (int n = 0; n < kSeriesTerms; ++n) {
+    if (n > 0) factorial *= (2.0 * n) * (2.0 * n + 1.0);
+    const double sign = (n % 2 == 0) ? 1.0 : -1.0;
+    table.alpha[n] = sign / factorial;
+    table.beta[n] = sign / (factorial * (2.0 * n + 2.0));
+  }
+  return table;
+}
+
+constexpr SeriesTable kSeries = MakeSeriesTable();
+
 RodriguesCoefficients SeriesCoefficients(double s) {
   RodriguesCoefficients k{0, 0, 0, 0, 0, 0};
-  double factorial = 1.0;  // (2n+1)!
   // Running powers s^n, s^(n−1), s^(n−2) (std::pow per term was a tenth of a P-step).
   double sn = 1.0, sn1 = 0.0, sn2 = 0.0;
   for (int n = 0; n < kSeriesTerms; ++n) {
     if (n > 0) {
-      factorial *= (2.0 * n) * (2.0 * n + 1.0);
       sn2 = sn1;
       sn1 = sn;
       sn *= s;
     }
-    const double sign = (n % 2 == 0) ? 1.0 : -1.0;
-    const double alpha = sign / factorial;                 // coefficient of s^n in a
-    const double beta = sign / (factorial * (2.0 * n + 2.0));  // coefficient of s^n in b
+    const double alpha = kSeries.alpha[n], beta = kSeries.beta[n];
     k.a += alpha * sn;
     k.b += beta * sn;
     if (n >= 1) {
@@ -95,10 +112,18 @@ void EvaluateRotation(const Eigen::Vector3d& w, int order, RotationJet* jet) {
   jet->rotation = Eigen::Matrix3d::Identity() + k.a * kw + k.b * kw2;
   if (order < 1) return;
 
-  std::array<Eigen::Matrix3d, 3> e;   // E_k = ∂K/∂w_k
+  // E_k = ∂K/∂w_k and E_k E_l + E_l E_k = ∂²K²/∂w_k∂w_l are constants, formed once.
+  static const std::array<Eigen::Matrix3d, 3> e = {
+      Skew(Eigen::Vector3d::UnitX()), Skew(Eigen::Vector3d::UnitY()),
+      Skew(Eigen::Vector3d::UnitZ())};
+  static const std::array<std::array<Eigen::Matrix3d, 3>, 3> ee = [] {
+    std::array<std::array<Eigen::Matrix3d, 3>, 3> out;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) out[i][j] = e[i] * e[j] + e[j] * e[i];
+    return out;
+  }();
   std::array<Eigen::Matrix3d, 3> ek;  // E_k K + K E_k = ∂K²/∂w_k
   for (int i = 0; i < 3; ++i) {
-    e[i] = Skew(Eigen::Vector3d::Unit(i));
     ek[i] = e[i] * kw + kw * e[i];
     jet->first[i] = 2.0 * w[i] * (k.da * kw + k.db * kw2) + k.a * e[i] + k.b * ek[i];
   }
@@ -109,7 +134,7 @@ void EvaluateRotation(const Eigen::Vector3d& w, int order, RotationJet* jet) {
       Eigen::Matrix3d d = 4.0 * w[i] * w[j] * (k.dda * kw + k.ddb * kw2) +
                           2.0 * k.da * (w[i] * e[j] + w[j] * e[i]) +
                           2.0 * k.db * (w[i] * ek[j] + w[j] * ek[i]) +
-                          k.b * (e[i] * e[j] + e[j] * e[i]);
+                          k.b * ee[i][j];
       if (i == j) d += 2.0 * (k.da * kw + k.db * kw2);
       jet->second[i][j] = d;
       jet->second[j][i] = d;

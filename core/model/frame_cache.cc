@@ -66,16 +66,13 @@ FrameRequest OneOrderLower(const FrameRequest& request) {
 
 FrameCache::FrameCache(const ReducedModel& model) : model_(model) {}
 
-void FrameCache::Update(const std::vector<const double*>& configurations,
-                        const std::vector<FrameRequest>& requests) {
-  CHECK_EQ(configurations.size(), requests.size());
-  const int n = model_.dof(), num_frames = static_cast<int>(configurations.size());
+void FrameCache::SetRequests(const std::vector<FrameRequest>& requests) {
+  const int num_frames = static_cast<int>(requests.size());
   frames_.resize(num_frames);
   slots_.resize(num_frames);
-  // Frames are independent: one task per frame, each writing only its own entries.
-  tbb::parallel_for(0, num_frames, [&](int i) {
+  potential_orders_.resize(num_frames);
+  for (int i = 0; i < num_frames; ++i) {
     FrameEvaluation& frame = frames_[i];
-    frame.configuration = Eigen::Map<const Eigen::VectorXd>(configurations[i], n);
     std::unordered_map<int, int>& slots = slots_[i];
     slots.clear();
     for (std::vector<int>& group : frame.group_vertices) group.clear();
@@ -85,6 +82,24 @@ void FrameCache::Update(const std::vector<const double*>& configurations,
       slots[vertex] = 3 * static_cast<int>(group.size()) + Order(order);
       group.push_back(vertex);
     }
+    potential_orders_[i] = requests[i].potential;
+  }
+}
+
+void FrameCache::Update(const std::vector<const double*>& configurations,
+                        const std::vector<FrameRequest>& requests) {
+  CHECK_EQ(configurations.size(), requests.size());
+  SetRequests(requests);
+  Update(configurations);
+}
+
+void FrameCache::Update(const std::vector<const double*>& configurations) {
+  CHECK_EQ(configurations.size(), frames_.size()) << "FrameCache: requests not set";
+  const int n = model_.dof(), num_frames = static_cast<int>(configurations.size());
+  // Frames are independent: one task per frame, each writing only its own entries.
+  tbb::parallel_for(0, num_frames, [&](int i) {
+    FrameEvaluation& frame = frames_[i];
+    frame.configuration = Eigen::Map<const Eigen::VectorXd>(configurations[i], n);
     // Highest order first: a model that memoizes its per-configuration work (RsFastPath)
     // then serves the lower orders from it.
     for (int order = 2; order >= 0; --order) {
@@ -95,7 +110,7 @@ void FrameCache::Update(const std::vector<const double*>& configurations,
       model_.EvaluateVertices(frame.configuration, frame.group_vertices[order],
                               static_cast<Derivatives>(order), &frame.groups[order]);
     }
-    frame.potential_order = requests[i].potential;
+    frame.potential_order = potential_orders_[i];
     if (frame.potential_order) {
       const int order = Order(*frame.potential_order);
       frame.potential = model_.Potential(frame.configuration,
@@ -133,7 +148,8 @@ bool FrameCache::EvaluateVertices(const Eigen::VectorXd& p, const std::vector<in
                                   Derivatives derivatives, VertexEvaluation* out) const {
   const FrameEvaluation* frame = Find(p);
   const int wanted = Order(derivatives);
-  std::vector<int> slots(vertices.size());
+  thread_local std::vector<int> slots;  // Per-thread scratch: no allocation per lookup.
+  slots.resize(vertices.size());
   for (size_t a = 0; frame != nullptr && a < vertices.size(); ++a) {
     slots[a] = Slot(static_cast<int>(frame - frames_.data()), vertices[a]);
     if (slots[a] < 0 || slots[a] % 3 < wanted) frame = nullptr;

@@ -61,6 +61,10 @@ class FrameCache {
   // block) for requests[i], every frame in parallel (TBB), and indexes the frames by value.
   void Update(const std::vector<const double*>& configurations,
               const std::vector<FrameRequest>& requests);
+  // The same with the requests of the last two-argument Update (as many configurations): a
+  // solver's requests stay fixed over many points, and laying them out (groups, slots) again
+  // at each point was a tenth of the update.
+  void Update(const std::vector<const double*>& configurations);
 
   // True if frame i holds configurations[i] for every i (exact equality), i.e. an Update with
   // a request no larger than the last one would recompute the same values.
@@ -89,7 +93,11 @@ class FrameCache {
   // Where vertex j sits in frame i: 3 k + order, k its column in groups[order]; −1 if absent.
   int Slot(int frame, int vertex) const;
 
+  // Lays out frame i's groups and slots for requests[i] (frames_ sized to the requests).
+  void SetRequests(const std::vector<FrameRequest>& requests);
+
   const ReducedModel& model_;
+  std::vector<std::optional<Derivatives>> potential_orders_;  // Per frame, of the requests.
   std::vector<FrameEvaluation> frames_;
   std::vector<std::unordered_map<int, int>> slots_;   // Per frame: vertex → Slot().
   std::unordered_multimap<uint64_t, int> index_;      // Hash of p_i → i.

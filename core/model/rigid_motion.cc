@@ -21,16 +21,15 @@ void ApplyRigidMotion(const BodyShape& shape, const Eigen::VectorXd& p, Derivati
   EvaluateRotation(w, order, &jet);
 
   out->positions = (jet.rotation * shape.positions).colwise() + c;
-  out->jacobians.clear();
-  out->hessians.clear();
+  // resize, not clear: a reused `out` (a frame cache's groups) keeps its per-vertex storage.
+  out->jacobians.resize(order >= 1 ? k : 0);
+  out->hessians.resize(order == 2 ? k : 0);
   if (order == 0) return;
   CHECK_EQ(static_cast<int>(shape.jacobians.size()), k) << "shape lacks Jacobians";
   const bool linear_shape = shape.hessians.empty();
   CHECK(order < 2 || linear_shape || static_cast<int>(shape.hessians.size()) == k)
       << "shape lacks Hessians";
 
-  out->jacobians.resize(k);
-  if (order == 2) out->hessians.resize(k);
   for (int j = 0; j < k; ++j) {
     const Eigen::Vector3d x = shape.positions.col(j);
     const Eigen::Matrix3Xd& dx = shape.jacobians[j];  // 3 × r

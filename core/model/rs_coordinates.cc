@@ -117,8 +117,17 @@ void EvaluateRsElement(const RsElementMap& map, const Eigen::VectorXd& u, Deriva
   // ∂F̃/∂y (9 × 9): ∂/∂ω_k = ∂R/∂ω_k (I + S), ∂/∂σ_m = R ∂S/∂σ_m.
   Eigen::Matrix<double, 9, 9> dy;
   for (int k = 0; k < 3; ++k) dy.col(k) = Vec(rotation.first[k] * stretch);
-  for (int m = 0; m < 6; ++m) dy.col(3 + m) = Vec(rotation.rotation * StretchGenerator(m));
-  jet->first = dy * map;
+  // R ∂S/∂σ_m without the product: column b of it is R's column a and column a is R's column
+  // b (one column for a = b), the other column zero.
+  for (int m = 0; m < 6; ++m) {
+    const int a = kStretchPairs[m][0], b = kStretchPairs[m][1];
+    Eigen::Matrix3d r_generator = Eigen::Matrix3d::Zero();
+    r_generator.col(b) = rotation.rotation.col(a);
+    r_generator.col(a) = rotation.rotation.col(b);
+    dy.col(3 + m) = Vec(r_generator);
+  }
+  // Coefficient-wise: at 9 × 9 × r the blocked GEMM's packing cost more than the product.
+  jet->first.noalias() = dy.lazyProduct(map);
   if (order == 1) return;
 
   const SecondOrderFactors factors = MakeSecondOrderFactors(rotation, stretch);
@@ -132,11 +141,11 @@ void EvaluateRsElement(const RsElementMap& map, const Eigen::VectorXd& u, Deriva
   }
 }
 
-void AccumulateContractedRsElementHessian(const RsElementMap& map, const Eigen::VectorXd& u,
-                                         const Eigen::Matrix<double, 9, 1>& coefficients,
-                                         Eigen::MatrixXd* out) {
+void ContractedRsElementHessianFactor(const RsElementMap& map, const Eigen::VectorXd& u,
+                                      const Eigen::Matrix<double, 9, 1>& coefficients,
+                                      Eigen::Ref<RsElementMap> factor) {
   CHECK_EQ(u.size(), map.cols());
-  CHECK(out->rows() == map.cols() && out->cols() == map.cols());
+  CHECK_EQ(factor.cols(), map.cols());
   const Eigen::Matrix<double, 9, 1> y = map * u;
   RotationJet rotation;
   EvaluateRotation(y.head<3>(), 2, &rotation);
@@ -157,7 +166,12 @@ void AccumulateContractedRsElementHessian(const RsElementMap& map, const Eigen::
       x(k, m) = i == j ? a(i, i) : a(i, j) + a(j, i);  // ⟨A, ∂S/∂σ_m⟩
     }
   }
-  AccumulateSecondOrder(map, w, x, out);
+  // B_ωᵀ W B_ω + B_ωᵀ X B_σ + (B_ωᵀ X B_σ)ᵀ = [B_ω; B_σ]ᵀ [W B_ω + X B_σ; Xᵀ B_ω].
+  const auto b_rotation = map.topRows<3>();
+  const auto b_stretch = map.bottomRows<6>();
+  factor.topRows<3>().noalias() = w * b_rotation;
+  factor.topRows<3>().noalias() += x * b_stretch;
+  factor.bottomRows<6>().noalias() = x.transpose() * b_rotation;
 }
 
 Eigen::MatrixXd RsStiffness(const FemModel& fem, const Eigen::MatrixXd& basis) {

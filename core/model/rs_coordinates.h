@@ -46,12 +46,13 @@ struct RsElementJet {
 void EvaluateRsElement(const RsElementMap& map, const Eigen::VectorXd& u, Derivatives derivatives,
                        RsElementJet* jet);
 
-// *out += Σ_c coefficients_c ∂²(vec F̃)_c/∂u² (r × r, `out` sized r × r), without forming the 9
-// Hessians: the coefficients are contracted into the rotation's derivatives first, so one call
-// costs a small fraction of the second order above and allocates no r × r temporary.
-void AccumulateContractedRsElementHessian(const RsElementMap& map, const Eigen::VectorXd& u,
-                                          const Eigen::Matrix<double, 9, 1>& coefficients,
-                                          Eigen::MatrixXd* out);
+// Σ_c coefficients_c ∂²(vec F̃)_c/∂u² = B_eᵀ H_e (r × r): writes the 9 × r factor H_e into
+// `factor`, without forming the 9 Hessians (the coefficients are contracted into the
+// rotation's derivatives first). A caller summing over elements stacks the factors and the
+// maps and forms Σ_e B_eᵀ H_e as one matrix product.
+void ContractedRsElementHessianFactor(const RsElementMap& map, const Eigen::VectorXd& u,
+                                      const Eigen::Matrix<double, 9, 1>& coefficients,
+                                      Eigen::Ref<RsElementMap> factor);
 
 // The RS strain energy Σ_e V_e (μ |S_e|² + λ/2 tr(S_e)²) is quadratic in u, ½ uᵀ K_RS u, because
 // σ_e = B_σ,e u is linear: returns the r × r K_RS over all elements of `fem` for a 3V × r basis.

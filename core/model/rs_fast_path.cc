@@ -101,6 +101,9 @@ StatusOr<std::unique_ptr<RsFastPath>> RsFastPath::Create(const FemModel& fem,
     out->maps_.push_back(MakeRsElementMap(g, ElementBasis(fem.mesh, e, rs_basis)));
     out->projections_.push_back(fem.element_volumes[e] * g * ElementBasis(fem.mesh, e, u));
   }
+  out->stacked_maps_.resize(9 * static_cast<Eigen::Index>(out->elements_.size()), out->num_modes_);
+  for (size_t k = 0; k < out->elements_.size(); ++k)
+    out->stacked_maps_.middleRows<9>(9 * k) = out->maps_[k];
   out->stacked_projection_.resize(m, 9 * static_cast<Eigen::Index>(out->elements_.size()));
   for (size_t k = 0; k < out->elements_.size(); ++k)
     out->stacked_projection_.middleCols<9>(9 * k) =
@@ -169,14 +172,18 @@ void RsFastPath::EvaluateShape(const Eigen::VectorXd& u, const std::vector<int>&
   const bool second = derivatives == Derivatives::kFirstAndSecond;
   const int k = static_cast<int>(vertices.size());
   shape->positions.resize(3, k);
-  shape->jacobians.assign(first ? k : 0, Eigen::Matrix3Xd());
-  shape->hessians.assign(second ? k : 0, Eigen::MatrixXd());
+  // resize, not assign: a caller that reuses `shape` keeps its per-vertex storage.
+  shape->jacobians.resize(first ? k : 0);
+  shape->hessians.resize(second ? k : 0);
+  // Vertex by vertex, so that a vertex's values do not depend on the others in the call (the
+  // frame cache answers bit for bit as the model would); the 3 × m × r Jacobian product is
+  // coefficient-wise, since the blocked GEMM repacked the jet for every vertex.
   for (int a = 0; a < k; ++a) {
     const int j = vertices[a];
     CHECK(j >= 0 && j < num_vertices()) << "vertex " << j;
     const auto basis_rows = subspace_basis_.middleRows<3>(3 * j);  // 3 × m
     shape->positions.col(a) = rest_.col(j) + basis_rows * jet.z;
-    if (first) shape->jacobians[a] = basis_rows * jet.first;
+    if (first) shape->jacobians[a].noalias() = basis_rows.lazyProduct(jet.first);
     if (second) UnpackVertexHessian(basis_rows * jet.second, r, &shape->hessians[a]);
   }
 }
@@ -193,11 +200,15 @@ Eigen::MatrixXd RsFastPath::ContractShapeHessians(const Eigen::VectorXd& u,
     CHECK(j >= 0 && j < num_vertices()) << "vertex " << j;
     nu.noalias() += subspace_basis_.middleRows<3>(3 * j).transpose() * weights.col(k);
   }
-  // The coefficients of element k: (w_k (UᵀLU)⁻¹ P_kᵀ)ᵀ ν, all at once.
+  // The coefficients of element k: (w_k (UᵀLU)⁻¹ P_kᵀ)ᵀ ν, all at once; then Σ_k B_kᵀ H_k as
+  // one product of the stacked maps and factors (one GEMM instead of |T| small ones).
   const Eigen::VectorXd coefficients = stacked_projection_.transpose() * nu;
-  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(r, r);
+  Eigen::MatrixXd factors(stacked_maps_.rows(), r);
   for (size_t k = 0; k < elements_.size(); ++k)
-    AccumulateContractedRsElementHessian(maps_[k], u, coefficients.segment<9>(9 * k), &out);
+    ContractedRsElementHessianFactor(maps_[k], u, coefficients.segment<9>(9 * k),
+                                     factors.middleRows<9>(9 * k));
+  Eigen::MatrixXd out(r, r);
+  out.noalias() = stacked_maps_.transpose() * factors;
   return out;
 }
 

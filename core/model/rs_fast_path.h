@@ -54,7 +54,8 @@ class RsFastPath final : public RsReconstruction {
   // Contracts before differentiating twice: with x̂_j = X_j + U_j z, Σ_j λ_jᵀ ∂²x̂_j/∂u² =
   // νᵀ ∂²z/∂u² with ν = Σ_j U_jᵀ λ_j, and νᵀ (UᵀLU)⁻¹ Σ_e w_e P_eᵀ ∂²vec F̃_e/∂u² is a sum of
   // 9-vectors times the element Hessians, each contracted before it is formed
-  // (AccumulateContractedRsElementHessian): O(|T| r²) instead of O(|T| 9 m r² + K m r²).
+  // (ContractedRsElementHessianFactor, summed as one stacked product): O(|T| r²) instead of
+  // O(|T| 9 m r² + K m r²).
   Eigen::MatrixXd ContractShapeHessians(const Eigen::VectorXd& u, const std::vector<int>& vertices,
                                         const Eigen::Matrix3Xd& weights) const override;
 
@@ -80,6 +81,7 @@ class RsFastPath final : public RsReconstruction {
   std::vector<int> elements_;        // T
   Eigen::VectorXd weights_;          // |T|
   std::vector<RsElementMap> maps_;   // |T| of B_e (9 × r)
+  Eigen::MatrixXd stacked_maps_;     // 9|T| × r: maps_ one below the other (for one GEMM).
   std::vector<Eigen::Matrix<double, 9, Eigen::Dynamic>> projections_;  // |T| of V_e G_e U_e (9 × m)
   // m × 9|T|: block k is w_k (Uᵀ L U)⁻¹ P_kᵀ, P_k = projections_[k], so z and its derivatives
   // are each one product with the elements' stacked jets (one large GEMM, not |T| small ones).

@@ -68,7 +68,8 @@ StatusOr<std::unique_ptr<RsModel>> RsModel::CreateFast(const FemModel& fem,
 void RsModel::EvaluateVertices(const Eigen::VectorXd& p, const std::vector<int>& vertices,
                                Derivatives derivatives, VertexEvaluation* out) const {
   CHECK_EQ(p.size(), dof());
-  BodyShape shape;
+  // Per-thread scratch: the shape's per-vertex matrices keep their storage between calls.
+  thread_local BodyShape shape;
   reconstruction_->EvaluateShape(p.head(num_modes()), vertices, derivatives, &shape);
   ApplyRigidMotion(shape, p, derivatives, out);
 }
