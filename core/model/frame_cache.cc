@@ -121,6 +121,7 @@ void FrameCache::Update(const std::vector<const double*>& configurations) {
   index_.clear();
   for (int i = 0; i < num_frames; ++i)
     index_.emplace(HashConfiguration(configurations[i], n), i);
+  ++updates_;
 }
 
 bool FrameCache::Holds(const std::vector<const double*>& configurations) const {
@@ -133,9 +134,26 @@ bool FrameCache::Holds(const std::vector<const double*>& configurations) const {
 
 const FrameEvaluation* FrameCache::Find(const Eigen::VectorXd& p) const {
   if (p.size() != model_.dof()) return nullptr;
+  // Terms are evaluated block after block, and most consecutive lookups (a frame's collision
+  // candidates) ask for the same frame: compare with the thread's last answer before hashing.
+  // The configuration comparison makes the answer right; the key (this cache, its update
+  // count) only skips it when the memo is from elsewhere.
+  struct LastFound {
+    const FrameCache* cache = nullptr;
+    int64_t update = -1;
+    int frame = -1;
+  };
+  thread_local LastFound last;
+  if (last.cache == this && last.update == updates_ && last.frame < num_frames() &&
+      frames_[last.frame].configuration == p)
+    return &frames_[last.frame];
   const auto [begin, end] = index_.equal_range(HashConfiguration(p.data(), model_.dof()));
-  for (auto it = begin; it != end; ++it)
-    if (frames_[it->second].configuration == p) return &frames_[it->second];
+  for (auto it = begin; it != end; ++it) {
+    if (frames_[it->second].configuration == p) {
+      last = {this, updates_, it->second};
+      return &frames_[it->second];
+    }
+  }
   return nullptr;
 }
 

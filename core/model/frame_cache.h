@@ -101,6 +101,7 @@ class FrameCache {
   std::vector<FrameEvaluation> frames_;
   std::vector<std::unordered_map<int, int>> slots_;   // Per frame: vertex → Slot().
   std::unordered_multimap<uint64_t, int> index_;      // Hash of p_i → i.
+  int64_t updates_ = 0;  // Update count, the key of Find's per-thread memo.
   mutable std::atomic<int64_t> hits_{0}, misses_{0};
 };
 

@@ -132,6 +132,33 @@ TEST_F(FrameCacheTest, HoldsTracksTheConfigurationsByValue) {
   EXPECT_FALSE(cache.Holds(columns_));
 }
 
+TEST_F(FrameCacheTest, UpdateAtNewPointsKeepsTheRequestsAndForgetsTheOldPoints) {
+  FrameCache cache(*fast_);
+  cache.Update(columns_, requests_);
+  const Eigen::VectorXd old_point = trajectory_.col(1);
+  // Interleaved lookups of two frames: each must come from its own frame.
+  ExpectCachedEqualsDirect(cache, trajectory_.col(1), {9, 0}, Derivatives::kFirst);
+  ExpectCachedEqualsDirect(cache, trajectory_.col(4), {14}, Derivatives::kFirstAndSecond);
+  ExpectCachedEqualsDirect(cache, trajectory_.col(1), {3}, Derivatives::kFirstAndSecond);
+  const int64_t misses = cache.misses();
+  // New points, the layout of the last requests (the solver's case).
+  Eigen::MatrixXd moved = trajectory_;
+  moved.row(0).array() += 0.01;
+  std::vector<const double*> columns;
+  for (int i = 0; i < moved.cols(); ++i) columns.push_back(moved.col(i).data());
+  cache.Update(columns);
+  EXPECT_TRUE(cache.Holds(columns));
+  for (int i : {1, 4}) {
+    const Eigen::VectorXd p = moved.col(i);
+    ExpectCachedEqualsDirect(cache, p, {3, 14}, Derivatives::kFirstAndSecond);
+    ExpectCachedEqualsDirect(cache, p, {9, 0}, Derivatives::kFirst);
+  }
+  EXPECT_EQ(cache.misses(), misses);
+  VertexEvaluation out;
+  EXPECT_FALSE(cache.EvaluateVertices(old_point, {9}, Derivatives::kNone, &out));
+  ExpectCachedEqualsDirect(cache, moved.col(2), {4, 1}, Derivatives::kNone);  // Frame 2's request.
+}
+
 TEST(FrameRequest, NeedKeepsTheHighestOrderAndOneOrderLowerDropsOne) {
   FrameRequest request;
   request.Need(4, Derivatives::kFirstAndSecond);
