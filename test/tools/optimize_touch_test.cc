@@ -1,10 +1,11 @@
 // The touch continuation (solvers/touch_continuation.h, issue 10) at small size: the tiny letter
-// T (174 tets, r = 4, 16 frames of 40 ms, 40 outer iterations; about 3 s a run) jumps from the
+// T (174 tets, r = 4, 16 frames of 40 ms, 40 outer iterations; about 1 s a run) jumps from the
 // ballistic start, asked for its centre of mass at 0.5 m at frame 8 and back at the end, with
-// the letter T scenes' physics weights. At the default 1 cm touch distance the f_E-step loads a
-// contact several mm above the ground after the landing (4.5 mm measured, equations of frame
-// 14); with contact.final_touch_distance 1.5 mm the loaded contacts end within 2 mm, with no
-// hover frame, no larger hand of god, and the jump kept.
+// the letter T scenes' physics weights. The touch distance starts at 3 cm, three times the
+// default: at the default 1 cm whether a loaded contact ends above 2 mm depended on round-off
+// (4.5 mm or 1.3 mm for two orderings of the same sums), at 3 cm the f_E-step loads contacts
+// about 9 mm above the ground with either. With contact.final_touch_distance 1.5 mm the loaded
+// contacts end within 2 mm, with no hover frame, no larger hand of god, and the jump kept.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -36,7 +37,7 @@ std::string TinyJumpScene(const std::string& final_touch_distance) {
                    {"com_target", {{"point", {0, 0, 0.325}}, {"frame", -1}, {"weight", 10}}}};
   scene["weights"] = {{"eom", 3},   {"dmp", 0.1},       {"env", 2500},
                       {"shuffle", 2500}, {"collision", 10}, {"self_collision", 0}};
-  scene["contact"] = {{"collision_margin", 0},
+  scene["contact"] = {{"collision_margin", 0}, {"touch_distance", 0.03},
                       {"final_touch_distance", Json::parse(final_touch_distance)}};
   scene["planar"] = {{"normal", {0, 1, 0}}};
   scene["solver"] = {{"outer_iterations", 40}, {"lm_iterations", 10}, {"threads", 1}};
@@ -66,7 +67,7 @@ class OptimizeTouch : public ::testing::Test {
 };
 
 TEST_F(OptimizeTouch, NarrowingTheTouchDistanceKeepsAJumpsLoadedContactsAtContact) {
-  const nlohmann::json wide = Run("0.01");  // The default: no narrowing.
+  const nlohmann::json wide = Run("0.03");  // Final = start distance: no narrowing.
   const nlohmann::json narrowed = Run("0.0015");
   SCOPED_TRACE("wide: " + wide.dump(2) + "\nnarrowed: " + narrowed.dump(2));
   // Without the narrowing the goal is missed: the test can fail.
