@@ -15,8 +15,11 @@ bool BlockLowRankFactor::Compute(const std::vector<Eigen::Matrix3d>& blocks,
   }
   u_ = u;
   block_solved_u_.resize(u.rows(), u.cols());
-  for (int j = 0; j < k; ++j)
-    block_solved_u_.middleRows<3>(3 * j) = blocks_[j].solve(u.middleRows<3>(3 * j));
+  // A rank-0 update has no columns to solve for (and the rows of an empty matrix must not be
+  // addressed: its data is null, UBSan).
+  if (u.cols() > 0)
+    for (int j = 0; j < k; ++j)
+      block_solved_u_.middleRows<3>(3 * j) = blocks_[j].solve(u.middleRows<3>(3 * j));
   Eigen::MatrixXd capacitance = Eigen::MatrixXd::Identity(u.cols(), u.cols());
   capacitance.noalias() += u.transpose() * block_solved_u_;
   capacitance_.compute(capacitance);

@@ -23,6 +23,7 @@ cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILE
   -DDEFORMPLAN_SANITIZE=address,undefined -DDEFORMPLAN_FUZZ=ON -DDEFORMPLAN_BUILD_BENCHMARKS=OFF \
   ${CMAKE_ARGS:-} > "$BUILD_DIR/configure.log" 2>&1 || { cat "$BUILD_DIR/configure.log"; exit 1; }
 # Leaks are reported (detect_leaks); UBSan stops at the first finding like ASan does.
+[ -n "${ASAN_OPTIONS:-}" ] && ASAN_OPTIONS_SET_BY_USER=1
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 export GLOG_logtostderr=1 OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1
@@ -30,6 +31,12 @@ FUZZERS=(scene body controller trajectory checkpoint mesh)
 
 case "$MODE" in
   test)
+    # The crash-handling tests make children segfault on purpose and check the signal they die
+    # of; ASan's SEGV handler would turn it into an abort (an ASan report), so in test mode it
+    # is off: a real segfault still fails its test, without ASan's report. One test cannot
+    # pass under ASan: ChildProcess.MemoryLimitTurnsRunawayAllocationIntoAnError sets an
+    # address-space limit, and ASan's shadow memory does not fit under it.
+    [ "${ASAN_OPTIONS_SET_BY_USER:-}" = 1 ] || export ASAN_OPTIONS="$ASAN_OPTIONS:handle_segv=0"
     # No TARGETS: every test binary and the tools the tool tests run.
     cmake --build "$BUILD_DIR" -j "$JOBS" ${TARGETS:+--target $TARGETS}
     ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" --timeout 1800 "$@"

@@ -71,6 +71,13 @@ void LinearModalModel::EvaluateVertices(const Eigen::VectorXd& p,
   for (int a = 0; a < k; ++a) {
     const int j = vertices[a];
     CHECK(j >= 0 && j < num_vertices()) << "vertex " << j;
+    // A body without modes (r = 0) has an empty basis whose rows must not be addressed: an
+    // offset into its null data is undefined behaviour (UBSan).
+    if (r == 0) {
+      shape.positions.col(a) = rest_.col(j);
+      if (derivatives != Derivatives::kNone) shape.jacobians[a].resize(3, 0);
+      continue;
+    }
     const auto phi = basis_.middleRows(3 * j, 3);  // 3 × r
     shape.positions.col(a) = rest_.col(j) + phi * u;
     if (derivatives != Derivatives::kNone) shape.jacobians[a] = phi;
