@@ -165,13 +165,17 @@ RunStatus StatusOf(const LbfgsBaselineResult& result) {
 }
 
 // `replay`: null when --replay=false.
-nlohmann::ordered_json SummaryJson(const ScenePlan& scene_plan, const Body& body,
-                                   const RunStatus& run, const PlanResult& result,
+nlohmann::ordered_json SummaryJson(const Scene& scene, const ScenePlan& scene_plan,
+                                   const Body& body, const RunStatus& run,
+                                   const PlanResult& result,
                                    const PlanMetrics& metrics, const ControllerReplay* replay,
                                    const Trajectory& start,
                                    const std::map<std::string, TaskTermVerdict>& verdicts) {
   const PlanProblem& plan = scene_plan.plan;
   nlohmann::ordered_json json;
+  // Which run this is, so that a summary read on its own names its scene and seed.
+  json["scene"] = FLAGS_scene;
+  json["seed"] = scene.initial.seed;
   json["solver"] = run.solver;
   json["status"] = JudgedStatus(run.status, AllMet(verdicts));
   if (!result.message.empty()) json["message"] = result.message;
@@ -430,7 +434,7 @@ Status WriteOutputs(const RunInputs& in, const RunStatus& run_status, const Plan
                     std::string* summary) {
   const PlanProblem& plan = in.scene_plan->plan;
   const nlohmann::ordered_json summary_json =
-      SummaryJson(*in.scene_plan, in.loaded->body, run_status, result, metrics,
+      SummaryJson(in.scene, *in.scene_plan, in.loaded->body, run_status, result, metrics,
                   replay, in.start, verdicts);
   // The optimizers return finite states (hybrid: kNumericalError keeps the last finite one);
   // this is the last line, so that no NaN or Inf ever reaches a file.

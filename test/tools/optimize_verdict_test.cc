@@ -1,5 +1,6 @@
 // deformplan_optimize's account of a run (issue 11): the task verdicts, the travel of the
-// plan and of its start, "stalled", and --seed's reproducible random start.
+// plan and of its start, "stalled", and --seed's reproducible random start, named in the
+// summary with its scene.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -96,6 +97,10 @@ TEST_F(OptimizeVerdict, SeedGivesTheSameRandomRunBitForBit) {
   for (const char* file : {"start.csv", "trajectory.csv", "controller.json"})
     EXPECT_EQ(ReadFile(dir_ / "a" / file), ReadFile(dir_ / "b" / file)) << file;
   EXPECT_NE(ReadFile(dir_ / "a" / "start.csv"), ReadFile(dir_ / "c" / "start.csv"));
+  // Each summary names the scene file it ran and the seed the flag set.
+  EXPECT_EQ(Summary("a")["scene"].get<std::string>(), (dir_ / "random.json").string());
+  EXPECT_EQ(Summary("a")["seed"].get<int>(), 3);
+  EXPECT_EQ(Summary("c")["seed"].get<int>(), 4);
 }
 
 TEST_F(OptimizeVerdict, RejectsANegativeSeedNamingTheFlag) {
