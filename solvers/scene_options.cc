@@ -22,6 +22,7 @@ PrecomputeOptions PrecomputeOptionsFromScene(const BodySettings& body) {
   options.tetrahedralize.method =
       tets.method == TetrahedralizationMethod::kTetGen ? TetMethod::kTetGen : TetMethod::kVoxel;
   options.tetrahedralize.voxel.resolution = tets.resolution;
+  options.tetrahedralize.voxel.cell_split = tets.cell_split;
   options.tetrahedralize.tetgen.max_radius_edge_ratio = tets.tetgen_quality;
   options.tetrahedralize.tetgen.max_volume = tets.tetgen_max_volume;
   options.material = body.material;

@@ -28,6 +28,7 @@
 #include "core/base/output_folder.h"
 #include "core/body/precompute.h"
 #include "core/base/stage_timer.h"
+#include "core/mesh/cube_split.h"
 #include "core/mesh/vtk_export.h"
 #include "tools/memory_flags.h"
 #include "tools/tool_flags.h"
@@ -43,6 +44,10 @@ DEFINE_string(tet_method, "voxel",
               "(conforming; closed manifold surfaces only).");
 DEFINE_int32(voxel_resolution, deformplan::VoxelTetrahedralizerOptions().resolution,
              "Voxel path: cells along the longest bounding-box side.");
+DEFINE_string(voxel_cell_split,
+              deformplan::CubeSplitName(deformplan::VoxelTetrahedralizerOptions().cell_split),
+              "Voxel path: freudenthal6 (six tets per cell) or centred24 (24 around the cell's "
+              "and faces' centres: finer tets on the same grid, for thin parts).");
 DEFINE_double(tetgen_quality, deformplan::TetGenOptions().max_radius_edge_ratio,
               "TetGen path: radius-edge ratio bound (0 = no quality refinement, else >= 1).");
 DEFINE_double(tetgen_max_volume, deformplan::TetGenOptions().max_volume,
@@ -149,6 +154,11 @@ StatusOr<PrecomputeOptions> OptionsFromFlags() {
     if (FLAGS_height_axis == std::string(1, "xyz"[axis])) height_axis = axis;
   }
   if (height_axis < 0) return Status::Error(FlagError("height_axis", "must be x, y or z"));
+  const std::optional<CubeSplit> cell_split = CubeSplitFromName(FLAGS_voxel_cell_split);
+  if (!cell_split) {
+    return Status::Error(
+        FlagError("voxel_cell_split", "must be freudenthal6 or centred24"));
+  }
   std::optional<CubatureMethod> cubature_method;
   for (CubatureMethod m : {CubatureMethod::kGreedyNnls, CubatureMethod::kReweightedLasso,
                            CubatureMethod::kBestOfBoth}) {
@@ -171,6 +181,7 @@ StatusOr<PrecomputeOptions> OptionsFromFlags() {
       {"tet_method", [&](O* o) { o->tetrahedralize.method = method.value(); }},
       {"voxel_resolution",
        [](O* o) { o->tetrahedralize.voxel.resolution = FLAGS_voxel_resolution; }},
+      {"voxel_cell_split", [&](O* o) { o->tetrahedralize.voxel.cell_split = cell_split.value(); }},
       {"tetgen_quality",
        [](O* o) { o->tetrahedralize.tetgen.max_radius_edge_ratio = FLAGS_tetgen_quality; }},
       {"tetgen_max_volume",

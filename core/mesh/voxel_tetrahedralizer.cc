@@ -3,13 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Geometry>
 #include <glog/logging.h>
 
 #include "core/math/triangle_distance.h"
-#include "core/mesh/box_tet_mesh.h"
+#include "core/mesh/cube_split.h"
 #include "core/mesh/mesh_topology.h"
 #include "core/mesh/surface_mesh_validation.h"
 #include "core/math/triangle_box_overlap.h"
@@ -221,49 +222,83 @@ void MakeOnePiece(const Grid& grid, bool connect, std::vector<uint8_t>* state,
   }
 }
 
-// Six Freudenthal tets per kept cell on the grid's corner lattice, numbering only the
-// corners in use.
-TetMesh BuildTets(const Grid& grid, const std::vector<uint8_t>& state) {
+// The tet mesh of the kept cells with where each vertex sits on the grid.
+struct VoxelTets {
+  TetMesh mesh;
+  // Each vertex's doubled lattice coordinate (see CubeSplitTet): grid corner c is 2c, so the
+  // grid position is origin + h lattice / 2.
+  std::vector<Eigen::Vector3i> lattice;
+  // For a face or cell centre (centred split), the corners it is the mean of; empty for a
+  // corner.
+  std::vector<std::vector<int>> corners_of;
+};
+
+// The tets of every kept cell, split by `split`, numbering only the lattice points in use.
+VoxelTets BuildTets(const Grid& grid, const std::vector<uint8_t>& state, CubeSplit split) {
+  const std::vector<CubeSplitTet>& pattern = CubeSplitTets(split);
+  // Corners (even coordinates) in a dense table, as many as the grid has; face and cell
+  // centres, which only the centred split uses, in a map.
   const Eigen::Vector3i corners = grid.n.array() + 1;
-  const auto corner_index = [&](const Eigen::Vector3i& c) {
-    return c.x() + corners.x() * (c.y() + corners.y() * c.z());
-  };
   std::vector<int> vertex_of_corner(corners.prod(), -1);
-  std::vector<Eigen::Vector3i> used_corners;
+  std::unordered_map<int64_t, int> vertex_of_centre;
+  const auto is_corner = [](const Eigen::Vector3i& d) {
+    return d.x() % 2 == 0 && d.y() % 2 == 0 && d.z() % 2 == 0;
+  };
+  const auto vertex = [&](const Eigen::Vector3i& d) -> int& {
+    if (is_corner(d)) {
+      const Eigen::Vector3i c = d / 2;
+      return vertex_of_corner[c.x() + corners.x() * (c.y() + corners.y() * c.z())];
+    }
+    const int64_t side = 2 * static_cast<int64_t>(corners.maxCoeff());
+    return vertex_of_centre.try_emplace(d.x() + side * (d.y() + side * d.z()), -1).first->second;
+  };
+  VoxelTets out;
+  const auto number = [&](const Eigen::Vector3i& d) {
+    int& v = vertex(d);
+    if (v >= 0) return;
+    v = static_cast<int>(out.lattice.size());
+    out.lattice.push_back(d);
+    std::vector<int> parents;
+    if (!is_corner(d)) {
+      // The corners around a centre: both neighbours along each odd coordinate.
+      for (int k = -1; k <= 1; k += 2)
+        for (int j = -1; j <= 1; j += 2)
+          for (int i = -1; i <= 1; i += 2) {
+            const Eigen::Vector3i step(d.x() % 2 ? i : 0, d.y() % 2 ? j : 0, d.z() % 2 ? k : 0);
+            const int corner = vertex(d + step);
+            if (std::find(parents.begin(), parents.end(), corner) == parents.end())
+              parents.push_back(corner);
+          }
+    }
+    out.corners_of.push_back(std::move(parents));
+  };
   int num_cells = 0;
   for (int cell = 0; cell < grid.size(); ++cell) {
     if (state[cell] == kEmpty) continue;
     ++num_cells;
-    const Eigen::Vector3i base = grid.Coordinates(cell);
-    for (int corner = 0; corner < 8; ++corner) {
-      const Eigen::Vector3i c = base + Eigen::Vector3i(corner & 1, (corner >> 1) & 1, corner >> 2);
-      int& vertex = vertex_of_corner[corner_index(c)];
-      if (vertex < 0) {
-        vertex = static_cast<int>(used_corners.size());
-        used_corners.push_back(c);
-      }
-    }
+    const Eigen::Vector3i base = 2 * grid.Coordinates(cell);
+    // The corners first, in the order x + 2y + 4z, then the pattern's centres: the
+    // Freudenthal split numbers its vertices as the corner lattice always has.
+    for (int corner = 0; corner < 8; ++corner)
+      number(base + 2 * Eigen::Vector3i(corner & 1, (corner >> 1) & 1, corner >> 2));
+    for (const CubeSplitTet& tet : pattern)
+      for (const Eigen::Vector3i& offset : tet) number(base + offset);
   }
-  TetMesh mesh;
-  mesh.rest.resize(3, used_corners.size());
-  for (size_t v = 0; v < used_corners.size(); ++v)
-    mesh.rest.col(v) = grid.origin + grid.h * used_corners[v].cast<double>();
-  mesh.tets.resize(4, 6 * num_cells);
+  TetMesh& mesh = out.mesh;
+  mesh.rest.resize(3, out.lattice.size());
+  for (size_t v = 0; v < out.lattice.size(); ++v)
+    mesh.rest.col(v) = grid.origin + 0.5 * grid.h * out.lattice[v].cast<double>();
+  mesh.tets.resize(4, static_cast<Eigen::Index>(pattern.size()) * num_cells);
   int t = 0;
   for (int cell = 0; cell < grid.size(); ++cell) {
     if (state[cell] == kEmpty) continue;
-    const Eigen::Vector3i base = grid.Coordinates(cell);
-    for (const auto& cube_tet : kCubeTets) {
-      for (int k = 0; k < 4; ++k) {
-        const int corner = cube_tet[k];
-        const Eigen::Vector3i c =
-            base + Eigen::Vector3i(corner & 1, (corner >> 1) & 1, corner >> 2);
-        mesh.tets(k, t) = vertex_of_corner[corner_index(c)];
-      }
+    const Eigen::Vector3i base = 2 * grid.Coordinates(cell);
+    for (const CubeSplitTet& tet : pattern) {
+      for (int k = 0; k < 4; ++k) mesh.tets(k, t) = vertex(base + tet[k]);
       ++t;
     }
   }
-  return mesh;
+  return out;
 }
 
 // The triangles whose bounding box meets each cell (clamped into the grid).
@@ -275,15 +310,17 @@ std::vector<std::vector<int>> BucketTriangles(const SurfaceMesh& surface, const 
   return buckets;
 }
 
-// Moves the boundary vertices of `mesh` (corners of the kept cells that touch a dropped or
-// outside cell) to their closest surface point when it lies within one cell h, then undoes
-// the moves of every tet left with less than a quarter of its grid volume (repeated until
-// none is), so no tet inverts or flattens. Cells are kept by the winding number at their
-// centre, so the surface lies within about half a cell of the staircase boundary and the
-// snapped boundary approximates it to O(h²) in volume.
+// Moves the boundary corners of the Freudenthal `tets` (corners of the kept cells that touch a
+// dropped or outside cell) to their closest surface point when it lies within one cell h,
+// then undoes the moves of every tet left with less than a quarter of its grid volume
+// (repeated until none is), so no tet inverts or flattens. Cells are kept by the winding
+// number at their centre, so the surface lies within about half a cell of the staircase
+// boundary and the snapped boundary approximates it to O(h²) in volume.
 void SnapBoundaryToSurface(const SurfaceMesh& surface, const Grid& grid,
-                           const std::vector<uint8_t>& state, TetMesh* mesh,
+                           const std::vector<uint8_t>& state, VoxelTets* tets,
                            VoxelTetrahedralizerReport* report) {
+  TetMesh* mesh = &tets->mesh;
+  CHECK_EQ(mesh->num_tets(), 6 * report->num_kept_cells) << "snapping works on six-tet cells";
   const auto kept = [&](const Eigen::Vector3i& c) {
     return (c.array() >= 0).all() && (c.array() < grid.n.array()).all() &&
            state[grid.Index(c.x(), c.y(), c.z())] != kEmpty;
@@ -294,7 +331,7 @@ void SnapBoundaryToSurface(const SurfaceMesh& surface, const Grid& grid,
   int num_boundary = 0;
   for (int v = 0; v < mesh->num_vertices(); ++v) {
     const Eigen::Vector3d x = grid_positions.col(v);
-    const Eigen::Vector3i corner = ((x - grid.origin) / grid.h).array().round().cast<int>();
+    const Eigen::Vector3i corner = tets->lattice[v] / 2;
     bool boundary = false;
     for (int c = 0; c < 8 && !boundary; ++c)
       boundary = !kept(corner - Eigen::Vector3i(c & 1, (c >> 1) & 1, c >> 2));
@@ -339,6 +376,52 @@ void SnapBoundaryToSurface(const SurfaceMesh& surface, const Grid& grid,
   }
   for (int v = 0; v < mesh->num_vertices(); ++v) report->num_snapped_vertices += moved[v];
   report->num_unsnapped_vertices = num_boundary - report->num_snapped_vertices;
+}
+
+// The centred split of the same cells on the (snapped) corners of the Freudenthal `six`:
+// every face and cell centre at the mean of its corners. Snapping decides on the six-tet
+// cells, so both splits have the same boundary; a centred tet left with less than an eighth
+// of its grid volume (a face bent by unequal corner moves) has its cell's corners put back on
+// the grid, and the centres placed again, until none is.
+VoxelTets SplitAroundCentres(const Grid& grid, const std::vector<uint8_t>& state,
+                             const VoxelTets& six, VoxelTetrahedralizerReport* report) {
+  VoxelTets out = BuildTets(grid, state, CubeSplit::kCentred);
+  TetMesh& mesh = out.mesh;
+  const Eigen::Matrix3Xd grid_positions = mesh.rest;
+  // Both builds number the corners in the same order (cells in order, corners first).
+  int next_corner = 0;
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+    if (out.corners_of[v].empty()) mesh.rest.col(v) = six.mesh.rest.col(next_corner++);
+  CHECK_EQ(next_corner, six.mesh.num_vertices());
+  const auto place_centres = [&] {
+    for (int v = 0; v < mesh.num_vertices(); ++v) {
+      const std::vector<int>& corners = out.corners_of[v];
+      if (corners.empty()) continue;
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (int c : corners) sum += mesh.rest.col(c);
+      mesh.rest.col(v) = sum / static_cast<double>(corners.size());
+    }
+  };
+  place_centres();
+  const double min_volume = 0.125 * grid.h * grid.h * grid.h / 24.0;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int t = 0; t < mesh.num_tets(); ++t) {
+      const auto x = [&](int k) -> Eigen::Vector3d { return mesh.rest.col(mesh.tets(k, t)); };
+      const double volume = (x(1) - x(0)).dot((x(2) - x(0)).cross(x(3) - x(0))) / 6.0;
+      if (volume >= min_volume) continue;
+      const int centre = mesh.tets(0, t);  // Every centred tet starts at its cell's centre.
+      for (int c : out.corners_of[centre]) {
+        if (mesh.rest.col(c) == grid_positions.col(c)) continue;
+        mesh.rest.col(c) = grid_positions.col(c);
+        --report->num_snapped_vertices;
+        ++report->num_unsnapped_vertices;
+        changed = true;
+      }
+    }
+    if (changed) place_centres();
+  }
+  return out;
 }
 
 }  // namespace
@@ -394,10 +477,20 @@ StatusOr<TetMesh> VoxelTetrahedralize(const SurfaceMesh& surface,
     r.num_winding_cells = MarkWindingCells(surface, grid, options.winding_threshold, &state);
   }
   MakeOnePiece(grid, options.connect_components, &state, &r);
-  TetMesh mesh = BuildTets(grid, state);
-  r.num_kept_cells = mesh.num_tets() / 6;
-  if (snap) SnapBoundaryToSurface(surface, grid, state, &mesh, &r);
-  return mesh;
+  r.num_kept_cells = static_cast<int>(
+      std::count_if(state.begin(), state.end(), [](uint8_t c) { return c != kEmpty; }));
+  const double tets_per_cell = static_cast<double>(CubeSplitTets(options.cell_split).size());
+  if (r.num_kept_cells * tets_per_cell > 6.0 * options.max_cells) {
+    return Status::Error(
+        "VoxelTetrahedralizerOptions: " + std::to_string(r.num_kept_cells) + " cells of " +
+        std::to_string(static_cast<int>(tets_per_cell)) + " tets each (" +
+        CubeSplitName(options.cell_split) + ") exceed the tets of max_cells = " +
+        std::to_string(options.max_cells) + " six-tet cells");
+  }
+  VoxelTets tets = BuildTets(grid, state, CubeSplit::kFreudenthal);
+  if (snap) SnapBoundaryToSurface(surface, grid, state, &tets, &r);
+  if (options.cell_split == CubeSplit::kCentred) tets = SplitAroundCentres(grid, state, tets, &r);
+  return std::move(tets.mesh);
 }
 
 }  // namespace deformplan

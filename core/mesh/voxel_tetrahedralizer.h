@@ -1,8 +1,8 @@
 // The robust tetrahedralization path: voxelize, keep the cells inside or on the surface,
-// split each into six conforming tetrahedra. Works for open, multi-part and
-// self-intersecting surfaces, which real assets often are. For a closed surface the body
-// matches the enclosed volume (issue 10): cells are kept by the winding number at their centre
-// alone and the boundary vertices are moved onto the surface.
+// split each into conforming tetrahedra (six, or 24 around the cell's and faces' centres).
+// Works for open, multi-part and self-intersecting surfaces, which real assets often are. For
+// a closed surface the body matches the enclosed volume (issue 10): cells are kept by the
+// winding number at their centre alone and the boundary vertices are moved onto the surface.
 #ifndef DEFORMPLAN_CORE_MESH_VOXEL_TETRAHEDRALIZER_H_
 #define DEFORMPLAN_CORE_MESH_VOXEL_TETRAHEDRALIZER_H_
 
@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "core/base/status.h"
+#include "core/mesh/cube_split.h"
 #include "core/mesh/surface_mesh.h"
 #include "core/mesh/tet_mesh.h"
 
@@ -37,6 +38,12 @@ struct VoxelTetrahedralizerOptions {
   // stiffness then all come from the snapped tets, so they stay consistent. Open surfaces
   // keep the surface cells and are not snapped (their winding number is not an inside test).
   bool snap_closed_surfaces = true;
+  // How each kept cell is cut (core/mesh/cube_split.h). kCentred gives 4× the tets and about
+  // 3.6× the vertices of kFreudenthal at the same grid, and is as much more accurate in bending
+  // as a grid with that many more vertices would be (a 20:1 beam with 3 cells across:
+  // +3.6% against Euler–Bernoulli instead of +11.7%; kFreudenthal with 5 cells, 3,636
+  // vertices, +3.9%): useful where the grid must stay coarse, e.g. for thin parts.
+  CubeSplit cell_split = CubeSplit::kFreudenthal;
   // Refuse grids larger than this many cells (peak memory is about 40 bytes per cell).
   int max_cells = 50'000'000;
 
@@ -55,9 +62,9 @@ struct VoxelTetrahedralizerReport {
   int num_components = 0;     // Face-connected pieces formed by those cells.
   int num_bridge_cells = 0;   // Cells added to join pieces (connect_components).
   int num_dropped_cells = 0;  // Cells of dropped pieces (!connect_components).
-  int num_kept_cells = 0;     // Cells turned into tetrahedra, six each.
-  int num_snapped_vertices = 0;   // Boundary vertices moved onto the surface.
-  int num_unsnapped_vertices = 0; // Boundary vertices left on the grid (no surface within a
+  int num_kept_cells = 0;     // Cells turned into tetrahedra (six or 24 each).
+  int num_snapped_vertices = 0;   // Boundary corners moved onto the surface.
+  int num_unsnapped_vertices = 0; // Boundary corners left on the grid (no surface within a
                                   // cell, or their move would have flattened a tet).
 };
 
@@ -65,9 +72,10 @@ struct VoxelTetrahedralizerReport {
 // the surface passes through it or its center is inside by the winding number, so the kept
 // cells contain the whole surface and the enclosed volume (closed surfaces with
 // snap_closed_surfaces: by the winding number alone, then snapped, see above); pieces are then joined or dropped
-// so the result is one face-connected mesh. Cells become six tets of the Freudenthal split
-// (kCubeTets), conforming across cells; grid corners no tet uses are removed. Errors for an
-// invalid surface or options, a flat bounding box, or a grid above max_cells.
+// so the result is one face-connected mesh. Cells become the tets of options.cell_split,
+// conforming across cells; lattice points no tet uses are left out. Errors for an invalid
+// surface or options, a flat bounding box, a grid above max_cells, or more tets than
+// max_cells six-tet cells would have.
 StatusOr<TetMesh> VoxelTetrahedralize(const SurfaceMesh& surface,
                                       const VoxelTetrahedralizerOptions& options,
                                       VoxelTetrahedralizerReport* report = nullptr);

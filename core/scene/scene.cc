@@ -163,6 +163,8 @@ class SceneBuilder {
                                           ? TetrahedralizationMethod::kTetGen
                                           : TetrahedralizationMethod::kVoxel;
     body->tetrahedralization.resolution = t["resolution"].get<int>();
+    // The schema's enum check admits only the names CubeSplitFromName knows.
+    body->tetrahedralization.cell_split = *CubeSplitFromName(t["cell_split"].get<std::string>());
     body->tetrahedralization.tetgen_quality = t["tetgen_quality"].get<double>();
     body->tetrahedralization.tetgen_max_volume = t["tetgen_max_volume"].get<double>();
     const Json& m = b["material"];
@@ -358,6 +360,7 @@ Json BodyJson(const BodySettings& b) {
           {"tetrahedralization",
            {{"method", MethodName(b.tetrahedralization.method)},
             {"resolution", b.tetrahedralization.resolution},
+            {"cell_split", CubeSplitName(b.tetrahedralization.cell_split)},
             {"tetgen_quality", b.tetrahedralization.tetgen_quality},
             {"tetgen_max_volume", b.tetrahedralization.tetgen_max_volume}}},
           {"material",

@@ -13,6 +13,7 @@
 #include "core/world/contact_set.h"
 #include "core/world/environment.h"
 #include "core/fem/fem.h"
+#include "core/mesh/cube_split.h"
 #include "core/base/status.h"
 
 namespace deformplan {
@@ -25,6 +26,7 @@ enum class TetrahedralizationMethod {
 struct TetrahedralizationSettings {
   TetrahedralizationMethod method;
   int resolution;             // Voxel cells along the longest bounding-box side, [2, 256].
+  CubeSplit cell_split;       // How the voxel path cuts each cell into tets.
   double tetgen_quality;   // TetGen radius-edge bound (q switch), (1, 10].
   double tetgen_max_volume;  // TetGen max tet volume (a switch), m³; 0 = unbounded.
 };

@@ -23,6 +23,10 @@ std::vector<SchemaEntry> BodySchema() {
      "closed manifold."},
     {"body.tetrahedralization.resolution", T::kInteger, "16", Closed(2, 256), nullptr, "",
      "Voxel cells along the longest bounding-box side."},
+    {"body.tetrahedralization.cell_split", T::kString, "\"freudenthal6\"", Any(),
+     "freudenthal6|centred24", "",
+     "Voxel path: six tets per cell, or 24 around the cell's and faces' centres (4x the tets "
+     "on the same grid, less stiff in bending where a part is few cells thick)."},
     {"body.tetrahedralization.tetgen_quality", T::kNumber, "1.414", OpenClosed(1, 10), nullptr,
      "", "TetGen radius-edge ratio bound (its q switch)."},
     {"body.tetrahedralization.tetgen_max_volume", T::kNumber, "0", Closed(0, 1e12), nullptr, "m^3",

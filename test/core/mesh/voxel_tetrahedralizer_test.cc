@@ -109,6 +109,28 @@ TEST(VoxelTetrahedralizer, ElementsAreCongruentPositiveFreudenthalTets) {
   EXPECT_EQ(used.sum(), v.mesh.num_vertices());
 }
 
+// The centred split: 24 tets of h³ / 24 per kept cell, each cell adding its centre and its
+// faces' centres (shared with the neighbour), so a box of n³ cells has (n+1)³ corners,
+// 3 n² (n+1) face centres and n³ cell centres; the same cells and volume as six tets each.
+TEST(VoxelTetrahedralizer, CentredSplitCutsTheSameCellsInto24EqualTets) {
+  VoxelTetrahedralizerOptions options = Resolution(4);
+  const SurfaceMesh box = MakeBoxSurface({0, 0, 0}, {1, 1, 1});
+  const Voxelized six = Voxelize(box, options);
+  options.cell_split = CubeSplit::kCentred;
+  const Voxelized centred = Voxelize(box, options);
+  const double h = centred.report.voxel_size;
+  EXPECT_EQ(centred.report.num_kept_cells, six.report.num_kept_cells);
+  EXPECT_EQ(centred.mesh.num_tets(), 24 * centred.report.num_kept_cells);
+  EXPECT_NEAR(centred.stats.min_volume, h * h * h / 24, 1e-15);
+  EXPECT_NEAR(centred.stats.max_volume, h * h * h / 24, 1e-15);
+  EXPECT_NEAR(centred.volume, six.volume, 1e-12 * six.volume);
+  const Eigen::Vector3i n = centred.report.cells;  // Every cell of the grid is kept here.
+  ASSERT_EQ(centred.report.num_kept_cells, n.prod());
+  const int face_centres = (n.x() + 1) * n.y() * n.z() + n.x() * (n.y() + 1) * n.z() +
+                           n.x() * n.y() * (n.z() + 1);
+  EXPECT_EQ(centred.mesh.num_vertices(), six.mesh.num_vertices() + face_centres + n.prod());
+}
+
 // From inside the open box the missing face subtends less than a hemisphere (w > 1/2), from
 // outside it less too (w < 1/2), so the open box fills like the closed one.
 TEST(VoxelTetrahedralizer, OpenBoxFillsWithinTheClosedBoxBound) {
@@ -202,6 +224,12 @@ TEST(VoxelTetrahedralizer, SnappedBoxHasTheEnclosedVolume) {
     EXPECT_GT(v.report.num_snapped_vertices, 0);
     EXPECT_EQ(v.report.num_surface_cells, 0);
   }
+  // The centred split snaps its boundary face centres too: the same volume bound.
+  VoxelTetrahedralizerOptions options = Resolution(10, true);
+  options.cell_split = CubeSplit::kCentred;
+  const Voxelized centred = Voxelize(MakeBoxSurface(lo, lo + size), options);
+  EXPECT_NEAR(centred.volume, size.prod(), 0.02 * size.prod());
+  EXPECT_GT(centred.stats.min_volume, 0);
 }
 
 // Snapped multi-part bodies: the thin leg keeps its surface cells (no winding cell near
