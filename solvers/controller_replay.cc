@@ -57,7 +57,8 @@ SimulationCoupling SimulationCouplingFor(const PlanProblem& plan) {
 
 StatusOr<ControllerReplay> ReplayController(const PlanProblem& plan,
                                             const Eigen::VectorXd& dmp_parameters, int num_steps,
-                                            const Trajectory* planned) {
+                                            const Trajectory* planned,
+                                            const ForwardSimulationOptions* options) {
   if (planned != nullptr)
     if (Status shape = CheckTrajectoryShape(plan, *planned); !shape.ok()) return shape;
   const Dmp dmp(plan.dmp);
@@ -71,7 +72,8 @@ StatusOr<ControllerReplay> ReplayController(const PlanProblem& plan,
   if (!empty.ok()) return empty.status();
   const Environment& world = plan.environment ? *plan.environment : empty.value();
   StatusOr<ForwardSimulator> simulator = ForwardSimulator::Create(
-      *plan.model, world, SimulationOptionsFor(plan), SimulationCouplingFor(plan));
+      *plan.model, world, options ? *options : SimulationOptionsFor(plan),
+      SimulationCouplingFor(plan));
   if (!simulator.ok()) return simulator.status();
   StatusOr<ForwardSimulationResult> run = simulator.value().Run(
       plan.initial, plan.initial, MakeDmpController(dmp, dmp_parameters), num_steps);

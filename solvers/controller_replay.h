@@ -50,11 +50,13 @@ struct ControllerReplay {
 // Simulates `num_steps` steps of h = plan.time_step from p_0 at rest with q(t_i) =
 // D(t_i; dmp_parameters) (a periodic DMP may run past the plan's horizon; a non-periodic one
 // past t_end keeps its decayed output), with the world of SimulationCouplingFor(plan).
-// `planned` (n × (T + 1)) may be null. Fails on wrong sizes; the numerical outcome of each
-// step is a status of `simulation`.
+// `planned` (n × (T + 1)) may be null; `options` null = SimulationOptionsFor(plan). Fails on
+// wrong sizes or invalid options; the numerical outcome of each step is a status of
+// `simulation`.
 StatusOr<ControllerReplay> ReplayController(const PlanProblem& plan,
                                             const Eigen::VectorXd& dmp_parameters, int num_steps,
-                                            const Trajectory* planned);
+                                            const Trajectory* planned,
+                                            const ForwardSimulationOptions* options = nullptr);
 
 }  // namespace deformplan
 

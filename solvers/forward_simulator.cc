@@ -109,6 +109,10 @@ bool ForwardSimulationOptions::IsValid(std::string* why) const {
     return fail("contact_regularization", contact_regularization, "in [0, 1e-3]");
   if (max_shift_iterations < 1) return fail("max_shift_iterations", max_shift_iterations, ">= 1");
   if (shift_memory < 1) return fail("shift_memory", shift_memory, ">= 1");
+  if (contact_dual_iterations < 0)
+    return fail("contact_dual_iterations", contact_dual_iterations, ">= 0");
+  if (!(contact_dual_tolerance > 0 && contact_dual_tolerance <= 1))
+    return fail("contact_dual_tolerance", contact_dual_tolerance, "in (0, 1]");
   std::string qcqp_why;
   if (!qcqp.IsValid(&qcqp_why)) {
     if (why) *why = "ForwardSimulationOptions.qcqp: " + qcqp_why;
@@ -145,10 +149,11 @@ std::map<std::string, int> ForwardSimulationResult::StatusCounts() const {
 }
 
 std::string ForwardSimulationResult::BriefReport() const {
-  double iterations = 0, solves = 0, max_seconds = 0;
+  double iterations = 0, solves = 0, qcqp_solves = 0, max_seconds = 0;
   for (const SimulationStep& s : steps) {
     iterations += s.newton_iterations;
     solves += s.contact_solves;
+    qcqp_solves += s.qcqp_solves;
     max_seconds = std::max(max_seconds, s.seconds);
   }
   const double num_steps = std::max<double>(1.0, static_cast<double>(steps.size()));
@@ -160,7 +165,7 @@ std::string ForwardSimulationResult::BriefReport() const {
     first = false;
   }
   out << "), " << iterations / num_steps << " Newton iterations and " << solves / num_steps
-      << " contact solves per step, wall time " << 1e3 * seconds / num_steps << " ms/step mean, "
+      << " contact solves per step (" << qcqp_solves / num_steps << " by the QCQP), wall time " << 1e3 * seconds / num_steps << " ms/step mean, "
       << 1e3 * max_seconds << " ms max";
   return out.str();
 }
@@ -221,6 +226,8 @@ ForwardSimulator::ForwardSimulator(const ReducedModel& model, const Environment&
   contact_model_.regularization = options.contact_regularization;
   contact_model_.max_shift_iterations = options.max_shift_iterations;
   contact_model_.shift_memory = options.shift_memory;
+  contact_model_.dual_iterations = options.contact_dual_iterations;
+  contact_model_.dual_tolerance = options.contact_dual_tolerance;
   contact_model_.qcqp = options.qcqp;
   external_forces_.push_back(coupling_.external_force);
   for (int level = 1; level <= options.max_halvings && coupling_.external_force; ++level) {
@@ -288,6 +295,7 @@ ForwardSimulator::Motion ForwardSimulator::Advance(const Motion& motion,
   Attempt attempt = Solve(motion, control, force_scale, level);
   step->newton_iterations += attempt.iterations;
   step->contact_solves += attempt.contacts.solves;
+  step->qcqp_solves += attempt.contacts.qcqp_solves;
   if (!attempt.finite) {
     step->status = StepStatus::kDiverged;
     return motion;

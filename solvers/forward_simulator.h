@@ -63,6 +63,17 @@ struct ForwardSimulationOptions {
   // each (max_shift_iterations = 1 is the plain shift lagged by one Newton iteration).
   int max_shift_iterations = 12;
   int shift_memory = 6;
+  // When > 0, each of those contact problems is first solved in its dual on the step's free
+  // coordinates (solvers/contact_dual_newton.h: semismooth Newton, one |free| × |free|
+  // factorization per iteration), at most this many Newton steps; ≥ 0. 0 (the default) =
+  // always the interior-point QCQP: on the letter T the dual path was slower (a third of its
+  // solves fell back) and, at 30 steps, its fallbacks changed the trajectory (README,
+  // "deformplan_simulate"). Without compliance (contact_regularization 0) the QCQP is used.
+  int contact_dual_iterations = 0;
+  // A dual solve is accepted when its stationarity residual as a generalized force is at
+  // most this × contact_tolerance × F; otherwise the QCQP takes that and the rest of the
+  // contact solve's problems (the fallback). In (0, 1].
+  double contact_dual_tolerance = 1e-2;
   QcqpSettings qcqp;  // The per-iteration friction-cone QCQP.
 
   // False, naming the field and value in *why, if a field is out of range.
@@ -94,7 +105,8 @@ struct SimulationStep {
   StepStatus status = StepStatus::kDiverged;
   int halvings = 0;           // The step ran as 2^halvings substeps.
   int newton_iterations = 0;  // Over all attempts and substeps.
-  int contact_solves = 0;     // QCQPs over all attempts and substeps.
+  int contact_solves = 0;     // Contact problems over all attempts and substeps (dual or QCQP).
+  int qcqp_solves = 0;        // Of them by the interior-point QCQP.
   std::vector<int> contacts;  // K contact vertices of the (last sub)step.
   Eigen::Matrix3Xd forces;    // 3 × K world-frame contact forces, N.
   double residual = 0;        // |g|∞ / F at the end of the (last sub)step.

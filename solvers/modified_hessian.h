@@ -42,6 +42,12 @@ class ModifiedHessian {
   typename Rhs::PlainObject HalfSolve(const Eigen::MatrixBase<Rhs>& b) const {
     return llt_.matrixL().solve(b);
   }
+  // L b, so that |L r| measures in the units of H̃'s right-hand side a residual r taken in
+  // U's coordinates (the contact solve's dual, solvers/contact_dual_newton.h).
+  template <typename Rhs>
+  typename Rhs::PlainObject HalfMultiply(const Eigen::MatrixBase<Rhs>& b) const {
+    return llt_.matrixL() * b;
+  }
   // False when H̃ = S (S was positive definite).
   bool modified() const { return modified_; }
 

@@ -10,11 +10,12 @@ nlohmann::ordered_json ReplaySummary(const ControllerReplay& replay, double time
                                      bool has_environment) {
   const ForwardSimulationResult& simulation = replay.simulation;
   const int steps = static_cast<int>(replay.frames.cols()) - 1;
-  double iterations = 0, solves = 0;
+  double iterations = 0, solves = 0, qcqp_solves = 0;
   int halvings = 0;
   for (const SimulationStep& step : simulation.steps) {
     iterations += step.newton_iterations;
     solves += step.contact_solves;
+    qcqp_solves += step.qcqp_solves;
     halvings = std::max(halvings, step.halvings);
   }
   const double per_step = 1.0 / std::max(1, static_cast<int>(simulation.steps.size()));
@@ -25,6 +26,7 @@ nlohmann::ordered_json ReplaySummary(const ControllerReplay& replay, double time
   json["statuses"] = simulation.StatusCounts();
   json["newton_iterations_per_step"] = iterations * per_step;
   json["contact_solves_per_step"] = solves * per_step;
+  json["qcqp_solves_per_step"] = qcqp_solves * per_step;
   json["max_halvings"] = halvings;
   json["wall_seconds"] = simulation.seconds;
   json["cpu_seconds"] = simulation.cpu_seconds;

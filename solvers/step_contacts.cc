@@ -8,6 +8,7 @@
 #include <glog/logging.h>
 
 #include "solvers/anderson_acceleration.h"
+#include "solvers/contact_dual_newton.h"
 #include "solvers/qcqp_problem.h"
 
 namespace deformplan {
@@ -83,8 +84,15 @@ QcqpStatus SolveStepContacts(const ContactModel& world, const Eigen::VectorXd& p
   };
   // A ~ h²/M is tiny in SI units, while the QCQP's tolerances are relative to max(1, ·):
   // dividing the objective by A's mean diagonal (same minimizer) makes them bite on y.
-  Eigen::MatrixXd scaled_delassus = u * u.transpose() / mean_diagonal;
-  scaled_delassus.diagonal().array() += world.regularization;
+  // Formed once, when the QCQP first needs it (the dual works on U).
+  std::optional<Eigen::MatrixXd> delassus_cache;
+  const auto scaled_delassus = [&]() -> const Eigen::MatrixXd& {
+    if (!delassus_cache) {
+      delassus_cache = u * u.transpose() / mean_diagonal;
+      delassus_cache->diagonal().array() += world.regularization;
+    }
+    return *delassus_cache;
+  };
   const Eigen::Map<const Eigen::VectorXd> f_bar(state->held.forces.data(), 3 * k);
   // B H̃⁻¹ g = U L⁻¹ g.
   const Eigen::VectorXd offset =
@@ -99,36 +107,72 @@ QcqpStatus SolveStepContacts(const ContactModel& world, const Eigen::VectorXd& p
   Eigen::VectorXd shift(k);
   for (int j = 0; j < k; ++j) shift[j] = world.friction * state->slip[j].norm();
   AndersonAcceleration anderson(world.shift_memory);
-  std::optional<QcqpResult> last;  // The last solved QCQP.
+  std::optional<Eigen::VectorXd> last;  // The last solve's forces.
   Eigen::VectorXd next_shift(k);
+
+  // The same scaled problem in its dual (solvers/contact_dual_newton.h): Ã = Ũ Ũᵀ + ε I
+  // with Ũ = U / √d, ε = the regularization. Its stationarity residual x + Ũᵀf is the
+  // generalized force error (Bᵀ = L Uᵀ) L √d (x + Ũᵀf), measured with W = √d L.
+  bool use_dual = world.dual_iterations > 0 && world.regularization > 0;
+  ContactDualProblem dual;
+  Eigen::MatrixXd residual_weight;
+  ContactDualPoint dual_point;
+  if (use_dual) {
+    const double root = std::sqrt(mean_diagonal);
+    dual.factor = u / root;
+    dual.normals = normals;
+    dual.friction = world.friction;
+    dual.compliance = world.regularization;
+    residual_weight = root * hessian.HalfMultiply(Eigen::MatrixXd::Identity(nf, nf));
+    // Exact stationarity for the held forces. (Least squares for U x − c ≈ ε f̄ instead,
+    // tried: more solves failed, 295 against 67 on the letter T.)
+    dual_point = (-dual.factor.transpose() * f_bar).cast<long double>();
+  }
   for (int iteration = 0; iteration < world.max_shift_iterations; ++iteration) {
     Eigen::VectorXd shifted = offset;
     for (int j = 0; j < k; ++j) shifted.segment<3>(3 * j) += shift[j] * normals.col(j);
-    StatusOr<QcqpProblem> problem =
-        QcqpProblem::Create(QcqpHessian::Dense(scaled_delassus), shifted / mean_diagonal,
-                            normals, Eigen::VectorXd::Constant(k, world.friction));
-    CHECK(problem.ok()) << problem.status().message();
-    StatusOr<QcqpResult> solved = SolveQcqp(
-        problem.value(), world.qcqp, state->warm_start ? &*state->warm_start : nullptr);
-    CHECK(solved.ok()) << solved.status().message();
-    ++state->solves;
-    if (solved.value().status != QcqpStatus::kSolved) {
-      if (!last) return solved.value().status;
-      break;  // Keep the last solved shift; the Newton iterations go on from there.
+    std::optional<Eigen::VectorXd> forces;
+    if (use_dual) {
+      dual.offset = shifted / mean_diagonal;
+      ContactDualResult solved =
+          SolveContactDual(dual, dual_point, residual_weight,
+                           world.dual_tolerance * force_tolerance, world.dual_iterations);
+      if (solved.converged) {
+        ++state->solves;
+        dual_point = std::move(solved.dual);
+        forces = std::move(solved.forces);
+      } else {
+        use_dual = false;  // The QCQP takes this and the remaining solves.
+      }
     }
-    const double moved =
-        last ? (b.transpose() * (solved.value().forces - last->forces)).lpNorm<Eigen::Infinity>()
-             : std::numeric_limits<double>::infinity();
-    state->warm_start = QcqpWarmStart::FromResult(solved.value());
-    last = std::move(solved).value();
+    if (!forces) {
+      StatusOr<QcqpProblem> problem =
+          QcqpProblem::Create(QcqpHessian::Dense(scaled_delassus()), shifted / mean_diagonal,
+                              normals, Eigen::VectorXd::Constant(k, world.friction));
+      CHECK(problem.ok()) << problem.status().message();
+      StatusOr<QcqpResult> solved = SolveQcqp(
+          problem.value(), world.qcqp, state->warm_start ? &*state->warm_start : nullptr);
+      CHECK(solved.ok()) << solved.status().message();
+      ++state->solves;
+      ++state->qcqp_solves;
+      if (solved.value().status != QcqpStatus::kSolved) {
+        if (!last) return solved.value().status;
+        break;  // Keep the last solved shift; the Newton iterations go on from there.
+      }
+      state->warm_start = QcqpWarmStart::FromResult(solved.value());
+      forces = std::move(solved.value().forces);
+    }
+    const double moved = last ? (b.transpose() * (*forces - *last)).lpNorm<Eigen::Infinity>()
+                              : std::numeric_limits<double>::infinity();
+    last = std::move(forces);
     if (moved <= force_tolerance) break;
-    const Eigen::VectorXd y = delassus_times(last->forces) + offset;
+    const Eigen::VectorXd y = delassus_times(*last) + offset;
     for (int j = 0; j < k; ++j)
       next_shift[j] = world.friction * Tangential(y.segment<3>(3 * j), normals.col(j)).norm();
     shift = anderson.Next(shift, next_shift).cwiseMax(0.0);  // A shift is a length, ≥ 0.
   }
 
-  const Eigen::VectorXd& f = last->forces;
+  const Eigen::VectorXd& f = *last;
   *force_change = b.transpose() * (f - f_bar);
   const Eigen::VectorXd y = delassus_times(f) + offset;
   for (int j = 0; j < k; ++j) state->slip[j] = Tangential(y.segment<3>(3 * j), normals.col(j));

@@ -32,6 +32,14 @@ struct ContactModel {
   // lagged shift), and the Anderson memory that accelerates it (≥ 1).
   int max_shift_iterations = 1;
   int shift_memory = 1;
+  // Newton steps of the contact problem's dual (solvers/contact_dual_newton.h) per solve;
+  // 0 = always the interior-point QCQP. A dual solve that does not meet its tolerance, or a
+  // problem without compliance (regularization 0), falls back to the QCQP for the rest of
+  // the contact solve.
+  int dual_iterations = 0;
+  // A dual solve is accepted when its stationarity residual, as a generalized force
+  // L (x + Uᵀf) (N), is at most this × the contact solve's force_tolerance.
+  double dual_tolerance = 1;
   QcqpSettings qcqp;
 };
 
@@ -40,8 +48,10 @@ struct StepContactState {
   HeldForces held;                   // Contact vertices and their forces f (3 × K).
   Eigen::Matrix3Xd start_positions;  // 3 × K: the contact vertices at p_i, the slip's origin.
   std::vector<Eigen::Vector3d> slip;  // K: the last predicted tangential motions y_t.
-  std::optional<QcqpWarmStart> warm_start;
-  int solves = 0;                    // QCQPs solved so far in the step.
+  std::optional<QcqpWarmStart> warm_start;  // The last interior-point solve's.
+  int solves = 0;       // Contact problems solved so far in the step (dual or QCQP; a
+                        // failed dual attempt is not counted).
+  int qcqp_solves = 0;  // Of them by the interior-point QCQP.
 };
 
 // The contact set at p: the current contacts (a step's set only grows, so the iteration

@@ -34,6 +34,9 @@ DEFINE_double(duration, 0,
 DEFINE_string(plan, "",
               "The plan's trajectory.csv: summary.json then compares the replay with it (centre "
               "of mass gap per frame, its maximum, the travel ratio).");
+DEFINE_int32(contact_dual_iterations, 0,
+             "Newton steps of the contact problem's dual before the interior-point QCQP takes "
+             "over (solvers/contact_dual_newton.h); 0: the QCQP alone (default).");
 
 namespace deformplan {
 namespace {
@@ -81,8 +84,10 @@ int Run() {
     planned = std::move(frames).value();
   }
 
-  StatusOr<ControllerReplay> replay = ReplayController(plan, parameters.value(), steps.value(),
-                                                       planned ? &*planned : nullptr);
+  ForwardSimulationOptions options = SimulationOptionsFor(plan);
+  options.contact_dual_iterations = FLAGS_contact_dual_iterations;
+  StatusOr<ControllerReplay> replay = ReplayController(
+      plan, parameters.value(), steps.value(), planned ? &*planned : nullptr, &options);
   if (!replay.ok()) return Fail(replay.status().message());
   nlohmann::ordered_json summary;
   summary["scene"] = FLAGS_scene;

@@ -83,10 +83,11 @@ StatusOr<BenchCase> TimeReplay(const ReplayBenchOptions& options, const ReplayIn
     last = std::move(replay).value();
   }
   const ForwardSimulationResult& simulation = last->simulation;
-  double newton = 0, solves = 0, converged = 0;
+  double newton = 0, solves = 0, qcqp_solves = 0, converged = 0;
   for (const SimulationStep& step : simulation.steps) {
     newton += step.newton_iterations;
     solves += step.contact_solves;
+    qcqp_solves += step.qcqp_solves;
     converged += step.status == StepStatus::kConverged ||
                  step.status == StepStatus::kConvergedWithSubsteps;
   }
@@ -107,7 +108,8 @@ StatusOr<BenchCase> TimeReplay(const ReplayBenchOptions& options, const ReplayIn
                      {"cpu_seconds", Median(cpu)},
                      {"steps_per_second", completed / variant.median_seconds},
                      {"newton_iterations_per_step", newton / per_step},
-                     {"contact_solves_per_step", solves / per_step}};
+                     {"contact_solves_per_step", solves / per_step},
+                     {"qcqp_solves_per_step", qcqp_solves / per_step}};
   c.variants.push_back(variant);
   const auto goal = kRealTimeGoals.find(input.stem);
   c.ratios.push_back({"real-time factor (simulated / wall s)",
