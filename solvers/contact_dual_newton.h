@@ -59,6 +59,16 @@ ContactDualResult SolveContactDual(const ContactDualProblem& problem,
                                    const Eigen::MatrixXd& residual_weight, double tolerance,
                                    int max_iterations);
 
+// The same from a start far from the solution: φ's curvature jumps by 1/ε where a contact
+// changes mode, so from afar Newton's generalized Hessian does not describe φ and the
+// iteration crawls (measured on random problems at ε = 1e-9: none within 100 steps). This
+// follows the solutions of ε_0, ε_0 / ratio, … down to ε, each started at the last.
+ContactDualResult SolveContactDualByContinuation(const ContactDualProblem& problem,
+                                                 const ContactDualPoint& start,
+                                                 const Eigen::MatrixXd& residual_weight,
+                                                 double tolerance, int max_iterations,
+                                                 double first_compliance, double ratio);
+
 }  // namespace deformplan
 
 #endif  // DEFORMPLAN_SOLVERS_CONTACT_DUAL_NEWTON_H_

@@ -14,6 +14,12 @@
 namespace deformplan {
 namespace {
 
+// The dual's continuation (SolveContactDualByContinuation) for a contact solve's first
+// problem: from this compliance (relative to the Delassus matrix's mean diagonal, like the
+// regularization) down by this ratio per level.
+constexpr double kFirstCompliance = 1e-3;
+constexpr double kComplianceRatio = 10;
+
 // Π_t x = x − n nᵀ x.
 Eigen::Vector3d Tangential(const Eigen::Vector3d& x, const Eigen::Vector3d& n) {
   return x - n * n.dot(x);
@@ -134,9 +140,17 @@ QcqpStatus SolveStepContacts(const ContactModel& world, const Eigen::VectorXd& p
     std::optional<Eigen::VectorXd> forces;
     if (use_dual) {
       dual.offset = shifted / mean_diagonal;
+      // The first solve starts from −Ũᵀf̄, far from its solution in the cones' arguments
+      // (they are ~ε f̄ there): it follows the compliance down from kFirstCompliance. The
+      // next ones start at the last shift's solution, where Newton converges directly.
       ContactDualResult solved =
-          SolveContactDual(dual, dual_point, residual_weight,
-                           world.dual_tolerance * force_tolerance, world.dual_iterations);
+          iteration == 0
+              ? SolveContactDualByContinuation(dual, dual_point, residual_weight,
+                                               world.dual_tolerance * force_tolerance,
+                                               world.dual_iterations, kFirstCompliance,
+                                               kComplianceRatio)
+              : SolveContactDual(dual, dual_point, residual_weight,
+                                 world.dual_tolerance * force_tolerance, world.dual_iterations);
       if (solved.converged) {
         ++state->solves;
         dual_point = std::move(solved.dual);
