@@ -46,14 +46,15 @@ struct ContactDualResult {
   int iterations = 0;      // Newton steps taken.
 };
 
-// Semismooth Newton on φ from `start` (m), with an Armijo line search (φ is convex with a
-// Lipschitz gradient, so it descends from any start; near the solution, once the contacts'
-// modes (separated, sticking, sliding) are settled, φ is piecewise quadratic on the
-// sticking and separated set and Newton's full step is taken). Each iteration is one m × m
-// Cholesky factorization and O(K m²) to form the matrix. Converged when
-// |W ∇φ(x)|∞ ≤ tolerance for the m × m `residual_weight` W (the caller maps ∇φ to its own
-// units); not converged after max_iterations steps or when the line search stalls. x and
-// U x − c are carried in extended precision, so f keeps about 1e-19 / ε relative digits.
+// Semismooth Newton on φ from `start` (m) with an exact line search (φ is convex and C¹, so
+// the root of the nondecreasing φ′ along a Newton direction exists and is found by
+// bisection at O(K) per trial; a backtracking line search was cut to ~ε of the step
+// whenever the step crossed a contact's change of mode). Near the solution, once the
+// contacts' modes (separated, sticking, sliding) are settled, Newton's full step is taken.
+// Each iteration is one m × m Cholesky factorization and O(K m²) to form the matrix.
+// Converged when |W ∇φ(x)|∞ ≤ tolerance for the m × m `residual_weight` W (the caller maps
+// ∇φ to its own units); not converged after max_iterations steps. x and U x − c are carried
+// in extended precision, so f keeps about 1e-19 / ε relative digits.
 ContactDualResult SolveContactDual(const ContactDualProblem& problem,
                                    const ContactDualPoint& start,
                                    const Eigen::MatrixXd& residual_weight, double tolerance,
@@ -61,8 +62,9 @@ ContactDualResult SolveContactDual(const ContactDualProblem& problem,
 
 // The same from a start far from the solution: φ's curvature jumps by 1/ε where a contact
 // changes mode, so from afar Newton's generalized Hessian does not describe φ and the
-// iteration crawls (measured on random problems at ε = 1e-9: none within 100 steps). This
-// follows the solutions of ε_0, ε_0 / ratio, … down to ε, each started at the last.
+// iteration crawls. This follows the solutions for the compliances ε_0 = first_compliance,
+// ε_0 / ratio, … down to ε (ratio > 1), each started at the last and given max_iterations
+// steps; the result is the last level's, with the steps of all levels counted.
 ContactDualResult SolveContactDualByContinuation(const ContactDualProblem& problem,
                                                  const ContactDualPoint& start,
                                                  const Eigen::MatrixXd& residual_weight,

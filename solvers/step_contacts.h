@@ -71,11 +71,15 @@ void GrowContacts(const ContactModel& world, const Eigen::VectorXd& p,
 //   min ½ fᵀ A f + (b + μ |y_t| n)ᵀ f  over the friction cones
 // has as KKT conditions y + μ|y_t| n ∈ K*, f ∈ K, f ⊥ (y + μ|y_t| n) (De Saxcé): with the
 // shift μ|y_t| held from a previous solve, its fixed point is Coulomb friction with no
-// penetration. The shift is iterated on this linearization (Anderson-accelerated, starting
-// from the last Newton iteration's slip) until a solve moves Bᵀ f by at most
-// `force_tolerance` (N) or max_shift_iterations solves are spent. On kSolved it replaces the
+// penetration. With world.dual_iterations > 0 each such problem is first solved in its dual
+// (solvers/contact_dual_newton.h, |free| unknowns: the first from −Uᵀf̄ by continuation in
+// the compliance, the next from the last dual point) while that meets world.dual_tolerance,
+// else by the interior-point QCQP (warm-started from its last solve). The shift is iterated
+// on this linearization (Anderson-accelerated, starting from the last Newton iteration's
+// slip) until a solve moves Bᵀ f by at most `force_tolerance` (N) or max_shift_iterations
+// solves are spent. On kSolved it replaces the
 // forces, slips and warm start of `state` and sets *force_change = Bᵀ (f − f̄) (|free|);
-// if the first QCQP fails it leaves `state` and returns the status.
+// if the first problem's QCQP fails it leaves `state` and returns the status.
 QcqpStatus SolveStepContacts(const ContactModel& world, const Eigen::VectorXd& p_bar,
                              const std::vector<int>& free,
                              const Eigen::VectorXd& gradient, const ModifiedHessian& hessian,
