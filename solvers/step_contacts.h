@@ -32,6 +32,14 @@ struct ContactModel {
   // lagged shift), and the Anderson memory that accelerates it (≥ 1).
   int max_shift_iterations = 1;
   int shift_memory = 1;
+  // Newton steps of the contact problem's dual (solvers/contact_dual_newton.h) per solve;
+  // 0 = always the interior-point QCQP. A dual solve that does not meet its tolerance, or a
+  // problem without compliance (regularization 0), falls back to the QCQP for the rest of
+  // the contact solve.
+  int dual_iterations = 0;
+  // A dual solve is accepted when its stationarity residual, as a generalized force
+  // L (x + Uᵀf) (N), is at most this × the contact solve's force_tolerance.
+  double dual_tolerance = 1;
   QcqpSettings qcqp;
 };
 
@@ -40,8 +48,10 @@ struct StepContactState {
   HeldForces held;                   // Contact vertices and their forces f (3 × K).
   Eigen::Matrix3Xd start_positions;  // 3 × K: the contact vertices at p_i, the slip's origin.
   std::vector<Eigen::Vector3d> slip;  // K: the last predicted tangential motions y_t.
-  std::optional<QcqpWarmStart> warm_start;
-  int solves = 0;                    // QCQPs solved so far in the step.
+  std::optional<QcqpWarmStart> warm_start;  // The last interior-point solve's.
+  int solves = 0;       // Contact problems solved so far in the step (dual or QCQP; a
+                        // failed dual attempt is not counted).
+  int qcqp_solves = 0;  // Of them by the interior-point QCQP.
 };
 
 // The contact set at p: the current contacts (a step's set only grows, so the iteration
@@ -61,11 +71,15 @@ void GrowContacts(const ContactModel& world, const Eigen::VectorXd& p,
 //   min ½ fᵀ A f + (b + μ |y_t| n)ᵀ f  over the friction cones
 // has as KKT conditions y + μ|y_t| n ∈ K*, f ∈ K, f ⊥ (y + μ|y_t| n) (De Saxcé): with the
 // shift μ|y_t| held from a previous solve, its fixed point is Coulomb friction with no
-// penetration. The shift is iterated on this linearization (Anderson-accelerated, starting
-// from the last Newton iteration's slip) until a solve moves Bᵀ f by at most
-// `force_tolerance` (N) or max_shift_iterations solves are spent. On kSolved it replaces the
+// penetration. With world.dual_iterations > 0 each such problem is first solved in its dual
+// (solvers/contact_dual_newton.h, |free| unknowns: the first from −Uᵀf̄ by continuation in
+// the compliance, the next from the last dual point) while that meets world.dual_tolerance,
+// else by the interior-point QCQP (warm-started from its last solve). The shift is iterated
+// on this linearization (Anderson-accelerated, starting from the last Newton iteration's
+// slip) until a solve moves Bᵀ f by at most `force_tolerance` (N) or max_shift_iterations
+// solves are spent. On kSolved it replaces the
 // forces, slips and warm start of `state` and sets *force_change = Bᵀ (f − f̄) (|free|);
-// if the first QCQP fails it leaves `state` and returns the status.
+// if the first problem's QCQP fails it leaves `state` and returns the status.
 QcqpStatus SolveStepContacts(const ContactModel& world, const Eigen::VectorXd& p_bar,
                              const std::vector<int>& free,
                              const Eigen::VectorXd& gradient, const ModifiedHessian& hessian,
