@@ -146,10 +146,12 @@ Support TrainGreedy(const NormalizedProblem& problem, const CubatureOptions& opt
     }
     if (best < 0) break;
 
+    // The new Gram column by one dot product per support item: gathering the support's
+    // columns (d·S × |T|) to multiply them copied megabytes per step, most of the trainer's time.
     const int m = static_cast<int>(support.items.size());
-    const Eigen::MatrixXd a_t = GatherColumns(problem.a, support.items);
     gram.conservativeResize(m + 1, m + 1);
-    gram.col(m).head(m) = a_t.transpose() * problem.a.col(best);
+    for (int i = 0; i < m; ++i)
+      gram(i, m) = problem.a.col(support.items[i]).dot(problem.a.col(best));
     gram.row(m).head(m) = gram.col(m).head(m).transpose();
     gram(m, m) = 1.0;
     h.conservativeResize(m + 1);
@@ -174,7 +176,9 @@ Support TrainGreedy(const NormalizedProblem& problem, const CubatureOptions& opt
     gram = Eigen::MatrixXd(gram(keep_index, keep_index));
     h = Eigen::VectorXd(h(keep_index));
     Compact(&support);
-    residual = problem.b - GatherColumns(problem.a, support.items) * support.v;
+    residual = problem.b;
+    for (size_t i = 0; i < support.items.size(); ++i)
+      residual.noalias() -= support.v(i) * problem.a.col(support.items[i]);
     support.error = residual.norm();
     VLOG(2) << "cubature greedy: |T| = " << support.items.size() << ", error " << support.error;
   }
