@@ -383,8 +383,10 @@ StatusOr<std::pair<RunStatus, PlanResult>> Optimize(RunInputs* inputs) {
     return std::make_pair(std::move(status), PlanResult(std::move(run).value()));
   }
   // Every start is the scene's guess drawn with its seed, or --initial_trajectory for all.
+  // LoadInputs already built the guess of the scene's own seed (the swimmer's wave start
+  // solves every frame's drag; it was solved twice).
   const SeededStart make_start = [&](std::uint32_t seed) -> StatusOr<Trajectory> {
-    if (!FLAGS_initial_trajectory.empty()) return in.start;
+    if (!FLAGS_initial_trajectory.empty() || seed == in.scene.initial.seed) return in.start;
     InitialPose initial = in.scene.initial;
     initial.seed = seed;
     return SceneGuess(initial, plan);
