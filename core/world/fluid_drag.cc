@@ -150,16 +150,19 @@ Eigen::Matrix3d FluidDrag::Corners(const Eigen::Ref<const Eigen::Matrix3Xd>& pos
 void FluidDrag::Evaluate(const Eigen::VectorXd& p_next, const Eigen::VectorXd& p_now,
                          Eigen::VectorXd* force, Eigen::MatrixXd* d_next,
                          Eigen::MatrixXd* d_now) const {
-  VertexEvaluation next, now;
+  // Per-thread scratch that keeps its storage from one call to the next: the vertex
+  // evaluations hold one matrix per vertex, and the objective calls this for every frame of
+  // every Levenberg–Marquardt iteration, from several threads.
+  thread_local VertexEvaluation next, now;
+  thread_local Eigen::Matrix3Xd vertex_forces;
+  thread_local Eigen::MatrixXd curvature;
   model_->EvaluateVertices(p_next, vertices_, Derivatives::kFirst, &next);
   model_->EvaluateVertices(p_now, vertices_,
                            d_now != nullptr ? Derivatives::kFirst : Derivatives::kNone, &now);
-  Eigen::Matrix3Xd vertex_forces;
   Accumulate(next, 0, now.positions, d_now != nullptr ? &now.jacobians : nullptr, force, d_next,
              d_now, &vertex_forces);
   if (d_next == nullptr || vertices_.empty()) return;
   // The curvature part Σ_j Σ_axis F_j,axis ∂²v_j,axis/∂p², one contraction.
-  Eigen::MatrixXd curvature;
   model_->ContractVertexHessians(p_next, vertices_, vertex_forces, &curvature, &next);
   *d_next += curvature;
 }
@@ -194,10 +197,11 @@ void FluidDrag::Accumulate(const VertexEvaluation& next, int offset,
   // (3 |vertices| × n) and ends as one product Jᵀ rows: one per patch cost a small matrix
   // product each, most of the drag's time in a replay step.
   vertex_forces->setZero(3, num_vertices);
-  Eigen::MatrixXd next_rows, now_rows;
+  thread_local Eigen::MatrixXd next_rows, now_rows, jacobian;  // Storage kept between calls.
+  thread_local Eigen::Matrix3Xd d_force;
   if (d_next != nullptr) next_rows.setZero(3 * num_vertices, n);
   if (d_now != nullptr) now_rows.setZero(3 * num_vertices, n);
-  Eigen::Matrix3Xd d_force(3, n);
+  d_force.resize(3, n);
   // rows of patch k's corners += weight ∂f_k/∂p, from ∂f_k/∂(corners) and the corners' J.
   const auto gather = [&](int k, const Eigen::Matrix<double, 3, 9>& d_corners,
                           const auto& jacobian_of, double weight, Eigen::MatrixXd* rows) {
@@ -219,7 +223,7 @@ void FluidDrag::Accumulate(const VertexEvaluation& next, int offset,
   }
   force->setZero(n);
   if (num_vertices > 0 && (d_next != nullptr || d_now != nullptr)) {
-    Eigen::MatrixXd jacobian(3 * num_vertices, n);  // J of every vertex, stacked
+    jacobian.resize(3 * num_vertices, n);  // J of every vertex, stacked
     for (int j = 0; j < num_vertices; ++j) jacobian.middleRows<3>(3 * j) = next_jacobian(j);
     if (d_next != nullptr) d_next->noalias() = jacobian.transpose() * next_rows;
     if (d_now != nullptr) d_now->noalias() = jacobian.transpose() * now_rows;
