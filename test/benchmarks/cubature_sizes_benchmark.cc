@@ -47,6 +47,7 @@
 #include "core/model/rs_model.h"
 #include "core/mesh/surface_patches.h"
 #include "test/testing/benchmark_main.h"
+#include "test/testing/row_block_samples.h"
 
 namespace deformplan {
 namespace {
@@ -54,26 +55,7 @@ namespace {
 const char kSpider[] = DEFORMPLAN_ASSIMP_MODELS "/OBJ/spider.obj";
 constexpr double kTimeStep = 0.05;
 
-// Rows [begin, begin + size) of another sample set: the error of one block of the force.
-class RowBlockSamples final : public CubatureSamples {
- public:
-  RowBlockSamples(const CubatureSamples& all, int begin, int size)
-      : all_(all), begin_(begin), size_(size) {
-    CHECK(begin >= 0 && size > 0 && begin + size <= all.dimension());
-  }
-  int num_items() const override { return all_.num_items(); }
-  int num_samples() const override { return all_.num_samples(); }
-  int dimension() const override { return size_; }
-  void Contributions(int sample, Eigen::MatrixXd* contributions) const override {
-    Eigen::MatrixXd g;
-    all_.Contributions(sample, &g);
-    *contributions = g.middleRows(begin_, size_);
-  }
-
- private:
-  const CubatureSamples& all_;
-  int begin_, size_;
-};
+using testing_util::RowBlockSamples;
 
 // Held-out errors per block u, c, w of a set, as counters.
 void BlockErrors(const CubatureSamples& heldout, const FrameLayout& layout,

@@ -28,6 +28,7 @@
 #include "solvers/scene_drag.h"
 #include "solvers/scene_plan.h"
 #include "test/testing/benchmark_main.h"
+#include "test/testing/row_block_samples.h"
 
 namespace deformplan {
 namespace {
@@ -75,24 +76,7 @@ const Setup& GetSetup() {
   return *setup;
 }
 
-// Rows [begin, begin + size) of another sample set: the error of one block of the force.
-class RowBlockSamples final : public CubatureSamples {
- public:
-  RowBlockSamples(const CubatureSamples& all, int begin, int size)
-      : all_(all), begin_(begin), size_(size) {}
-  int num_items() const override { return all_.num_items(); }
-  int num_samples() const override { return all_.num_samples(); }
-  int dimension() const override { return size_; }
-  void Contributions(int sample, Eigen::MatrixXd* contributions) const override {
-    Eigen::MatrixXd g;
-    all_.Contributions(sample, &g);
-    *contributions = g.middleRows(begin_, size_);
-  }
-
- private:
-  const CubatureSamples& all_;
-  int begin_, size_;
-};
+using testing_util::RowBlockSamples;
 
 // The motions sampled (range(1)).
 enum Motion {
