@@ -25,14 +25,19 @@ void ScaleOutputWeights(const Dmp& dmp, const ModalScales& scales, double beta_s
 }
 
 // ControllerStepOptions::automatic_grid.
-void SetAutomaticGrid(const PlanProblem& plan, const ModalScales& scales,
+void SetAutomaticGrid(const PlanProblem& plan, const ModalScales& scales, bool to_resolution,
                       PeriodMultiStartOptions* multistart) {
   const double lowest = 4.0 * M_PI / plan.t_end();
-  const double highest = std::min(scales.frequency.minCoeff(), M_PI / (2.0 * plan.time_step));
+  const double resolution = M_PI / (2.0 * plan.time_step);
+  double highest = to_resolution ? resolution : std::min(scales.frequency.minCoeff(), resolution);
+  // A body so soft that its first mode rings below two periods per horizon has no stroke in
+  // the horizon that it follows quasi-statically; the grid would collapse onto `lowest`, so
+  // the resolution is the only bound left.
+  if (highest <= lowest) highest = resolution;
   const int n = multistart->num_candidates;
   multistart->min_frequency = lowest;
-  // A body so soft that its first mode rings below two periods per horizon gets the one
-  // frequency `lowest` n times over; the first restart merges them.
+  // A horizon shorter than eight frames leaves the one frequency `lowest` n times over; the
+  // first restart merges them.
   multistart->frequency_step =
       n > 1 && highest > lowest ? (highest - lowest) / (n - 1) : 1e-6 * lowest;
   LOG(INFO) << "period multi-start grid: " << n << " frequencies from " << lowest << " to "
@@ -70,7 +75,7 @@ ControllerStep::ControllerStep(const PlanProblem& plan, const ControllerStepOpti
     if (scaled)
       ScaleOutputWeights(dmp_, scales, options.init.beta_scale, options.excitation,
                          plan.body_size, &initial);
-    if (dmp_.periodic() && options.automatic_grid) SetAutomaticGrid(plan, scales, &multistart);
+    if (dmp_.periodic() && options.automatic_grid) SetAutomaticGrid(plan, scales, options.grid_to_resolution, &multistart);
   }
   if (dmp_.periodic())
     multistart_ = std::make_unique<PeriodMultiStart>(dmp_, multistart, initial);

@@ -46,6 +46,11 @@ struct ControllerStepOptions {
   // fixed grid 0.2 … 5 rad/s fits its bodies; a 10 s horizon with it keeps periods of 24–26 s
   // (measurements, spider probe).
   bool automatic_grid = false;
+  // Automatic grid: end at π / (2h) whatever the body's first mode. A swimmer's thrust comes
+  // from the drag ∝ (nᵀv)² of its surface, so it grows with stroke speed, and the strokes that
+  // swim best can lie above the first mode (README, "Discovering gaits"). A body whose first
+  // mode rings slower than two periods per horizon gets this ceiling either way.
+  bool grid_to_resolution = false;
 
   bool IsValid(std::string* why) const;
 };

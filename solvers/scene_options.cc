@@ -47,6 +47,7 @@ HybridOptions HybridOptionsFromScene(const Scene& scene) {
   options.controller.multistart.frequency_step = controller.frequency_step;
   options.controller.multistart.num_candidates = controller.period_candidates;
   options.controller.automatic_grid = controller.automatic_grid;
+  options.controller.grid_to_resolution = controller.grid_to_resolution;
   options.controller.excitation = controller.excitation;
   options.controller.fit_start = controller.fit_start;
   options.controller.multistart.initial_position = controller.initial_period;

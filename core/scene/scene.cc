@@ -88,6 +88,8 @@ class SceneBuilder {
     s.controller.frequency_step = doc_["controller"]["frequency_step"].get<double>();
     s.controller.period_candidates = doc_["controller"]["period_candidates"].get<int>();
     s.controller.automatic_grid = doc_["controller"]["frequency_grid"].get<std::string>() == "auto";
+    s.controller.grid_to_resolution =
+        doc_["controller"]["grid_ceiling"].get<std::string>() == "resolution";
     s.controller.excitation = doc_["controller"]["excitation"].get<double>();
     s.controller.fit_start = doc_["controller"]["fit_start"].get<bool>();
     s.controller.initial_period = doc_["controller"]["initial_period"].get<double>();
@@ -486,6 +488,7 @@ std::string SceneToJson(const Scene& s) {
                        {"frequency_step", s.controller.frequency_step},
                        {"period_candidates", s.controller.period_candidates},
                        {"frequency_grid", s.controller.automatic_grid ? "auto" : "fixed"},
+                       {"grid_ceiling", s.controller.grid_to_resolution ? "resolution" : "first_mode"},
                        {"excitation", s.controller.excitation},
                        {"fit_start", s.controller.fit_start},
                        {"initial_period", s.controller.initial_period}};

@@ -170,6 +170,9 @@ struct ControllerSettings {
   // Periodic: the grid from the body and the horizon instead of min_frequency and
   // frequency_step (solvers/controller_step.h).
   bool automatic_grid;
+  // Automatic grid: up to a period of four frames, not the first mode (controller.grid_ceiling
+  // "resolution"; solvers/controller_step.h).
+  bool grid_to_resolution;
   // The initial W's β as a fraction of the body size: the static deformation each output's
   // draw would cause (0: the seed's "very small" β of DmpInitOptions).
   double excitation;

@@ -23,7 +23,13 @@ std::vector<SchemaEntry> ControllerSchema() {
     {"controller.frequency_grid", T::kString, "\"auto\"", Any(), "auto|fixed", "",
      "Periodic DMP: fixed uses min_frequency and frequency_step; auto spaces the "
      "period_candidates evenly from two periods per horizon (4 pi / (T h)) up to the lower "
-     "of the body's first modal frequency and a period of four frames (pi / (2 h))."},
+     "of the body's first modal frequency and a period of four frames (pi / (2 h)); see "
+     "controller.grid_ceiling."},
+    {"controller.grid_ceiling", T::kString, "\"first_mode\"", Any(), "first_mode|resolution", "",
+     "Periodic DMP, frequency_grid auto: first_mode ends the grid at the lower of the first "
+     "modal frequency and pi / (2 h); resolution at pi / (2 h) (a swimmer's thrust grows with "
+     "stroke speed, its best strokes can lie above the first mode). A first mode below the "
+     "grid's start (4 pi / (T h)) gives pi / (2 h) either way."},
     {"controller.excitation", T::kNumber, "0.05", Closed(0, 1), nullptr, "",
      "Size of the initial controller's output weights beta, as the static deformation "
      "(RMS vertex displacement, fraction of the body size) one neuron's draw causes; 0 "

@@ -134,6 +134,43 @@ TEST(ControllerStep, AutomaticGridStartsAtTwoPeriodsPerHorizon) {
   EXPECT_EQ(step.num_candidates(), options.multistart.num_candidates);
 }
 
+// The automatic grid's last candidate (initial_position 1 puts it in front): the first mode
+// or a period of four frames, whichever is faster, or the four frames with grid_to_resolution.
+TEST(ControllerStep, AutomaticGridEndsAtTheFirstModeOrAtFourFrames) {
+  RestingSwimmer rest;
+  const PlanProblem& plan = rest.s.plan;
+  const double first_mode = ComputeModalScales(*plan.model, plan.initial).frequency.minCoeff();
+  const double resolution = M_PI / (2 * plan.time_step);
+  // The premise: this body's first mode is inside the grid, below the resolution.
+  ASSERT_GT(first_mode, 4 * M_PI / plan.t_end());
+  ASSERT_LT(first_mode, resolution);
+  ControllerStepOptions options;
+  options.automatic_grid = true;
+  options.multistart.initial_position = 1;
+  EXPECT_NEAR(ControllerStep(plan, options).tau(), 2 * M_PI / first_mode, 1e-9);
+  options.grid_to_resolution = true;
+  EXPECT_NEAR(ControllerStep(plan, options).tau(), 4 * plan.time_step, 1e-9);
+}
+
+// A body whose first mode rings slower than two periods per horizon (the fish of
+// scenes/fish_swim.json) gets the grid up to four frames, not n copies of its first period.
+TEST(ControllerStep, AutomaticGridOfABodyTooSoftForTheHorizonEndsAtFourFrames) {
+  RestingSwimmer rest;
+  PlanProblem plan = rest.s.plan;
+  const double first_mode = ComputeModalScales(*plan.model, plan.initial).frequency.minCoeff();
+  // The same frames over one and a half first periods: two periods per horizon is then
+  // faster than the mode.
+  plan.time_step = 1.5 * (2 * M_PI / first_mode) / plan.num_frames;
+  ASSERT_LT(first_mode, 4 * M_PI / plan.t_end());
+  ControllerStepOptions options;
+  options.automatic_grid = true;
+  options.multistart.initial_position = 1;
+  const ControllerStep step(plan, options);
+  EXPECT_NEAR(step.tau(), 4 * plan.time_step, 1e-9);
+  options.multistart.initial_position = 0;
+  EXPECT_NEAR(ControllerStep(plan, options).tau(), plan.t_end() / 2, 1e-9);
+}
+
 TEST(ControllerStepOptions, RejectsZeroFirstFitIterations) {
   ControllerStepOptions options;
   options.first_fit_iterations = 0;

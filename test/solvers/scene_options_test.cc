@@ -224,7 +224,7 @@ TEST(SceneOptions, OptionsCarryTheSceneValues) {
                    {"starts", 3}, {"start_iterations", 4}, {"spread_periods", true}};
   doc["controller"] = {{"min_frequency", 1.5}, {"frequency_step", 0.5}, {"period_candidates", 4},
                        {"frequency_grid", "fixed"}, {"excitation", 0.3}, {"fit_start", true},
-                       {"initial_period", 0.25}};
+                       {"initial_period", 0.25}, {"grid_ceiling", "resolution"}};
   doc["initial"] = {{"seed", 11}};
   doc["body"]["num_modes"] = 5;
   doc["body"]["material"] = {{"youngs_modulus", 2e5}};
@@ -242,6 +242,7 @@ TEST(SceneOptions, OptionsCarryTheSceneValues) {
   EXPECT_EQ(hybrid.controller.multistart.frequency_step, 0.5);
   EXPECT_EQ(hybrid.controller.multistart.num_candidates, 4);
   EXPECT_FALSE(hybrid.controller.automatic_grid);
+  EXPECT_TRUE(hybrid.controller.grid_to_resolution);
   EXPECT_EQ(hybrid.controller.excitation, 0.3);
   EXPECT_TRUE(hybrid.controller.fit_start);
   EXPECT_EQ(hybrid.controller.multistart.initial_position, 0.25);

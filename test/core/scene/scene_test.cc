@@ -48,7 +48,7 @@ constexpr char kFullScene[] = R"({
                                           {"point": [1, 0, 0.3], "frame": -1}]}},
   "controller": {"periodic": false, "neurons": 7, "min_frequency": 1, "frequency_step": 0.5,
                  "period_candidates": 30, "frequency_grid": "fixed", "excitation": 0.2,
-                 "fit_start": true},
+                 "fit_start": true, "grid_ceiling": "resolution"},
   "solver": {"method": "lbfgs", "outer_iterations": 50, "lm_iterations": 5,
              "function_tolerance": 1e-6, "gradient_tolerance": 1e-9, "threads": 2,
              "continuation_factor": 0.01, "continuation_iterations": 20,
@@ -76,6 +76,7 @@ TEST(Scene, MinimalSceneTakesTheSchemaDefaults) {
   EXPECT_EQ(s.initial.random.rotation, 0.0);
   EXPECT_EQ(s.task.tolerance, 0.1);
   EXPECT_TRUE(s.controller.automatic_grid);
+  EXPECT_FALSE(s.controller.grid_to_resolution);
   EXPECT_EQ(s.controller.excitation, 0.05);
   EXPECT_FALSE(s.controller.fit_start);
   EXPECT_EQ(s.controller.initial_period, 0.0);  // The grid's first candidate, as the seed.
@@ -145,6 +146,7 @@ TEST(Scene, FullSceneRoundTrips) {
   EXPECT_EQ(b.controller.frequency_step, 0.5);
   EXPECT_EQ(b.controller.period_candidates, 30);
   EXPECT_FALSE(b.controller.automatic_grid);
+  EXPECT_TRUE(b.controller.grid_to_resolution);
   EXPECT_EQ(b.controller.excitation, 0.2);
   EXPECT_TRUE(b.controller.fit_start);
   EXPECT_EQ(b.initial.seed, 42u);
@@ -213,6 +215,9 @@ std::vector<BadScene> BadScenes() {
       {"unknown frequency grid",
        R"({"body": {)" + mesh + R"(}, "controller": {"frequency_grid": "log"}})",
        {"controller.frequency_grid", "log"}},
+      {"unknown grid ceiling",
+       R"({"body": {)" + mesh + R"(}, "controller": {"grid_ceiling": "fast"}})",
+       {"controller.grid_ceiling", "fast"}},
       {"wave amplitude above 1",
        R"({"body": {)" + mesh + R"(}, "initial": {"wave": {"amplitude": 1.5}}})",
        {"initial.wave.amplitude", "1.5"}},
@@ -269,7 +274,7 @@ TEST(Scene, EveryKindOfBadSceneNamesTheKeyAndValue) {
 }
 
 TEST(Scene, LoadsTheShippedScenesAndNamesAMissingFile) {
-  for (const char* name : {"letter_t_jump.json", "letter_t_jump_ballistic.json", "swimmer.json", "swimmer_wave.json",
+  for (const char* name : {"letter_t_jump.json", "letter_t_jump_ballistic.json", "swimmer.json", "swimmer_random.json", "swimmer_wave.json",
                            "fish_swim.json", "spider_swim_static.json",
                            "spider_swim_random.json", "letter_t_walk.json",
                            "letter_t_far.json"}) {
