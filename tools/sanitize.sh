@@ -46,14 +46,21 @@ case "$MODE" in
     shift || true
     [ "$#" -gt 0 ] && FUZZERS=("$@")
     cmake --build "$BUILD_DIR" -j "$JOBS" --target "${FUZZERS[@]/%/_fuzzer}"
+    # A finding ends that target's run, not the others'; the script fails at the end.
+    found=()
     for name in "${FUZZERS[@]}"; do
       work="$BUILD_DIR/fuzz/$name"
       mkdir -p "$work/corpus"
       cp -n "test/fuzz/corpus/$name"/* "$work/corpus/" 2>/dev/null || true
       echo "== fuzz $name for ${SECONDS_EACH}s"
       (cd "$work" && "../../test/fuzz/${name}_fuzzer" -max_total_time="$SECONDS_EACH" \
-         -rss_limit_mb=2048 -timeout=30 -print_final_stats=1 corpus) 2>&1 | tail -n 25
+         -rss_limit_mb=2048 -timeout=30 -print_final_stats=1 corpus) 2>&1 | tail -n 25 ||
+        found+=("$name")
     done
+    if [ "${#found[@]}" -gt 0 ]; then
+      echo "== findings in: ${found[*]} (inputs in $BUILD_DIR/fuzz/<name>/)" >&2
+      exit 1
+    fi
     ;;
   *)
     echo "usage: tools/sanitize.sh test [ctest args] | fuzz [seconds] [names...]" >&2

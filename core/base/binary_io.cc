@@ -1,5 +1,6 @@
 #include "core/base/binary_io.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -62,7 +63,12 @@ Status BinaryReader::ReadShape(const char* field, size_t element_size, uint64_t*
   if (Status s = ReadU64(field, rows); !s.ok()) return s;
   if (Status s = ReadU64(field, cols); !s.ok()) return s;
   // Divide instead of multiplying so that corrupt, huge sizes cannot overflow the check.
-  if (*rows != 0 && *cols > remaining() / element_size / *rows)
+  // An empty matrix has no bytes to bound its other dimension, yet every loop over it (an
+  // allFinite check, a copy) visits that dimension: a corrupt 0 × 2⁶⁰ would hang the reader.
+  const uint64_t largest = std::max(*rows, *cols);
+  const bool empty = *rows == 0 || *cols == 0;
+  if ((!empty && *cols > remaining() / element_size / *rows) ||
+      (empty && largest > kMaxEmptyMatrixDimension))
     return Status::Error(std::string("truncated or corrupt matrix '") + field + "' (" +
                          std::to_string(*rows) + " x " + std::to_string(*cols) + ")");
   return Status::Ok();

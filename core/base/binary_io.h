@@ -34,6 +34,10 @@ class BinaryWriter {
 // or on an implausible size, instead of reading out of bounds.
 class BinaryReader {
  public:
+  // The largest dimension an empty matrix (rows or cols 0) may declare: far above any the
+  // project writes (3V rows of an empty basis), far below a loop that would hang.
+  static constexpr uint64_t kMaxEmptyMatrixDimension = uint64_t{1} << 24;
+
   // `bytes` must outlive the reader.
   explicit BinaryReader(const std::string& bytes) : bytes_(bytes) {}
   BinaryReader(std::string&&) = delete;  // A temporary would dangle.
